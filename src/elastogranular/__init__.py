@@ -1,0 +1,3 @@
+"""elastogranular: columns of grains and elastic loops, simulated in LAMMPS."""
+
+__version__ = "0.1.0"

@@ -1,0 +1,191 @@
+"""Run parameters: one table of every key, its default, allowed range and units.
+
+This table is the single source of truth for a run's parameters. The workflow's
+JSON schema for the ``scene`` and ``numerics`` config blocks is generated from it
+(``elastogranular schema``), and every run is validated against it before LAMMPS
+starts, so a bad value fails with the key and its allowed range named.
+
+SI units throughout, except ``S_i`` which is given in units of the grain
+diameter ``d`` (the paper quotes spacings as S/d). Physical parameters define a
+run's identity; numerics define how faithfully it is simulated (its preset).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+
+class ParameterError(ValueError):
+    """A parameter is unknown, of the wrong type or out of its allowed range."""
+
+
+@dataclass(frozen=True)
+class Param:
+    default: Any
+    lo: float | None
+    hi: float | None
+    units: str
+    doc: str
+    kind: type = float
+    lo_open: bool = False  # True: the bound lo itself is not allowed
+
+
+def _p(default, lo, hi, units, doc, kind=float, lo_open=False):
+    return Param(default, lo, hi, units, doc, kind, lo_open)
+
+
+# Physical parameters of the column scene (paper defaults).
+PHYSICS: dict[str, Param] = {
+    "mu": _p(0.4, 0.0, 2.0, "1", "grain sliding friction coefficient mu_s (also grain-loop)"),
+    "B": _p(0.166, 0.0, 100.0, "J", "loop bending coefficient of angle_style cosine at bead "
+            "spacing r0 = h (paper's B; ring EI = B*h)"),
+    "S_i": _p(1.0, 0.0, 100.0, "d", "initial loop spacing in units of grain diameter d",
+              lo_open=True),
+    "seed": _p(1, 0, 2**31 - 1, "1", "random seed of the grain packing", kind=int),
+    "d": _p(0.0115, 1e-4, 0.1, "m", "grain diameter"),
+    "E_g": _p(1e9, 1e5, 1e12, "Pa", "grain Young's modulus"),
+    "nu_g": _p(0.4, 0.0, 0.49, "1", "grain Poisson ratio"),
+    "e_g": _p(0.35, 0.01, 0.99, "1", "coefficient of restitution (grain-grain, grain-floor)"),
+    "rho_g": _p(2500.0, 10.0, 2e4, "kg m-3", "grain density"),
+    "mu_r_ratio": _p(1.0, 0.0, 10.0, "1", "rolling friction mu_r / mu_s (paper: 1)"),
+    "k_r_ratio": _p(0.1, 0.0, 10.0, "1", "rolling stiffness K_r / K_t (paper: 0.1)"),
+    "gamma_r": _p(1.0, 0.0, 100.0, "1", "rolling damping coefficient (paper: 1)"),
+    "R_mold": _p(0.04, 0.005, 1.0, "m", "inner radius of the cylindrical mold"),
+    "H_i": _p(0.16, 0.01, 5.0, "m", "target fill height of the column"),
+    "mu_mold": _p(0.0, 0.0, 2.0, "1", "friction of grains and loops on the mold wall"),
+    "h": _p(0.0015, 1e-5, 0.05, "m", "loop thickness (bead diameter)"),
+    "E_l": _p(1e9, 1e5, 1e12, "Pa", "loop Young's modulus (sets bond stiffness Y = E_l*pi*h/8)"),
+    "nu_l": _p(0.4, 0.0, 0.49, "1", "loop Poisson ratio (bead contacts)"),
+    "rho_l": _p(1150.0, 10.0, 2e4, "kg m-3", "loop material density (string: nylon twine)"),
+    "g": _p(9.81, 0.0, 100.0, "m s-2", "gravitational acceleration"),
+}
+
+# Numerics: how the physics above is simulated. Not part of a run's physical identity.
+NUMERICS: dict[str, Param] = {
+    "dt_safety": _p(0.25, 0.0, 1.0, "1", "timestep as a fraction of the shortest oscillation "
+                    "period in the scene (see timestep.py)", lo_open=True),
+    "dt": _p(0.0, 0.0, 1e-2, "s", "explicit timestep; 0 = automatic"),
+    "dt_override": _p(False, None, None, "", "allow an explicit dt above the automatic stable "
+                      "bound (recorded)", kind=bool),
+    "E_g_scale": _p(1.0, 1e-4, 1.0, "1", "grain softening: contact modulus = E_g * E_g_scale"),
+    "bead_spacing": _p(2.0, 1.0, 4.0, "h", "loop bead spacing r0 in units of h (EI, EA and "
+                       "linear density are kept when r0 > h)"),
+    "bead_mass_scale": _p(10.0, 1.0, 1e4, "1", "loop bead mass multiplier (inertia only, for dt)"),
+    "bond_stiffness_scale": _p(0.1, 1e-4, 1.0, "1", "bond stiffness relative to Y = E_l*pi*h/8"),
+    "lift_speed": _p(0.2, 0.0, 10.0, "m s-1", "mold lift speed; 0 = instant removal"),
+    "t_pour_max": _p(0.6, 0.01, 20.0, "s", "maximum time for the poured grains to settle"),
+    "t_relax": _p(0.05, 0.0, 5.0, "s", "settling after trimming to H_i, loops released"),
+    "t_settle_max": _p(1.5, 0.01, 60.0, "s", "maximum settling time after the mold is gone"),
+    "ke_rest": _p(1e-6, 0.0, 1.0, "J", "mean kinetic energy per grain below which the column "
+                  "is at rest (early stop); 0 = never stop early"),
+    "fill_overfill": _p(1.3, 1.0, 3.0, "1", "grains poured / grains needed to reach H_i"),
+    "output_every": _p(0.01, 1e-5, 1.0, "s", "time-series cadence (not part of identity)"),
+}
+
+ALL: dict[str, Param] = {**PHYSICS, **NUMERICS}
+SWEEP_KEYS = ("mu", "B", "S_i", "seed")
+
+
+def defaults() -> dict[str, Any]:
+    return {k: p.default for k, p in ALL.items()}
+
+
+def _range_text(name: str, p: Param) -> str:
+    lo = "" if p.lo is None else f"{p.lo:g} {'<' if p.lo_open else '<='} "
+    hi = "" if p.hi is None else f" <= {p.hi:g}"
+    units = f" [{p.units}]" if p.units not in ("", "1") else ""
+    return f"{lo}{name}{hi}{units}"
+
+
+def validate(values: dict[str, Any]) -> dict[str, Any]:
+    """Return a complete, checked parameter dict (defaults filled in).
+
+    Raises ParameterError naming the key and its allowed range. Cross-parameter
+    constraints (S_i >= h, d < R_mold, ...) are checked too.
+    """
+    unknown = sorted(set(values) - set(ALL))
+    if unknown:
+        raise ParameterError(f"unknown parameter(s) {unknown}; allowed: {sorted(ALL)}")
+    out = defaults()
+    for name, raw in values.items():
+        p = ALL[name]
+        out[name] = _coerce(name, p, raw)
+    _check_cross(out)
+    return out
+
+
+def _coerce(name: str, p: Param, raw: Any) -> Any:
+    if p.kind is bool:
+        if isinstance(raw, bool):
+            return raw
+        raise ParameterError(f"{name} must be true or false, got {raw!r}")
+    try:
+        if isinstance(raw, bool):
+            raise TypeError
+        val = p.kind(raw)
+        if p.kind is int and float(raw) != val:
+            raise ValueError
+    except (TypeError, ValueError):
+        raise ParameterError(
+            f"{name} must be a {p.kind.__name__}, got {raw!r}; allowed: {_range_text(name, p)}"
+        ) from None
+    if isinstance(val, float) and not math.isfinite(val):
+        raise ParameterError(f"{name} = {raw!r} is not finite; allowed: {_range_text(name, p)}")
+    bad_lo = p.lo is not None and (val <= p.lo if p.lo_open else val < p.lo)
+    bad_hi = p.hi is not None and val > p.hi
+    if bad_lo or bad_hi:
+        raise ParameterError(f"{name} = {val!r} is out of range; allowed: {_range_text(name, p)}")
+    return val
+
+
+def _check_cross(v: dict[str, Any]) -> None:
+    d, h, R = v["d"], v["h"], v["R_mold"]
+    if v["S_i"] * d < h:
+        raise ParameterError(
+            f"S_i = {v['S_i']:g} d = {v['S_i'] * d:.4g} m is below the loop thickness h = {h:g} m;"
+            f" allowed: S_i >= h/d = {h / d:.4g}"
+        )
+    if v["S_i"] * d >= v["H_i"]:
+        raise ParameterError(
+            f"S_i = {v['S_i']:g} d leaves no loop below H_i = {v['H_i']:g} m; allowed: "
+            f"S_i < H_i/d = {v['H_i'] / d:.4g}"
+        )
+    if d >= R - h:
+        raise ParameterError(
+            f"d = {d:g} m does not fit inside the loops: allowed d < R_mold - h = {R - h:.4g} m"
+        )
+    if h >= d:
+        raise ParameterError(f"h = {h:g} m must be thinner than the grains: allowed h < d = {d:g}")
+    if v["H_i"] < 2 * d:
+        raise ParameterError(f"H_i = {v['H_i']:g} m is too short: allowed H_i >= 2 d = {2 * d:g} m")
+
+
+def run_id(mu: float, B: float, S_i: float, seed: int) -> str:
+    """The one place a run's identity becomes a string (paths, wildcards, records).
+
+    Values are rounded to the precision the grid is specified in, so float reprs never
+    leak into paths; the workflow looks parameters up by this id, never parses it.
+    """
+    return f"mu{mu:.3f}_B{B:.3e}_S{S_i:.3f}_s{int(seed)}"
+
+
+def json_schema_properties(table: dict[str, Param]) -> dict[str, Any]:
+    """JSON-schema properties for a parameter table (used for the workflow schema)."""
+    props: dict[str, Any] = {}
+    for name, p in table.items():
+        if p.kind is bool:
+            props[name] = {"type": "boolean", "default": p.default, "description": p.doc}
+            continue
+        s: dict[str, Any] = {
+            "type": "integer" if p.kind is int else "number",
+            "default": p.default,
+            "description": f"{p.doc} [{p.units}]",
+        }
+        if p.lo is not None:
+            s["exclusiveMinimum" if p.lo_open else "minimum"] = p.lo
+        if p.hi is not None:
+            s["maximum"] = p.hi
+        props[name] = s
+    return props

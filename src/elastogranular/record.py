@@ -1,0 +1,100 @@
+"""The run record: one netCDF file per run with parameters, measurements and provenance.
+
+Layout of ``record.nc``:
+- scalar variables H_i, H_f, H_f_over_H_i, n_grains, n_remaining, wall_time, ... with
+  units and long names;
+- time series along ``time`` (column top H_top, grains on the footprint, mean grain
+  kinetic energy, largest bond strain);
+- final loop heights along ``loop``;
+- attributes: every parameter (``param_<name>``), numerics and provenance (LAMMPS
+  version, dt and what limited it, steps, simulated time, ranks, package version/commit),
+  health, and ``status`` ("ok" or "failed: <why>").
+
+The file is written to a temporary name and renamed into place, so an interrupted
+write never leaves a record; a record with status other than "ok" carries NaN heights.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+SCALARS = {
+    "H_i": ("m", "initial column height (settled fill, highest grain top on the footprint)"),
+    "H_f": ("m", "final column height (highest grain top on the footprint)"),
+    "H_f_over_H_i": ("1", "final over initial column height"),
+    "n_grains": ("1", "grains in the column after trimming to H_i"),
+    "n_remaining": ("1", "grains on the footprint at the end"),
+    "n_loops": ("1", "number of loops"),
+    "N_S": ("1", "number of loop spacings H_i / S_i"),
+    "wall_time": ("s", "wall-clock time of the LAMMPS run"),
+    "core_seconds": ("s", "wall time x MPI ranks x threads"),
+    "steps": ("1", "timesteps run"),
+    "simulated_time": ("s", "simulated time"),
+    "dt": ("s", "timestep"),
+    "lost_atoms": ("1", "atoms lost from the simulation"),
+    "max_overlap_over_d": ("1", "largest grain-grain overlap at the end / d"),
+    "max_bond_strain": ("1", "largest |r - r0|/r0 of any loop bond over the run"),
+    "final_ke_per_grain": ("J", "mean grain kinetic energy at the end"),
+    "max_bead_omega": ("rad s-1", "largest loop-bead angular velocity (beads do not spin)"),
+}
+SERIES = {
+    "H_top": ("m", "column top on the footprint"),
+    "n_footprint": ("1", "grains on the footprint"),
+    "ke_per_grain": ("J", "mean grain kinetic energy"),
+    "bond_strain": ("1", "largest loop bond strain"),
+}
+
+
+def _attr(v):
+    if isinstance(v, bool):
+        return int(v)
+    if isinstance(v, (dict, list, tuple)):
+        return json.dumps(v)
+    if v is None:
+        return ""
+    return v
+
+
+def build(params: dict, scalars: dict, series: dict | None, loop_heights, attrs: dict
+          ) -> xr.Dataset:
+    ds = xr.Dataset()
+    for k, (units, long) in SCALARS.items():
+        ds[k] = xr.DataArray(float(scalars.get(k, np.nan)), attrs={"units": units,
+                                                                    "long_name": long})
+    if series is not None and len(series.get("time", [])):
+        t = np.asarray(series["time"], float)
+        ds = ds.assign_coords(time=("time", t, {"units": "s", "long_name": "simulated time"}))
+        for k, (units, long) in SERIES.items():
+            ds[k] = ("time", np.asarray(series[k], float), {"units": units, "long_name": long})
+    if loop_heights is not None and len(loop_heights):
+        lh = np.asarray(loop_heights, float)
+        ds = ds.assign_coords(loop=("loop", np.arange(len(lh))))
+        ds["loop_height_final"] = ("loop", lh, {"units": "m", "long_name": "final mean loop height"})
+    for k, v in params.items():
+        ds.attrs[f"param_{k}"] = _attr(v)
+    for k, v in attrs.items():
+        ds.attrs[k] = _attr(v)
+    return ds
+
+
+def write(ds: xr.Dataset, path: str | os.PathLike) -> Path:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".partial")
+    ds.to_netcdf(tmp, engine="netcdf4")
+    os.replace(tmp, path)
+    return path
+
+
+def read(path: str | os.PathLike) -> xr.Dataset:
+    with xr.open_dataset(path, engine="netcdf4") as ds:
+        return ds.load()
+
+
+def params_of(ds: xr.Dataset) -> dict:
+    return {k[len("param_"):]: v for k, v in ds.attrs.items() if k.startswith("param_")}

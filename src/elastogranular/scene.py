@@ -1,0 +1,149 @@
+"""The column scene as pure data: grain start positions, loop beads, bonds, angles, materials.
+
+Geometry (SI): the mold is a cylinder of inner radius R_mold on the floor z = 0. Loops
+are rings of beads of diameter h whose centre line has radius R_mold - h/2 (they lie
+against the mold wall, around the grains, as in the experiment), at heights
+z = S, 2S, ... below H_i. Grains start on a jittered cubic lattice inside the loops
+and are poured (fall and settle); grains whose top lies above H_i are then removed.
+
+Loop discretisation: beads of diameter h at centre spacing r0 = bead_spacing*h. The
+continuous ring's stretching rigidity EA = E_l*pi*h^2/4, bending rigidity EI = B*h
+(the paper's B at r0 = h, Appendix B) and linear density rho_l*pi*h^2/4 are kept for
+any r0: bond K = EA/(2 r0) (harmonic: U = K (r - r0)^2), angle coefficient
+B_angle = EI / r0, bead mass = linear density * r0.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Loops:
+    positions: np.ndarray  # (n, 3) bead centres
+    loop_index: np.ndarray  # (n,) which loop (0 = lowest)
+    bonds: np.ndarray  # (nb, 2) bead indices (0-based within beads)
+    angles: np.ndarray  # (na, 3)
+    heights: np.ndarray  # (n_loops,) initial loop heights [m]
+    r0: float  # bead centre spacing [m]
+    ring_radius: float  # loop centre-line radius [m]
+    bond_k: float  # harmonic K [J m-2]
+    angle_b: float  # cosine angle coefficient [J]
+    bead_mass: float  # [kg]
+    bead_density: float  # density giving bead_mass for a sphere of diameter h [kg m-3]
+
+
+@dataclass(frozen=True)
+class ColumnScene:
+    params: dict
+    grains: np.ndarray  # (n, 3) initial grain centres
+    loops: Loops
+    grain_mass: float
+    E_contact: float  # grain contact modulus after softening [Pa]
+    K_t: float  # paper's tangential stiffness 4E/(2(2-nu)(1+nu)) [Pa]
+    K_r: float  # rolling stiffness [N m-1]
+    extras: dict = field(default_factory=dict)
+
+
+def loop_heights(H_i: float, spacing: float) -> np.ndarray:
+    """Loops at S, 2S, ... strictly below H_i: N_S = H_i/S spacings in the paper's sense."""
+    n = int(math.floor(H_i / spacing - 1e-9))
+    return spacing * np.arange(1, n + 1)
+
+
+def build_loops(p: dict) -> Loops:
+    h, R = p["h"], p["R_mold"]
+    ring_radius = R - h / 2
+    circumference = 2 * math.pi * ring_radius
+    n_per = max(8, int(round(circumference / (p["bead_spacing"] * h))))
+    # Chord between neighbours on the ring = actual bond rest length.
+    r0 = 2 * ring_radius * math.sin(math.pi / n_per)
+    heights = loop_heights(p["H_i"], p["S_i"] * p["d"])
+    phi = 2 * math.pi * np.arange(n_per) / n_per
+    ring = np.column_stack([ring_radius * np.cos(phi), ring_radius * np.sin(phi)])
+    pos, idx, bonds, angles = [], [], [], []
+    for k, z in enumerate(heights):
+        base = k * n_per
+        pos.append(np.column_stack([ring, np.full(n_per, z)]))
+        idx.append(np.full(n_per, k))
+        i = np.arange(n_per)
+        bonds.append(np.column_stack([base + i, base + (i + 1) % n_per]))
+        angles.append(np.column_stack([base + (i - 1) % n_per, base + i, base + (i + 1) % n_per]))
+
+    area = math.pi * h**2 / 4
+    EA = p["E_l"] * area * p["bond_stiffness_scale"]
+    EI = p["B"] * h
+    bead_mass = p["rho_l"] * area * r0 * p["bead_mass_scale"]
+    bead_volume = math.pi / 6 * h**3
+    empty = np.zeros((0, 3))
+    return Loops(
+        positions=np.vstack(pos) if pos else empty,
+        loop_index=np.concatenate(idx) if idx else np.zeros(0, int),
+        bonds=np.vstack(bonds) if bonds else np.zeros((0, 2), int),
+        angles=np.vstack(angles) if angles else np.zeros((0, 3), int),
+        heights=heights,
+        r0=r0,
+        ring_radius=ring_radius,
+        bond_k=EA / (2 * r0),
+        angle_b=EI / r0,
+        bead_mass=bead_mass,
+        bead_density=bead_mass / bead_volume,
+    )
+
+
+def grains_needed(p: dict, packing: float = 0.58) -> int:
+    """Grains that fill the mold to H_i at a random packing (wall effects ignored)."""
+    vol = math.pi * (p["R_mold"] - p["h"]) ** 2 * p["H_i"]
+    return int(math.ceil(packing * vol / (math.pi / 6 * p["d"] ** 3)))
+
+
+def grain_lattice(p: dict, n: int, rng: np.random.Generator) -> np.ndarray:
+    """n grains on a jittered cubic lattice inside the loops, from the floor upwards.
+
+    Spacing 1.1 d with jitter below 0.05 d keeps every pair apart; the layer
+    sites are rotated per layer and shuffled, so the packing after the pour is random
+    and reproducible from the seed.
+    """
+    d = p["d"]
+    a = 1.1 * d
+    r_max = p["R_mold"] - p["h"] - 0.55 * d
+    m = int(math.ceil(r_max / a))
+    gx, gy = np.meshgrid(np.arange(-m, m + 1) * a, np.arange(-m, m + 1) * a)
+    site = np.column_stack([gx.ravel(), gy.ravel()])
+    site = site[np.hypot(site[:, 0], site[:, 1]) <= r_max - 0.05 * d]
+    if len(site) == 0:
+        raise ValueError("mold too narrow for one grain")
+    out = []
+    z = 0.5 * d + 0.06 * d
+    while sum(len(o) for o in out) < n:
+        th = rng.uniform(0, 2 * math.pi)
+        rot = np.array([[math.cos(th), -math.sin(th)], [math.sin(th), math.cos(th)]])
+        layer = site @ rot.T
+        layer = layer[np.hypot(layer[:, 0], layer[:, 1]) <= r_max - 0.05 * d]
+        jit = rng.uniform(-0.045 * d, 0.045 * d, size=(len(layer), 3))
+        out.append(np.column_stack([layer, np.full(len(layer), z)]) + jit)
+        z += a
+    allp = np.vstack(out)
+    return allp[:n]
+
+
+def build_column(p: dict) -> ColumnScene:
+    """The paper's column scene from validated parameters (see params.validate)."""
+    rng = np.random.default_rng(p["seed"])
+    n = int(math.ceil(grains_needed(p) * p["fill_overfill"]))
+    grains = grain_lattice(p, n, rng)
+    E = p["E_g"] * p["E_g_scale"]
+    nu = p["nu_g"]
+    K_t = 4 * E / (2 * (2 - nu) * (1 + nu))
+    return ColumnScene(
+        params=dict(p),
+        grains=grains,
+        loops=build_loops(p),
+        grain_mass=p["rho_g"] * math.pi / 6 * p["d"] ** 3,
+        E_contact=E,
+        K_t=K_t,
+        K_r=p["k_r_ratio"] * K_t,
+    )

@@ -1,0 +1,93 @@
+"""Automatic timestep: the shortest oscillation period among the scene's elements.
+
+Every stiff element gives a period T (seconds); dt = dt_safety * min(T). Velocity
+Verlet is stable for dt < T/pi, so dt_safety < 0.32 is stable in principle and the
+default 0.25 leaves a margin for the nonlinearity of Hertz contacts.
+
+Candidates:
+- grain Rayleigh time t_R = pi R sqrt(rho/G) / (0.1631 nu + 0.8766) (the usual DEM bound);
+- Hertz contact, grain-grain and grain-bead, at impact speed v: period 2 t_c with
+  t_c = 2.87 (m*^2 / (R* E*^2 v))^(1/5);
+- the rolling spring K_r acting on a grain pair (R* = d/4, I* = I/2): recorded but not
+  limiting, because the sds spring force is capped at mu_r F_n, so an overshoot cannot
+  grow past the Coulomb cap (runs at 5x this period stay healthy);
+- loop bonds: the chain's highest mode, omega^2 = 8 K / m_bead;
+- loop angles (cosine): the zigzag mode, omega^2 = 16 B_angle / (r0^2 m_bead).
+"""
+
+from __future__ import annotations
+
+import math
+
+from .scene import ColumnScene
+
+
+INFORMATIONAL = ("rolling_spring",)
+
+
+class TimestepError(ValueError):
+    """A requested timestep exceeds the stable bound."""
+
+
+def _hertz_period(m1, m2, r1, r2, E1, nu1, E2, nu2, v):
+    m = m1 * m2 / (m1 + m2)
+    R = r1 * r2 / (r1 + r2)
+    E = 1.0 / ((1 - nu1**2) / E1 + (1 - nu2**2) / E2)
+    t_c = 2.87 * (m**2 / (R * E**2 * v)) ** 0.2
+    return 2 * t_c
+
+
+def impact_speed(p: dict) -> float:
+    """Worst expected impact: a grain falling the column height (or the pour height)."""
+    return max(math.sqrt(2 * p["g"] * 1.5 * p["H_i"]), p["lift_speed"], 0.1)
+
+
+def candidates(scene: ColumnScene) -> dict[str, float]:
+    p = scene.params
+    E, nu, d = scene.E_contact, p["nu_g"], p["d"]
+    G = E / (2 * (1 + nu))
+    m = scene.grain_mass
+    v = impact_speed(p)
+    out = {
+        "grain_rayleigh": math.pi * (d / 2) * math.sqrt(p["rho_g"] / G) / (0.1631 * nu + 0.8766),
+        "hertz_grain_grain": _hertz_period(m, m, d / 2, d / 2, E, nu, E, nu, v),
+    }
+    if scene.K_r > 0:
+        I_red = 0.5 * (0.4 * m * (d / 2) ** 2)
+        omega = math.sqrt(scene.K_r * (d / 4) ** 2 / I_red)
+        out["rolling_spring"] = 2 * math.pi / omega
+    lp = scene.loops
+    if len(lp.positions):
+        mb, h = lp.bead_mass, p["h"]
+        out["hertz_grain_bead"] = _hertz_period(m, mb, d / 2, h / 2, E, nu, p["E_l"], p["nu_l"], v)
+        out["bond"] = 2 * math.pi / math.sqrt(8 * lp.bond_k / mb)
+        if lp.angle_b > 0:
+            out["angle"] = 2 * math.pi / math.sqrt(16 * lp.angle_b / (lp.r0**2 * mb))
+    return out
+
+
+def choose(scene: ColumnScene) -> dict:
+    """The timestep and why: {'dt', 'limited_by', 'candidates', 'dt_auto', 'override'}."""
+    p = scene.params
+    cand = candidates(scene)
+    limiting = min((k for k in cand if k not in INFORMATIONAL), key=cand.get)
+    dt_auto = p["dt_safety"] * cand[limiting]
+    dt = dt_auto
+    override = False
+    if p["dt"] > 0:
+        # Verlet's hard stability bound is T/pi; above dt_auto but below it is allowed.
+        bound = cand[limiting] / math.pi
+        if p["dt"] > bound and not p["dt_override"]:
+            raise TimestepError(
+                f"dt = {p['dt']:.3g} s exceeds the stable bound {bound:.3g} s set by "
+                f"'{limiting}' (period {cand[limiting]:.3g} s); automatic dt would be "
+                f"{dt_auto:.3g} s. Lower dt, set dt = 0, or set dt_override: true."
+            )
+        dt, override = p["dt"], p["dt"] > bound
+    return {
+        "dt": dt,
+        "dt_auto": dt_auto,
+        "limited_by": limiting,
+        "candidates": cand,
+        "override": override,
+    }
