@@ -172,16 +172,19 @@ def run_id(mu: float, B: float, S_i: float, seed: int) -> str:
 
 
 def json_schema_properties(table: dict[str, Param]) -> dict[str, Any]:
-    """JSON-schema properties for a parameter table (used for the workflow schema)."""
+    """JSON-schema properties for a parameter table (used for the workflow schema).
+
+    Defaults are stated in the descriptions, not as schema defaults: the validator would
+    otherwise fill them into the config, where numerics defaults would mask the preset.
+    """
     props: dict[str, Any] = {}
     for name, p in table.items():
         if p.kind is bool:
-            props[name] = {"type": "boolean", "default": p.default, "description": p.doc}
+            props[name] = {"type": "boolean", "description": f"{p.doc} (default {p.default})"}
             continue
         s: dict[str, Any] = {
             "type": "integer" if p.kind is int else "number",
-            "default": p.default,
-            "description": f"{p.doc} [{p.units}]",
+            "description": f"{p.doc} [{p.units}] (default {p.default:g})",
         }
         if p.lo is not None:
             s["exclusiveMinimum" if p.lo_open else "minimum"] = p.lo

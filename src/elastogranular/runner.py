@@ -275,3 +275,25 @@ def _measure(sc: scene.ColumnScene, work: Path) -> dict:
         "loop_heights": measure.loop_heights(xyz_f[bead], fin["mol"][bead]) if bead.any()
         else np.zeros(0),
     }
+
+
+def run_script(script: str, workdir: str | os.PathLike, files: dict[str, str] | None = None,
+               ranks: int = 1, timeout: float = 600) -> dict[str, float]:
+    """Run a small LAMMPS script; return the values it prints as ``RESULT <name> <value>``."""
+    work = Path(workdir)
+    work.mkdir(parents=True, exist_ok=True)
+    for name, text in (files or {}).items():
+        (work / name).write_text(text)
+    (work / "in.lmp").write_text(script)
+    cmd, env = lammps_command(ranks)
+    proc = subprocess.run(cmd + ["-in", "in.lmp", "-log", "log.lammps", "-nocite"], cwd=work,
+                          env=env, capture_output=True, text=True, timeout=timeout)
+    if proc.returncode != 0:
+        tail = "\n".join(proc.stdout.splitlines()[-5:])
+        raise RunFailed(f"LAMMPS failed ({proc.returncode}):\n{tail}")
+    out = {}
+    for line in proc.stdout.splitlines():
+        if line.startswith("RESULT "):
+            _, k, v = line.split()
+            out[k] = float(v)
+    return out

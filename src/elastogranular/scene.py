@@ -59,6 +59,7 @@ def build_loops(p: dict) -> Loops:
     ring_radius = R - h / 2
     circumference = 2 * math.pi * ring_radius
     n_per = max(8, int(round(circumference / (p["bead_spacing"] * h))))
+    n_per += n_per % 2  # even: opposite beads exist (symmetric pinch, Appendix B)
     # Chord between neighbours on the ring = actual bond rest length.
     r0 = 2 * ring_radius * math.sin(math.pi / n_per)
     heights = loop_heights(p["H_i"], p["S_i"] * p["d"])

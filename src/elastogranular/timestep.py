@@ -19,13 +19,14 @@ from __future__ import annotations
 
 import math
 
+from .params import ParameterError
 from .scene import ColumnScene
 
 
 INFORMATIONAL = ("rolling_spring",)
 
 
-class TimestepError(ValueError):
+class TimestepError(ParameterError):
     """A requested timestep exceeds the stable bound."""
 
 

@@ -1,0 +1,38 @@
+# Tiny real study for the test suite: narrow, short columns (R = 2.5 cm, H_i = 6 cm),
+# a few seconds each. Units: SI, except S_i in units of d.
+
+results_dir: results/test  # output folder
+preset: standard           # numerics preset
+
+grid:
+  mu: [0.5]                # sliding friction [1]
+  B: [0.166]               # bending coefficient [J]
+  S_i: [1.5, 2.0, 2.5, 3.0]   # initial loop spacing [d]
+  seeds: [1, 2]            # packing seeds [1]
+
+scene:
+  R_mold: 0.025            # mold radius [m]
+  H_i: 0.06                # fill height [m]
+
+numerics:
+  t_settle_max: 1.0        # maximum settling time [s]
+
+run:
+  ranks: 1                 # MPI ranks per run [1]
+  timeout_s: 600           # wall-time limit per run [s]
+
+fit:
+  gamma: 0.9               # tolerance factor [1]
+  min_points: 2            # collapsed points needed [1]
+  n_boot: 50               # bootstrap resamples [1]
+
+figures:
+  common:
+    width_in: 3.4          # [inch]
+    height_in: 2.8         # [inch]
+    dpi: 100               # [dpi]
+    font_size: 8           # [pt]
+    cmap: viridis          # colour map
+  heights_vs_spacings: {}
+  critical_vs_alpha: {}
+  sim_vs_theory: {}

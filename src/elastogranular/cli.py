@@ -1,0 +1,206 @@
+"""Command line: what the workflow rules call, and what a user runs by hand.
+
+  elastogranular run --mu 0.4 --B 0.166 --S-i 1.2 --seed 1 --out DIR [--config FILE]
+  elastogranular theory --mu 0.3 --B 0.166
+  elastogranular gather --grid grid.csv --runs-dir results/runs/standard --out heights.nc
+  elastogranular fit --heights heights.nc --out critical_spacing.nc [--gamma 0.9]
+  elastogranular plot {heights_vs_spacings,critical_vs_alpha,sim_vs_theory} ...
+  elastogranular schema           (JSON schema of scene/numerics, from params.py)
+
+S_i is in units of the grain diameter d everywhere (CLI, config, records, heights.nc).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import signal
+import sys
+from pathlib import Path
+
+import yaml
+
+from . import params, presets
+
+
+def _sigterm(signum, frame):  # turn SIGTERM (e.g. from snakemake) into a clean interrupt
+    raise KeyboardInterrupt
+
+
+def load_run_config(path: str | None) -> dict:
+    """A YAML file with optional blocks preset:, scene: and numerics: (the workflow's)."""
+    if not path:
+        return {}
+    cfg = yaml.safe_load(Path(path).read_text()) or {}
+    allowed = {"preset", "scene", "numerics"}
+    extra = set(cfg) - allowed - {"grid", "run", "fit", "figures", "study"}
+    if extra:
+        raise params.ParameterError(f"unknown top-level key(s) {sorted(extra)} in {path}; "
+                                    f"allowed: {sorted(allowed)}")
+    return cfg
+
+
+def resolve(cfg: dict, sweep: dict, sets: list[str] | None = None) -> dict:
+    """Parameter dict for one run: preset numerics + numerics and scene overrides + sweep."""
+    num = presets.numerics(cfg.get("preset", "standard"), cfg.get("numerics") or {})
+    vals = {**num, **(cfg.get("scene") or {})}
+    for s in sets or []:
+        if "=" not in s:
+            raise params.ParameterError(f"--set expects key=value, got {s!r}")
+        k, v = s.split("=", 1)
+        vals[k] = yaml.safe_load(v)
+    vals.update({k: v for k, v in sweep.items() if v is not None})
+    return params.validate(vals)
+
+
+def cmd_run(a) -> int:
+    from . import record, runner
+
+    cfg = load_run_config(a.config)
+    if a.preset:
+        cfg["preset"] = a.preset
+    if a.config_json:
+        extra = json.loads(a.config_json)
+        cfg.update({k: v for k, v in extra.items() if v is not None})
+    p = resolve(cfg, {"mu": a.mu, "B": a.B, "S_i": a.S_i, "seed": a.seed}, a.set)
+    path = runner.run_column(p, a.out, ranks=a.ranks, threads=a.threads, timeout=a.timeout)
+    ds = record.read(path)
+    status = ds.attrs["status"]
+    print(json.dumps({"record": str(path), "status": status,
+                      "H_i": float(ds["H_i"]), "H_f": float(ds["H_f"]),
+                      "H_f_over_H_i": float(ds["H_f_over_H_i"]),
+                      "wall_time_s": float(ds["wall_time"]), "steps": int(ds["steps"])}))
+    return 0 if status == "ok" or not a.strict else 3
+
+
+def cmd_theory(a) -> int:
+    from . import theory
+
+    base = params.defaults()
+    r = theory.critical_spacing(a.mu, a.B, a.rho or base["rho_g"], a.g or base["g"],
+                                a.H or base["H_i"], a.R or base["R_mold"], a.h or base["h"])
+    print(json.dumps({k: (v.item() if hasattr(v, "item") else v) for k, v in r.items()}))
+    return 0
+
+
+def cmd_gather(a) -> int:
+    import pandas as pd
+
+    from . import gather
+
+    if a.grid_json:
+        grid = json.loads(a.grid_json)
+    else:
+        grid = pd.read_csv(a.grid).to_dict("records")
+    paths = [Path(a.runs_dir) / g["run_id"] / "record.nc" for g in grid]
+    cfg = json.loads(a.config_json) if a.config_json else {}
+    ds = gather.gather(grid, paths, cfg)
+    gather.write_netcdf(ds, a.out)
+    print(f"gathered {ds.attrs['n_runs_ok']}/{ds.attrs['n_runs']} ok runs into {a.out}")
+    return 0
+
+
+def cmd_fit(a) -> int:
+    import xarray as xr
+
+    from . import gather
+
+    with xr.open_dataset(a.heights) as h:
+        ds = gather.fit_all(h.load(), gamma=a.gamma, min_points=a.min_points, n_boot=a.n_boot)
+    gather.write_netcdf(ds, a.out)
+    for mu in ds["mu"].values:
+        for B in ds["B"].values:
+            s = ds.sel(mu=mu, B=B)
+            print(f"mu={mu:.3f} B={B:.3g} J: S_c/d = {float(s.S_c_over_d):.3f} "
+                  f"+- {float(s.S_c_over_d_sigma):.3f} (theory {float(s.theory_S_c_over_d):.3f},"
+                  f" {str(s.theory_branch.values)}) {str(s.fit_reason.values)}")
+    return 0
+
+
+def cmd_plot(a) -> int:
+    from . import figures
+
+    style = json.loads(a.style) if a.style else {}
+    figures.render(a.figure, a.heights, a.critical, a.out, style)
+    return 0
+
+
+def cmd_schema(a) -> int:
+    out = {"scene": params.json_schema_properties(params.PHYSICS),
+           "numerics": params.json_schema_properties(params.NUMERICS)}
+    for k in params.SWEEP_KEYS:
+        out["scene"].pop(k)
+    print(json.dumps(out, indent=2))
+    return 0
+
+
+def parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="elastogranular", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    r = sub.add_parser("run", help="simulate one column and write DIR/record.nc")
+    r.add_argument("--mu", type=float, required=True, help="sliding friction mu_s")
+    r.add_argument("--B", type=float, required=True, help="loop bending coefficient [J]")
+    r.add_argument("--S-i", dest="S_i", type=float, required=True,
+                   help="initial loop spacing in units of d")
+    r.add_argument("--seed", type=int, required=True)
+    r.add_argument("--out", required=True, help="output directory of the run")
+    r.add_argument("--config", help="YAML with preset:, scene: and numerics: blocks")
+    r.add_argument("--config-json", help="the same blocks as a JSON string (workflow use)")
+    r.add_argument("--preset", choices=sorted(presets.PRESETS))
+    r.add_argument("--set", action="append", metavar="KEY=VALUE",
+                   help="override any parameter (repeatable)")
+    r.add_argument("--ranks", type=int, default=1, help="MPI ranks")
+    r.add_argument("--threads", type=int, default=1, help="OpenMP threads per rank")
+    r.add_argument("--timeout", type=float, default=None, help="wall-time limit [s]")
+    r.add_argument("--strict", action="store_true", help="exit 3 if the run failed")
+    r.set_defaults(func=cmd_run)
+    t = sub.add_parser("theory", help="the paper's reduced-order S_c/d")
+    t.add_argument("--mu", type=float, required=True)
+    t.add_argument("--B", type=float, required=True, help="[J]")
+    for k, hlp in (("rho", "grain density [kg m-3]"), ("g", "[m s-2]"), ("H", "column height [m]"),
+                   ("R", "column radius [m]"), ("h", "loop thickness [m]")):
+        t.add_argument(f"--{k}", type=float, help=hlp)
+    t.set_defaults(func=cmd_theory)
+    g = sub.add_parser("gather", help="run records -> heights.nc")
+    gg = g.add_mutually_exclusive_group(required=True)
+    gg.add_argument("--grid", help="CSV with run_id, mu, B, S_i, seed")
+    gg.add_argument("--grid-json", help="the same rows as a JSON list (workflow use)")
+    g.add_argument("--runs-dir", required=True)
+    g.add_argument("--config-json", help="the study config as JSON (provenance)")
+    g.add_argument("--out", required=True)
+    g.set_defaults(func=cmd_gather)
+    f = sub.add_parser("fit", help="heights.nc -> critical_spacing.nc")
+    f.add_argument("--heights", required=True)
+    f.add_argument("--out", required=True)
+    f.add_argument("--gamma", type=float, default=0.9)
+    f.add_argument("--min-points", type=int, default=3)
+    f.add_argument("--n-boot", type=int, default=400)
+    f.set_defaults(func=cmd_fit)
+    pl = sub.add_parser("plot", help="render one figure (PNG and PDF)")
+    pl.add_argument("figure")
+    pl.add_argument("--heights")
+    pl.add_argument("--critical")
+    pl.add_argument("--out", required=True, help="output path without extension")
+    pl.add_argument("--style", help="JSON style options")
+    pl.set_defaults(func=cmd_plot)
+    s = sub.add_parser("schema", help="print the JSON schema of scene/numerics keys")
+    s.set_defaults(func=cmd_schema)
+    return ap
+
+
+def main(argv=None) -> int:
+    signal.signal(signal.SIGTERM, _sigterm)
+    a = parser().parse_args(argv)
+    try:
+        return a.func(a)
+    except params.ParameterError as exc:
+        print(f"elastogranular: invalid parameter: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("elastogranular: interrupted; no record written", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

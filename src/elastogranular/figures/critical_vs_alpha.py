@@ -1,0 +1,41 @@
+"""S_c/d vs alpha coloured by B/rho, with the theory's friction and bending branches."""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+from matplotlib.colors import LogNorm
+
+from .. import theory
+from . import style as st
+
+
+def render(heights, critical, out, style):
+    s = st.setup(style)
+    c = xr.load_dataset(critical)
+    rho = c.attrs["theory_rho_g"]
+    geo = [c.attrs[f"theory_{k}"] for k in ("rho_g", "g", "H_i", "R_mold", "h")]
+    fig, ax = st.figure(s)
+    Bs = c["B"].values
+    norm = LogNorm(vmin=Bs.min() / rho, vmax=max(Bs.max(), Bs.min() * 1.01) / rho)
+    cmap = st.plt.get_cmap(s["cmap"])
+    mu_line = np.linspace(0, max(0.6, float(c["mu"].max()) * 1.1), 200)
+    a_line = np.degrees(np.arctan(mu_line))
+    ax.plot(a_line, 3 * np.sin(np.arctan(mu_line)), "k-", lw=1.6, label="$S_c^f$")
+    for B in Bs:
+        col = cmap(norm(B / rho))
+        th = theory.critical_spacing(mu_line, B, *geo)
+        ax.plot(a_line, th["S_c_B_over_d"], "-", lw=0.8, color=col)
+        sub = c.sel(B=B)
+        y = sub["S_c_over_d"].values
+        lo = y - sub["S_c_over_d_sigma"].values
+        hi = y + sub["S_c_over_d_sigma"].values
+        ax.errorbar(sub["alpha"].values, y, yerr=[y - lo, hi - y], fmt="D", ms=4, color=col,
+                    mec="k", mew=0.4, capsize=1.5, lw=0.8)
+    sm = st.plt.cm.ScalarMappable(norm=norm, cmap=cmap)
+    fig.colorbar(sm, ax=ax, label=r"$B/\rho$ (J m$^3$ kg$^{-1}$)")
+    ax.set_xlabel(r"$\alpha = \arctan\mu$ (degrees)")
+    ax.set_ylabel("$S_c/d$")
+    ax.set_ylim(bottom=0)
+    ax.legend(loc="upper left", frameon=False)
+    st.save(fig, out, s)

@@ -1,0 +1,42 @@
+"""H_f/H_i vs N_S per (mu, B) with the Appendix-A fit and the gamma line (paper's Fig. 6)."""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from . import style as st
+
+
+def render(heights, critical, out, style):
+    s = st.setup(style)
+    h = xr.load_dataset(heights)
+    c = xr.load_dataset(critical)
+    gamma = float(c.attrs["gamma"])
+    nB = h.sizes["B"]
+    fig, axes = st.figure(s, ncols=nB)
+    axes = np.atleast_1d(axes)
+    cmap = st.plt.get_cmap(s["cmap"])
+    mus = h["mu"].values
+    for j, ax in enumerate(axes):
+        B = h["B"].values[j]
+        for i, mu in enumerate(mus):
+            col = cmap(i / max(len(mus) - 1, 1))
+            sub = h.sel(mu=mu, B=B)
+            x, y = sub["N_S"].values.ravel(), sub["H_f_over_H_i"].values.ravel()
+            collapsed = y < gamma
+            ax.plot(x[collapsed], y[collapsed], "o", color=col, ms=3.5,
+                    label=f"$\\mu$={mu:.2f}")
+            ax.plot(x[~collapsed], y[~collapsed], "o", mfc="none", color=col, ms=3.5)
+            cc = c.sel(mu=mu, B=B)
+            a, b = float(cc["intercept"]), float(cc["slope"])
+            if np.isfinite(a) and np.isfinite(b) and np.isfinite(float(cc["S_c_over_d"])):
+                xs = np.linspace(np.nanmin(x), (gamma - a) / b, 20)
+                ax.plot(xs, a + b * xs, "-", color=col, lw=1)
+        ax.axhline(gamma, color="k", ls="--", lw=0.8)
+        ax.set_xlabel("number of spacings $N_S = H_i/S_i$")
+        ax.set_title(f"B = {B:.3g} J", fontsize=s["font_size"])
+        ax.set_ylim(0, 1.1)
+    axes[0].set_ylabel("$H_f/H_i$")
+    axes[0].legend(loc="lower right", frameon=False)
+    st.save(fig, out, s)

@@ -1,0 +1,84 @@
+"""Critical spacing from final heights: the paper's Appendix A. Pure functions.
+
+On the collapsed branch (H_f < gamma H_i) H_f is linear in the number of spacings
+N_S = H_i/S_i (each spacing keeps about S_c of column, the paper's Fig. 5). Fit
+H_f/H_i = a + b N_S by least squares on those points and extrapolate to
+H_f/H_i = gamma: N_c = (gamma - a)/b, S_c/d = (H_i/d)/N_c. The 1-sigma error comes from
+the fit covariance (propagated to S_c); a bootstrap over seeds gives an interval.
+Too few collapsed points, or a non-increasing fit, gives NaN with a reason.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+MIN_POINTS = 3
+
+
+def _linfit(x, y):
+    A = np.column_stack([np.ones_like(x), x])
+    coef, *_ = np.linalg.lstsq(A, y, rcond=None)
+    n = len(x)
+    resid = y - A @ coef
+    dof = max(n - 2, 1)
+    s2 = float(resid @ resid) / dof
+    cov = s2 * np.linalg.inv(A.T @ A)
+    return coef, cov
+
+
+def critical_spacing(N_S, ratio, H_i_over_d, gamma=0.9, min_points=MIN_POINTS) -> dict:
+    """Fit collapsed points (ratio < gamma) of H_f/H_i vs N_S; extrapolate to gamma.
+
+    N_S and ratio are 1-D arrays (NaNs dropped); H_i_over_d is the mean H_i/d.
+    Returns S_c_over_d, its sigma, slope (of H_f/H_i per spacing, and of H_f/d per
+    spacing, the latter ~ S_c/d by the paper's argument), n_points and reason.
+    """
+    N_S = np.asarray(N_S, float)
+    ratio = np.asarray(ratio, float)
+    ok = np.isfinite(N_S) & np.isfinite(ratio)
+    sel = ok & (ratio < gamma)
+    out = {"S_c_over_d": np.nan, "S_c_over_d_sigma": np.nan, "intercept": np.nan,
+           "slope": np.nan, "slope_H_over_d": np.nan, "n_points": int(sel.sum()), "reason": ""}
+    if sel.sum() < min_points:
+        out["reason"] = f"only {int(sel.sum())} collapsed points (need {min_points})"
+        return out
+    x, y = N_S[sel], ratio[sel]
+    if np.ptp(x) == 0:
+        out["reason"] = "collapsed points all at one N_S"
+        return out
+    (a, b), cov = _linfit(x, y)
+    out.update(intercept=a, slope=b, slope_H_over_d=b * H_i_over_d)
+    if not b > 0:
+        out["reason"] = f"fitted slope {b:.3g} is not positive: no crossing of gamma"
+        return out
+    Nc = (gamma - a) / b
+    if not Nc > 0:
+        out["reason"] = "extrapolated N_S at gamma is not positive"
+        return out
+    # dNc/da = -1/b, dNc/db = -(gamma - a)/b^2; S = H/N -> dS = -S/N dN
+    J = np.array([-1 / b, -(gamma - a) / b**2])
+    sN = float(np.sqrt(J @ cov @ J))
+    S = H_i_over_d / Nc
+    out.update(S_c_over_d=S, S_c_over_d_sigma=S / Nc * sN)
+    return out
+
+
+def bootstrap(N_S, ratio, seed_index, H_i_over_d, gamma=0.9, n_boot=400, rng_seed=0,
+              level=0.68) -> tuple[float, float]:
+    """Interval of S_c/d from resampling seeds with replacement (whole columns of S_i)."""
+    N_S, ratio, seed_index = map(np.asarray, (N_S, ratio, seed_index))
+    seeds = np.unique(seed_index)
+    if len(seeds) < 2:
+        return np.nan, np.nan
+    rng = np.random.default_rng(rng_seed)
+    vals = []
+    for _ in range(n_boot):
+        pick = rng.choice(seeds, size=len(seeds), replace=True)
+        idx = np.concatenate([np.flatnonzero(seed_index == s) for s in pick])
+        r = critical_spacing(N_S[idx], ratio[idx], H_i_over_d, gamma)
+        if np.isfinite(r["S_c_over_d"]):
+            vals.append(r["S_c_over_d"])
+    if len(vals) < n_boot / 2:
+        return np.nan, np.nan
+    q = (1 - level) / 2
+    return float(np.quantile(vals, q)), float(np.quantile(vals, 1 - q))

@@ -1,0 +1,284 @@
+$schema: https://json-schema.org/draft/2020-12/schema
+description: 'elastogranular study configuration. Units: SI, except S_i in units of the grain diameter
+  d. The scene and numerics properties are generated from src/elastogranular/params.py (elastogranular
+  schema); tests check they agree.'
+type: object
+additionalProperties: false
+properties:
+  results_dir:
+    type: string
+    default: results
+    description: where the study's outputs go
+  preset:
+    type: string
+    enum:
+    - reference
+    - standard
+    - fast
+    default: standard
+    description: numerics preset (src/elastogranular/presets.py)
+  grid:
+    type: object
+    additionalProperties: false
+    required:
+    - mu
+    - B
+    - S_i
+    - seeds
+    description: 'the sweep: every combination is one run'
+    properties:
+      mu:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items:
+          type: number
+          minimum: 0
+          maximum: 2
+        description: sliding friction coefficients mu_s [1]
+      B:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items:
+          type: number
+          minimum: 0
+          maximum: 100
+        description: loop bending coefficients [J]
+      S_i:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items:
+          type: number
+          exclusiveMinimum: 0
+          maximum: 100
+        description: initial loop spacings [d]
+      seeds:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items:
+          type: integer
+          minimum: 0
+        description: packing seeds
+  scene:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: physical parameters overriding the paper defaults (SI)
+    properties:
+      d:
+        type: number
+        description: grain diameter [m] (default 0.0115)
+        minimum: 0.0001
+        maximum: 0.1
+      E_g:
+        type: number
+        description: grain Young's modulus [Pa] (default 1e+09)
+        minimum: 100000.0
+        maximum: 1000000000000.0
+      nu_g:
+        type: number
+        description: grain Poisson ratio [1] (default 0.4)
+        minimum: 0.0
+        maximum: 0.49
+      e_g:
+        type: number
+        description: coefficient of restitution (grain-grain, grain-floor) [1] (default 0.35)
+        minimum: 0.01
+        maximum: 0.99
+      rho_g:
+        type: number
+        description: grain density [kg m-3] (default 2500)
+        minimum: 10.0
+        maximum: 20000.0
+      mu_r_ratio:
+        type: number
+        description: 'rolling friction mu_r / mu_s (paper: 1) [1] (default 1)'
+        minimum: 0.0
+        maximum: 10.0
+      k_r_ratio:
+        type: number
+        description: 'rolling stiffness K_r / K_t (paper: 0.1) [1] (default 0.1)'
+        minimum: 0.0
+        maximum: 10.0
+      gamma_r:
+        type: number
+        description: 'rolling damping coefficient (paper: 1) [1] (default 1)'
+        minimum: 0.0
+        maximum: 100.0
+      R_mold:
+        type: number
+        description: inner radius of the cylindrical mold [m] (default 0.04)
+        minimum: 0.005
+        maximum: 1.0
+      H_i:
+        type: number
+        description: target fill height of the column [m] (default 0.16)
+        minimum: 0.01
+        maximum: 5.0
+      mu_mold:
+        type: number
+        description: friction of grains and loops on the mold wall [1] (default 0)
+        minimum: 0.0
+        maximum: 2.0
+      h:
+        type: number
+        description: loop thickness (bead diameter) [m] (default 0.0015)
+        minimum: 1.0e-05
+        maximum: 0.05
+      E_l:
+        type: number
+        description: loop Young's modulus (sets bond stiffness Y = E_l*pi*h/8) [Pa] (default 1e+09)
+        minimum: 100000.0
+        maximum: 1000000000000.0
+      nu_l:
+        type: number
+        description: loop Poisson ratio (bead contacts) [1] (default 0.4)
+        minimum: 0.0
+        maximum: 0.49
+      rho_l:
+        type: number
+        description: 'loop material density (string: nylon twine) [kg m-3] (default 1150)'
+        minimum: 10.0
+        maximum: 20000.0
+      g:
+        type: number
+        description: gravitational acceleration [m s-2] (default 9.81)
+        minimum: 0.0
+        maximum: 100.0
+  numerics:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: numerics overriding the preset
+    properties:
+      dt_safety:
+        type: number
+        description: timestep as a fraction of the shortest oscillation period in the scene (see timestep.py)
+          [1] (default 0.25)
+        exclusiveMinimum: 0.0
+        maximum: 1.0
+      dt:
+        type: number
+        description: explicit timestep; 0 = automatic [s] (default 0)
+        minimum: 0.0
+        maximum: 0.01
+      dt_override:
+        type: boolean
+        description: allow an explicit dt above the automatic stable bound (recorded) (default False)
+      E_g_scale:
+        type: number
+        description: 'grain softening: contact modulus = E_g * E_g_scale [1] (default 1)'
+        minimum: 0.0001
+        maximum: 1.0
+      bead_spacing:
+        type: number
+        description: loop bead spacing r0 in units of h (EI, EA and linear density are kept when r0 >
+          h) [h] (default 2)
+        minimum: 1.0
+        maximum: 4.0
+      bead_mass_scale:
+        type: number
+        description: loop bead mass multiplier (inertia only, for dt) [1] (default 10)
+        minimum: 1.0
+        maximum: 10000.0
+      bond_stiffness_scale:
+        type: number
+        description: bond stiffness relative to Y = E_l*pi*h/8 [1] (default 0.1)
+        minimum: 0.0001
+        maximum: 1.0
+      lift_speed:
+        type: number
+        description: mold lift speed; 0 = instant removal [m s-1] (default 0.2)
+        minimum: 0.0
+        maximum: 10.0
+      t_pour_max:
+        type: number
+        description: maximum time for the poured grains to settle [s] (default 0.6)
+        minimum: 0.01
+        maximum: 20.0
+      t_relax:
+        type: number
+        description: settling after trimming to H_i, loops released [s] (default 0.05)
+        minimum: 0.0
+        maximum: 5.0
+      t_settle_max:
+        type: number
+        description: maximum settling time after the mold is gone [s] (default 1.5)
+        minimum: 0.01
+        maximum: 60.0
+      ke_rest:
+        type: number
+        description: mean kinetic energy per grain below which the column is at rest (early stop); 0 =
+          never stop early [J] (default 1e-06)
+        minimum: 0.0
+        maximum: 1.0
+      fill_overfill:
+        type: number
+        description: grains poured / grains needed to reach H_i [1] (default 1.3)
+        minimum: 1.0
+        maximum: 3.0
+      output_every:
+        type: number
+        description: time-series cadence (not part of identity) [s] (default 0.01)
+        minimum: 1.0e-05
+        maximum: 1.0
+  run:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      ranks:
+        type: integer
+        minimum: 1
+        maximum: 1024
+        default: 1
+        description: MPI ranks per run
+      timeout_s:
+        type: integer
+        minimum: 10
+        default: 1800
+        description: wall-time limit per run [s]
+  fit:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      gamma:
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 0.9
+        description: 'tolerance: S_c is where H_f = gamma H_i [1]'
+      min_points:
+        type: integer
+        minimum: 2
+        default: 3
+        description: collapsed points needed for a fit
+      n_boot:
+        type: integer
+        minimum: 0
+        default: 400
+        description: seed-bootstrap resamples
+  figures:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      common:
+        type: object
+        default: {}
+        description: style for every figure
+      heights_vs_spacings:
+        type: object
+        default: {}
+      critical_vs_alpha:
+        type: object
+        default: {}
+      sim_vs_theory:
+        type: object
+        default: {}
+required:
+- grid
