@@ -31,6 +31,7 @@ import numpy as np
 from .scene import ColumnScene
 
 GRAIN, BEAD = 1, 2
+STRAIN_BOUND = 0.2  # a loop bond stretched by 20 % means the string has come apart
 
 
 def data_file(scene: ColumnScene) -> str:
@@ -102,6 +103,9 @@ def input_script(scene: ColumnScene, dt: float, data_name: str = "data.lmp") -> 
     thermo_every = max(every, _steps(0.05, dt))
     ke = p["ke_rest"]
     H_col = p["H_i"] + d  # mold lift ends when its rim clears this height
+    # No grain can gain more than falling the whole box height: 10x that is a blow-up.
+    ke_bound = 10 * scene.grain_mass * p["g"] * 3 * p["H_i"] + 10 * scene.grain_mass * (
+        p["lift_speed"] ** 2)
     out = [
         "# elastogranular column scene (generated; do not edit)",
         "units si",
@@ -139,6 +143,10 @@ def input_script(scene: ColumnScene, dt: float, data_name: str = "data.lmp") -> 
         "compute bmin beads reduce min c_blen inputs local",
         f"variable strain equal ternary(c_bmax+c_bmin>{2 * lp.r0:.9g},c_bmax-{lp.r0:.9g},"
         f"{lp.r0:.9g}-c_bmin)/{lp.r0:.9g}",
+        # Run health, checked during every phase: a breach stops LAMMPS with an error
+        # naming the fix (health_ke / health_strain), the step and the value.
+        f"fix health_ke all halt 50 v_kepg > {ke_bound:.6g} error hard message yes",
+        f"fix health_strain all halt 50 v_strain > {STRAIN_BOUND:g} error hard message yes",
         "thermo_style custom step time atoms v_kepg v_Htop v_nfp v_strain",
         "thermo_modify lost error norm no flush yes",
         f"thermo {thermo_every}",

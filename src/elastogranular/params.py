@@ -142,6 +142,12 @@ def _coerce(name: str, p: Param, raw: Any) -> Any:
 
 def _check_cross(v: dict[str, Any]) -> None:
     d, h, R = v["d"], v["h"], v["R_mold"]
+    if d >= R - h:
+        raise ParameterError(
+            f"d = {d:g} m does not fit inside the loops: allowed d < R_mold - h = {R - h:.4g} m"
+        )
+    if h >= d:
+        raise ParameterError(f"h = {h:g} m must be thinner than the grains: allowed h < d = {d:g}")
     if v["S_i"] * d < h:
         raise ParameterError(
             f"S_i = {v['S_i']:g} d = {v['S_i'] * d:.4g} m is below the loop thickness h = {h:g} m;"
@@ -152,12 +158,6 @@ def _check_cross(v: dict[str, Any]) -> None:
             f"S_i = {v['S_i']:g} d leaves no loop below H_i = {v['H_i']:g} m; allowed: "
             f"S_i < H_i/d = {v['H_i'] / d:.4g}"
         )
-    if d >= R - h:
-        raise ParameterError(
-            f"d = {d:g} m does not fit inside the loops: allowed d < R_mold - h = {R - h:.4g} m"
-        )
-    if h >= d:
-        raise ParameterError(f"h = {h:g} m must be thinner than the grains: allowed h < d = {d:g}")
     if v["H_i"] < 2 * d:
         raise ParameterError(f"H_i = {v['H_i']:g} m is too short: allowed H_i >= 2 d = {2 * d:g} m")
 

@@ -98,45 +98,47 @@ def _execute(cmd, env, cwd: Path, log: Path, progress: Callable[[str], None], t_
     t0 = time.perf_counter()
     err = ""
     phase = "start"
-    t_phase_start = 0.0
-    t_offset = 0.0
     last_report = 0.0
     with open(log, "w") as logf:
-        proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=subprocess.PIPE,
-                                stderr=subprocess.STDOUT, text=True, start_new_session=True)
-        try:
-            assert proc.stdout is not None
-            for line in proc.stdout:
-                logf.write(line)
-                s = line.strip()
-                if s.startswith("PHASE "):
-                    _, phase, _ = s.split()
-                    t_offset += t_phase_start
-                    t_phase_start = 0.0
-                    progress(f"[{label}] phase {phase}")
-                elif s.startswith("ERROR") or "ERROR on proc" in s:
-                    err = s
-                else:
-                    tok = s.split()
-                    if len(tok) == 7 and tok[0].isdigit():
-                        try:
-                            t_sim = float(tok[1])
-                        except ValueError:
-                            continue
+        with subprocess.Popen(cmd, cwd=cwd, env=env, stdout=subprocess.PIPE,
+                              stderr=subprocess.STDOUT, text=True,
+                              start_new_session=True) as proc:
+            try:
+                assert proc.stdout is not None
+                for line in proc.stdout:
+                    logf.write(line)
+                    s = line.strip()
+                    if s.startswith("PHASE "):
+                        phase = s.split()[1]
+                        progress(f"[{label}] phase {phase}")
+                    elif s.startswith("ERROR") or "ERROR on proc" in s:
+                        err = s
+                    else:
                         now = time.perf_counter()
-                        if now - last_report > 5:
+                        t_sim = _thermo_time(s)
+                        if t_sim is not None and now - last_report > 5:
                             last_report = now
                             progress(f"[{label}] {phase}: simulated {t_sim:.3f} s of at most "
-                                     f"{t_total:.3f} s, wall {now - t0:.0f} s, H_top "
-                                     f"{float(tok[4]) * 100:.2f} cm")
-                if timeout and time.perf_counter() - t0 > timeout:
-                    _kill(proc)
-                    raise RunFailed(f"timeout after {timeout:.0f} s wall in phase {phase}")
-            rc = proc.wait()
-        except BaseException:
-            _kill(proc)
-            raise
+                                     f"{t_total:.3f} s, wall {now - t0:.0f} s")
+                    if timeout and time.perf_counter() - t0 > timeout:
+                        _kill(proc)
+                        raise RunFailed(f"timeout after {timeout:.0f} s wall in phase {phase}")
+                rc = proc.wait()
+            except BaseException:
+                _kill(proc)
+                raise
     return rc, err, time.perf_counter() - t0
+
+
+def _thermo_time(line: str) -> float | None:
+    """Simulated time from a thermo line (step time atoms ke H nfp strain), else None."""
+    tok = line.split()
+    if len(tok) != 7 or not tok[0].isdigit():
+        return None
+    try:
+        return float(tok[1])
+    except ValueError:
+        return None
 
 
 def _kill(proc: subprocess.Popen) -> None:

@@ -1,0 +1,80 @@
+"""Whole column runs on a small geometry (real LAMMPS, seconds each)."""
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from elastogranular import record, runner
+
+SMALL = {"R_mold": 0.025, "H_i": 0.06}
+
+pytestmark = pytest.mark.lammps
+
+
+def run(tmp_path, name, **kw):
+    return record.read(runner.run_column(kw, tmp_path / name, progress=lambda s: None))
+
+
+@pytest.fixture(scope="module")
+def standing(tmp_path_factory):
+    return record.read(runner.run_column({**SMALL, "mu": 0.5, "S_i": 0.75, "seed": 1},
+                                         tmp_path_factory.mktemp("stand"),
+                                         progress=lambda s: None))
+
+
+def test_dense_loops_stand(standing):
+    assert standing.attrs["status"] == "ok"
+    assert float(standing["H_f_over_H_i"]) >= 0.9
+    assert float(standing["lost_atoms"]) == 0
+    assert float(standing["max_bond_strain"]) < 0.05
+
+
+def test_sparse_loops_collapse(tmp_path, small):
+    ds = run(tmp_path, "collapse", **small, mu=0.5, S_i=4.0, seed=1)
+    assert ds.attrs["status"] == "ok"
+    assert float(ds["H_f_over_H_i"]) < 0.7
+    assert float(ds["n_remaining"]) < float(ds["n_grains"])
+
+
+def test_same_seed_same_result_and_record_round_trip(tmp_path, small, standing):
+    again = run(tmp_path, "again", **small, mu=0.5, S_i=0.75, seed=1)
+    assert float(again["H_f"]) == float(standing["H_f"])
+    np.testing.assert_array_equal(again["H_top"].values, standing["H_top"].values)
+    other = run(tmp_path, "other", **small, mu=0.5, S_i=0.75, seed=2)
+    assert float(other["H_i"]) != float(standing["H_i"])  # the seed changes the packing
+    # round trip: parameters and provenance travel with the data
+    p = record.params_of(again)
+    assert p["mu"] == 0.5 and p["S_i"] == 0.75 and p["seed"] == 1 and p["R_mold"] == 0.025
+    for key in ("lammps_version", "dt_limited_by", "dt_candidates", "git_commit", "status"):
+        assert key in again.attrs
+    assert float(again["steps"]) > 0 and float(again["wall_time"]) > 0
+    assert again["H_top"].attrs["units"] == "m"
+    assert again.sizes["loop"] == int(again["n_loops"])
+
+
+def test_loop_beads_do_not_spin(standing):
+    """Beads are integrated without rotation (no ball bearings), by decision."""
+    assert standing.attrs["beads_spin"] == 0
+    assert float(standing["max_bead_omega"]) == 0.0
+
+
+def test_blown_up_run_is_marked_failed_not_complete(tmp_path, small):
+    ds = run(tmp_path, "boom", **small, mu=0.5, S_i=1.0, seed=1, dt=2e-4, dt_override=True)
+    assert ds.attrs["status"].startswith("failed")
+    assert "health_ke" in ds.attrs["status"]  # the health monitor names what broke
+    assert np.isnan(float(ds["H_f"])) and np.isnan(float(ds["H_f_over_H_i"]))
+    assert ds.attrs["dt_override"] == 1
+
+
+def test_cli_run_prints_result_and_progress(tmp_path):
+    out = tmp_path / "cli"
+    proc = subprocess.run([sys.executable, "-m", "elastogranular.cli", "run", "--mu", "0.5",
+                           "--B", "0.166", "--S-i", "4", "--seed", "3", "--out", str(out),
+                           "--set", "R_mold=0.025", "--set", "H_i=0.06", "--strict"],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert '"status": "ok"' in proc.stdout
+    assert "phase lift" in proc.stderr and "dt =" in proc.stderr
+    assert (out / "record.nc").exists() and not (out / "record.nc.partial").exists()

@@ -1,0 +1,73 @@
+import numpy as np
+import pytest
+
+from elastogranular import fit
+
+H_D = 13.9  # H_i / d
+
+
+def synthetic(S_c, gamma=0.9, slope=0.05, noise=0.01, seeds=3, rng=None):
+    """Heights with an injected S_c: collapsed branch crosses gamma at N_c = H_D / S_c."""
+    rng = rng or np.random.default_rng(0)
+    S_i = np.array([0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.5])
+    N_S = np.tile(H_D / S_i, seeds)
+    seed = np.repeat(np.arange(seeds), len(S_i))
+    N_c = H_D / S_c
+    line = gamma + slope * (N_S - N_c)
+    ratio = np.where(N_S > N_c + 1.0, 0.95, line) + rng.normal(0, noise, N_S.size)
+    return N_S, ratio, seed
+
+
+def test_recovers_injected_critical_spacing():
+    N_S, ratio, _ = synthetic(1.1)
+    r = fit.critical_spacing(N_S, ratio, H_D)
+    assert r["reason"] == ""
+    assert r["n_points"] >= 6
+    assert abs(r["S_c_over_d"] - 1.1) < 3 * r["S_c_over_d_sigma"]
+    assert r["S_c_over_d"] == pytest.approx(1.1, rel=0.05)
+    assert r["slope"] == pytest.approx(0.05, rel=0.2)
+
+
+def test_error_bar_is_calibrated():
+    rng = np.random.default_rng(42)
+    inside = 0
+    trials = 200
+    for _ in range(trials):
+        N_S, ratio, _ = synthetic(1.0, noise=0.02, rng=rng)
+        r = fit.critical_spacing(N_S, ratio, H_D)
+        inside += abs(r["S_c_over_d"] - 1.0) < r["S_c_over_d_sigma"]
+    assert 0.55 < inside / trials < 0.85  # ~68 % inside 1 sigma
+
+
+def test_exact_line_without_noise():
+    N_S, ratio, _ = synthetic(0.8, noise=0.0)
+    r = fit.critical_spacing(N_S, ratio, H_D)
+    assert r["S_c_over_d"] == pytest.approx(0.8, rel=1e-9)
+
+
+def test_bootstrap_brackets_truth():
+    N_S, ratio, seed = synthetic(1.2, noise=0.01, seeds=4)
+    lo, hi = fit.bootstrap(N_S, ratio, seed, H_D, n_boot=200)
+    assert lo < hi
+    assert lo - 0.05 < 1.2 < hi + 0.05
+
+
+@pytest.mark.parametrize(
+    "N_S, ratio, reason",
+    [
+        ([10, 12, 14], [0.95, 0.96, 0.97], "only 0 collapsed"),
+        ([10, 12], [0.5, 0.6], "only 2 collapsed"),
+        ([10, 10, 10], [0.5, 0.6, 0.55], "one N_S"),
+        ([5, 10, 15], [0.8, 0.6, 0.4], "not positive"),
+        ([5, np.nan, 15], [0.5, 0.6, np.nan], "only 1 collapsed"),
+    ],
+)
+def test_degenerate_inputs_give_nan_with_reason(N_S, ratio, reason):
+    r = fit.critical_spacing(N_S, ratio, H_D)
+    assert np.isnan(r["S_c_over_d"])
+    assert reason in r["reason"]
+
+
+def test_bootstrap_needs_two_seeds():
+    N_S, ratio, seed = synthetic(1.0, seeds=1)
+    assert all(np.isnan(fit.bootstrap(N_S, ratio, seed, H_D)))

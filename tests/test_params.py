@@ -1,0 +1,87 @@
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from elastogranular import cli, params, presets, timestep
+from elastogranular.scene import build_column
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.mark.parametrize(
+    "bad, key, allowed",
+    [
+        ({"mu": -0.1}, "mu", "0 <= mu <= 2"),
+        ({"S_i": 0.1}, "S_i", "S_i >= h/d"),
+        ({"d": 0.05}, "d", "d < R_mold - h"),
+        ({"E_g": 0.0}, "E_g", "100000 <= E_g <= 1e+12 [Pa]"),
+        ({"seed": 1.5}, "seed", "seed"),
+        ({"frobnicate": 1}, "frobnicate", "allowed"),
+        ({"S_i": 0.0}, "S_i", "0 < S_i"),
+        ({"mu": float("nan")}, "mu", "not finite"),
+    ],
+)
+def test_bad_parameters_name_key_and_range(bad, key, allowed):
+    with pytest.raises(params.ParameterError) as exc:
+        params.validate(bad)
+    msg = str(exc.value)
+    assert key in msg and allowed in msg
+
+
+def test_validate_fills_defaults_and_keeps_values():
+    p = params.validate({"mu": 0.3, "seed": 4})
+    assert p["mu"] == 0.3 and p["seed"] == 4 and p["d"] == 0.0115
+    assert set(p) == set(params.ALL)
+
+
+def test_run_id_rounds_and_distinguishes():
+    assert params.run_id(0.1 + 0.2, 0.166, 1.2, 3) == "mu0.300_B1.660e-01_S1.200_s3"
+    assert params.run_id(0.3, 0.166, 1.2, 3) != params.run_id(0.3, 0.166, 1.25, 3)
+
+
+def test_run_id_matches_workflow_wildcard():
+    import re
+
+    smk = (ROOT / "workflow/rules/common.smk").read_text()
+    pattern = re.search(r'run=r"([^"]+)"', smk).group(1)
+    for args in [(0.1, 0.01, 0.5, 1), (0.55, 1.5, 2.5, 12), (1.2, 0.0, 10.0, 0)]:
+        assert re.fullmatch(pattern, params.run_id(*args))
+
+
+def test_workflow_schema_matches_parameter_table():
+    schema = yaml.safe_load((ROOT / "workflow/schemas/config.schema.yaml").read_text())
+    gen = json.loads(subprocess.run([sys.executable, "-m", "elastogranular.cli", "schema"],
+                                    capture_output=True, text=True, check=True).stdout)
+    assert schema["properties"]["scene"]["properties"] == gen["scene"]
+    assert schema["properties"]["numerics"]["properties"] == gen["numerics"]
+
+
+def test_presets_only_touch_numerics_and_validate():
+    for name in presets.PRESETS:
+        p = cli.resolve({"preset": name}, {"mu": 0.3, "B": 0.1, "S_i": 1.0, "seed": 1})
+        assert set(presets.PRESETS[name]) <= set(params.NUMERICS)
+        assert p["lift_speed"] == presets.numerics(name)["lift_speed"]
+    with pytest.raises(params.ParameterError, match="preset"):
+        presets.numerics("turbo")
+
+
+def test_explicit_dt_above_stable_bound_is_refused():
+    p = params.validate({"dt": 1e-3})
+    with pytest.raises(timestep.TimestepError, match="exceeds the stable bound"):
+        timestep.choose(build_column(p))
+    ok = timestep.choose(build_column(params.validate({"dt": 1e-3, "dt_override": True})))
+    assert ok["override"] and ok["dt"] == 1e-3
+
+
+def test_cli_rejects_bad_parameter_before_lammps(tmp_path):
+    out = tmp_path / "run"
+    proc = subprocess.run([sys.executable, "-m", "elastogranular.cli", "run", "--mu", "-1",
+                           "--B", "0.1", "--S-i", "1", "--seed", "1", "--out", str(out)],
+                          capture_output=True, text=True)
+    assert proc.returncode == 2
+    assert "mu" in proc.stderr and "0 <= mu <= 2" in proc.stderr
+    assert not out.exists()  # nothing was built, LAMMPS never started

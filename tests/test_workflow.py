@@ -1,0 +1,147 @@
+"""The Snakemake workflow: a tiny real study end to end, rerun scope, config rejection."""
+
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import xarray as xr
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+
+pytestmark = pytest.mark.workflow
+
+
+def smk(workdir: Path, *args, check=True):
+    cmd = SNAKEMAKE + ["-s", str(ROOT / "Snakefile"), *args]
+    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=workdir)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"snakemake failed:\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
+    return proc
+
+
+def job_counts(proc) -> dict[str, int]:
+    """Rule -> job count from a dry run's 'Job stats' table (empty if nothing to do)."""
+    text = proc.stdout + proc.stderr
+    if "Job stats" not in text:
+        return {}
+    table = text.split("Job stats:", 1)[1]
+    out = {}
+    for line in table.splitlines()[3:]:
+        m = re.match(r"^(\S+)\s+(\d+)$", line.strip())
+        if not m:
+            break
+        out[m.group(1)] = int(m.group(2))
+    out.pop("total", None)
+    out.pop("all", None)
+    return out
+
+
+def make_workdir(tmp: Path, edit=None) -> Path:
+    shutil.copytree(ROOT / "config", tmp / "config")
+    cfg = yaml.safe_load((tmp / "config/test.yaml").read_text())
+    if edit:
+        edit(cfg)
+    (tmp / "study.yaml").write_text(yaml.safe_dump(cfg))
+    return tmp
+
+
+def edit_config(workdir: Path, edit) -> None:
+    cfg = yaml.safe_load((workdir / "study.yaml").read_text())
+    edit(cfg)
+    (workdir / "study.yaml").write_text(yaml.safe_dump(cfg))
+
+
+@pytest.fixture(scope="module")
+def study(tmp_path_factory):
+    wd = make_workdir(tmp_path_factory.mktemp("study"))
+    smk(wd, "--cores", "2", "--configfile", "study.yaml")
+    return wd
+
+
+def test_tiny_study_outputs(study):
+    res = study / "results/test"
+    h = xr.open_dataset(res / "heights.nc")
+    assert dict(h.sizes) == {"mu": 1, "B": 1, "S_i": 4, "seed": 2}
+    assert (h["status"].values == "ok").all()
+    assert h["H_f_over_H_i"].notnull().all()
+    assert float(h["H_f_over_H_i"].min()) < 0.9  # the sparsest loops lose grains
+    assert h["H_f"].attrs["units"] == "m" and h["S_i"].attrs["units"] == "d"
+    for key in ("config_hash", "package_version", "lammps_version", "geometry_d"):
+        assert key in h.attrs
+    c = xr.open_dataset(res / "critical_spacing.nc")
+    for var in ("S_c", "S_c_over_d", "S_c_over_d_sigma", "S_c_over_d_boot_lo", "slope",
+                "n_points", "theory_S_c_f_over_d", "theory_S_c_B_over_d", "beta_he",
+                "theory_branch"):
+        assert var in c, var
+    assert c["S_c"].attrs["units"] == "m"
+    assert c.attrs["theory_H_i"] == 0.06 and c.attrs["theory_phi_rlp"] == 0.55
+    assert int(c["n_points"].max()) >= 2
+    for fig in ("heights_vs_spacings", "critical_vs_alpha", "sim_vs_theory"):
+        for ext in ("png", "pdf"):
+            f = res / "figures" / f"{fig}.{ext}"
+            assert f.stat().st_size > 5000, f
+    rec = res / "runs/standard"
+    assert len(list(rec.glob("*/record.nc"))) == 8
+    assert (res / "logs/simulate/standard").is_dir() and (res / "benchmarks/gather").is_dir()
+
+
+def test_nothing_to_do_after_a_complete_run(study):
+    assert job_counts(smk(study, "-n", "--configfile", "study.yaml")) == {}
+
+
+def test_rerun_scope_new_mu(study):
+    edit_config(study, lambda c: c["grid"]["mu"].append(0.3))
+    try:
+        jobs = job_counts(smk(study, "-n", "--configfile", "study.yaml"))
+    finally:
+        edit_config(study, lambda c: c["grid"]["mu"].remove(0.3))
+    assert jobs == {"simulate": 8, "gather": 1, "fit": 1, "figure_heights_vs_spacings": 1,
+                    "figure_critical_vs_alpha": 1, "figure_sim_vs_theory": 1}
+
+
+def test_rerun_scope_figure_style(study):
+    edit_config(study, lambda c: c["figures"]["sim_vs_theory"].update(dpi=150))
+    try:
+        jobs = job_counts(smk(study, "-n", "--configfile", "study.yaml"))
+    finally:
+        edit_config(study, lambda c: c["figures"]["sim_vs_theory"].clear())
+    assert jobs == {"figure_sim_vs_theory": 1}
+
+
+def test_rerun_scope_fit_setting(study):
+    edit_config(study, lambda c: c["fit"].update(gamma=0.85))
+    try:
+        jobs = job_counts(smk(study, "-n", "--configfile", "study.yaml"))
+    finally:
+        edit_config(study, lambda c: c["fit"].update(gamma=0.9))
+    assert jobs == {"fit": 1, "figure_heights_vs_spacings": 1, "figure_critical_vs_alpha": 1,
+                    "figure_sim_vs_theory": 1}
+
+
+def test_paper_config_plans(tmp_path):
+    shutil.copytree(ROOT / "config", tmp_path / "config")
+    jobs = job_counts(smk(tmp_path, "-n", "--configfile", "config/paper.yaml"))
+    assert jobs["simulate"] == 6 * 5 * 9 * 3
+
+
+@pytest.mark.parametrize(
+    "edit, needle",
+    [
+        (lambda c: c["grid"].update(mu=[-0.5]), "mu"),
+        (lambda c: c["numerics"].update(lift_sped=0.1), "lift_sped"),
+        (lambda c: c["scene"].update(d=0.05), "d = 0.05"),
+        (lambda c: c["grid"].update(S_i=[0.1]), "S_i >= h/d"),
+        (lambda c: c["fit"].update(gamma=1.5), "gamma"),
+    ],
+)
+def test_invalid_config_rejected_before_any_run(tmp_path, edit, needle):
+    wd = make_workdir(tmp_path, edit)
+    proc = smk(wd, "-n", "--configfile", "study.yaml", check=False)
+    assert proc.returncode != 0
+    assert needle in proc.stdout + proc.stderr
+    assert not (wd / "results").exists()
