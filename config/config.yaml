@@ -9,8 +9,8 @@ preset: standard           # numerics preset: reference | standard | fast (prese
 grid:                      # every combination is one LAMMPS run
   mu: [0.1, 0.3, 0.55]     # grain sliding friction mu_s [1]; rolling mu_r = mu_s
   B: [0.166]               # loop bending coefficient [J] (E_l*pi*h^3/64 for E_l = 1 GPa)
-  S_i: [0.75, 1.0, 1.25, 1.5, 2.0, 2.5]   # initial loop spacing [d]
-  seeds: [1, 2]            # packing seeds [1]
+  S_i: [0.5, 1.0, 1.5, 2.0, 3.0, 4.0]   # initial loop spacing [d]: both sides of S_c
+  seeds: [1, 2, 3]         # packing seeds [1]
 
 scene: {}                  # physical overrides of the paper defaults [SI], e.g. H_i: 0.16 (m)
 

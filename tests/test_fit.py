@@ -68,6 +68,16 @@ def test_degenerate_inputs_give_nan_with_reason(N_S, ratio, reason):
     assert reason in r["reason"]
 
 
+def test_flat_collapsed_branch_is_not_extrapolated():
+    """All columns slumped to the same heap: slope ~ 0 must not give a tiny S_c."""
+    rng = np.random.default_rng(3)
+    N_S = np.tile(H_D / np.array([0.75, 1.0, 1.5, 2.0, 2.5]), 2)
+    ratio = 0.27 + 0.002 * N_S + rng.normal(0, 0.03, N_S.size)
+    r = fit.critical_spacing(N_S, ratio, H_D)
+    assert np.isnan(r["S_c_over_d"])
+    assert "not significantly positive" in r["reason"]
+
+
 def test_bootstrap_needs_two_seeds():
     N_S, ratio, seed = synthetic(1.0, seeds=1)
     assert all(np.isnan(fit.bootstrap(N_S, ratio, seed, H_D)))

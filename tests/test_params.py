@@ -85,3 +85,9 @@ def test_cli_rejects_bad_parameter_before_lammps(tmp_path):
     assert proc.returncode == 2
     assert "mu" in proc.stderr and "0 <= mu <= 2" in proc.stderr
     assert not out.exists()  # nothing was built, LAMMPS never started
+
+
+def test_readme_parameter_table_is_current():
+    readme = (ROOT / "README.md").read_text()
+    block = readme.split("<!-- parameter-table:start")[1].split("<!-- parameter-table:end")[0]
+    assert cli.parameter_table() in block

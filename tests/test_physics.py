@@ -52,3 +52,15 @@ def test_ring_response_scales_with_B(tmp_path):
          for B in (0.1, 0.2)]
     assert d[0] / d[1] == pytest.approx(2.0, rel=0.03)
     assert np.isfinite(d).all()
+
+
+def test_lammps_python_module_loads_without_environment_setup():
+    from elastogranular import runner
+
+    lmp = runner.lammps_module()
+    try:
+        assert lmp.version() >= 20250722
+        for pkg in ("GRANULAR", "MOLECULE"):
+            assert lmp.has_package(pkg)
+    finally:
+        lmp.close()

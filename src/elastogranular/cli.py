@@ -134,6 +134,24 @@ def cmd_schema(a) -> int:
     return 0
 
 
+def parameter_table() -> str:
+    """Markdown table of every run parameter (the README embeds it; a test keeps it current)."""
+    rows = ["| key | default | allowed | units | meaning |", "|---|---|---|---|---|"]
+    for block, table in (("physics", params.PHYSICS), ("numerics", params.NUMERICS)):
+        rows.append(f"| **{block}** | | | | |")
+        for k, p in table.items():
+            lo = "" if p.lo is None else f"{'>' if p.lo_open else '≥'} {p.lo:g}"
+            hi = "" if p.hi is None else f"≤ {p.hi:g}"
+            allowed = ", ".join(x for x in (lo, hi) if x) or "true/false"
+            rows.append(f"| `{k}` | {p.default} | {allowed} | {p.units} | {p.doc} |")
+    return "\n".join(rows)
+
+
+def cmd_params(a) -> int:
+    print(parameter_table())
+    return 0
+
+
 def parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="elastogranular", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -184,6 +202,8 @@ def parser() -> argparse.ArgumentParser:
     pl.add_argument("--out", required=True, help="output path without extension")
     pl.add_argument("--style", help="JSON style options")
     pl.set_defaults(func=cmd_plot)
+    pt = sub.add_parser("params", help="print the parameter table (markdown)")
+    pt.set_defaults(func=cmd_params)
     s = sub.add_parser("schema", help="print the JSON schema of scene/numerics keys")
     s.set_defaults(func=cmd_schema)
     return ap

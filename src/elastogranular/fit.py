@@ -5,7 +5,8 @@ N_S = H_i/S_i (each spacing keeps about S_c of column, the paper's Fig. 5). Fit
 H_f/H_i = a + b N_S by least squares on those points and extrapolate to
 H_f/H_i = gamma: N_c = (gamma - a)/b, S_c/d = (H_i/d)/N_c. The 1-sigma error comes from
 the fit covariance (propagated to S_c); a bootstrap over seeds gives an interval.
-Too few collapsed points, or a non-increasing fit, gives NaN with a reason.
+Too few collapsed points, or a slope not significantly positive (< 2 sigma), gives NaN
+with a reason, never a made-up number.
 """
 
 from __future__ import annotations
@@ -50,6 +51,13 @@ def critical_spacing(N_S, ratio, H_i_over_d, gamma=0.9, min_points=MIN_POINTS) -
     out.update(intercept=a, slope=b, slope_H_over_d=b * H_i_over_d)
     if not b > 0:
         out["reason"] = f"fitted slope {b:.3g} is not positive: no crossing of gamma"
+        return out
+    sb = float(np.sqrt(cov[1, 1]))
+    if b < 2 * sb:
+        # A slope consistent with zero (e.g. every column collapsed into the same heap)
+        # cannot be extrapolated: S_c lies below the sampled spacings' resolving power.
+        out["reason"] = (f"fitted slope {b:.3g} +- {sb:.2g} is not significantly positive "
+                         "(< 2 sigma): extrapolation to gamma undefined")
         return out
     Nc = (gamma - a) / b
     if not Nc > 0:

@@ -30,6 +30,8 @@ SCALARS = {
     "n_grains": ("1", "grains in the column after trimming to H_i"),
     "n_remaining": ("1", "grains on the footprint at the end"),
     "n_loops": ("1", "number of loops"),
+    "n_beads": ("1", "loop beads"),
+    "n_poured": ("1", "grains poured before trimming to H_i"),
     "N_S": ("1", "number of loop spacings H_i / S_i"),
     "wall_time": ("s", "wall-clock time of the LAMMPS run"),
     "core_seconds": ("s", "wall time x MPI ranks x threads"),
@@ -74,7 +76,8 @@ def build(params: dict, scalars: dict, series: dict | None, loop_heights, attrs:
     if loop_heights is not None and len(loop_heights):
         lh = np.asarray(loop_heights, float)
         ds = ds.assign_coords(loop=("loop", np.arange(len(lh))))
-        ds["loop_height_final"] = ("loop", lh, {"units": "m", "long_name": "final mean loop height"})
+        ds["loop_height_final"] = ("loop", lh, {"units": "m",
+                                                "long_name": "final mean loop height"})
     for k, v in params.items():
         ds.attrs[f"param_{k}"] = _attr(v)
     for k, v in attrs.items():

@@ -58,6 +58,23 @@ def lammps_command(ranks: int = 1) -> tuple[list[str], dict[str, str]]:
     return [str(mpirun), "-np", str(ranks), str(lmp)], env
 
 
+def lammps_module(*cmdargs: str):
+    """A ``lammps.lammps`` instance from the PyPI wheel, for scripting from Python.
+
+    The wheel's liblammps.so needs mpich's libmpi.so.12, which lives outside the loader's
+    search path; loading it globally first (by path, from the mpich wheel's metadata)
+    lets ``import lammps`` work without any LD_LIBRARY_PATH export.
+    """
+    import ctypes
+
+    libmpi = _locate("mpich", r"libmpi\.so\.12$")
+    if libmpi is not None:
+        ctypes.CDLL(str(libmpi), mode=ctypes.RTLD_GLOBAL)
+    import lammps
+
+    return lammps.lammps(cmdargs=list(cmdargs) or ["-screen", "none", "-log", "none", "-nocite"])
+
+
 def lammps_version() -> str:
     try:
         return metadata.version("lammps")
@@ -217,6 +234,7 @@ def run_column(values: dict, out_dir: str | os.PathLike, ranks: int = 1, threads
     }
     scal = {"dt": dt, "wall_time": wall, "core_seconds": wall * ranks * threads,
             "steps": steps, "n_loops": len(sc.loops.heights),
+            "n_beads": len(sc.loops.positions), "n_poured": len(sc.grains),
             "N_S": p["H_i"] / (p["S_i"] * p["d"])}
     if len(series["time"]):
         scal["simulated_time"] = series["time"][-1]

@@ -22,7 +22,6 @@ import math
 from .params import ParameterError
 from .scene import ColumnScene
 
-
 INFORMATIONAL = ("rolling_spring",)
 
 

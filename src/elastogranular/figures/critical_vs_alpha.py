@@ -17,7 +17,10 @@ def render(heights, critical, out, style):
     geo = [c.attrs[f"theory_{k}"] for k in ("rho_g", "g", "H_i", "R_mold", "h")]
     fig, ax = st.figure(s)
     Bs = c["B"].values
-    norm = LogNorm(vmin=Bs.min() / rho, vmax=max(Bs.max(), Bs.min() * 1.01) / rho)
+    lo, hi = Bs.min() / rho, Bs.max() / rho
+    if hi <= lo * 1.5:  # one B: a colour bar spanning a decade around it
+        lo, hi = lo / 3, hi * 3
+    norm = LogNorm(vmin=lo, vmax=hi)
     cmap = st.plt.get_cmap(s["cmap"])
     mu_line = np.linspace(0, max(0.6, float(c["mu"].max()) * 1.1), 200)
     a_line = np.degrees(np.arctan(mu_line))
@@ -25,7 +28,8 @@ def render(heights, critical, out, style):
     for B in Bs:
         col = cmap(norm(B / rho))
         th = theory.critical_spacing(mu_line, B, *geo)
-        ax.plot(a_line, th["S_c_B_over_d"], "-", lw=0.8, color=col)
+        ax.plot(a_line, th["S_c_B_over_d"], "-", lw=0.8, color=col,
+                label=f"$S_c^B$, B = {B:.3g} J" if len(Bs) <= 3 else None)
         sub = c.sel(B=B)
         y = sub["S_c_over_d"].values
         lo = y - sub["S_c_over_d_sigma"].values

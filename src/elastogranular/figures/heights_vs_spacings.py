@@ -30,13 +30,18 @@ def render(heights, critical, out, style):
             ax.plot(x[~collapsed], y[~collapsed], "o", mfc="none", color=col, ms=3.5)
             cc = c.sel(mu=mu, B=B)
             a, b = float(cc["intercept"]), float(cc["slope"])
-            if np.isfinite(a) and np.isfinite(b) and np.isfinite(float(cc["S_c_over_d"])):
-                xs = np.linspace(np.nanmin(x), (gamma - a) / b, 20)
+            if np.isfinite(float(cc["S_c_over_d"])):
+                # the fit line, from the data to its crossing of gamma (capped at 2x the data)
+                x_end = min((gamma - a) / b, 2 * np.nanmax(x))
+                xs = np.linspace(np.nanmin(x[collapsed]), x_end, 20)
                 ax.plot(xs, a + b * xs, "-", color=col, lw=1)
         ax.axhline(gamma, color="k", ls="--", lw=0.8)
+        ax.text(0.02, gamma + 0.02, f"$\\gamma$ = {gamma:g}", transform=ax.get_yaxis_transform(),
+                fontsize=s["font_size"] - 1)
         ax.set_xlabel("number of spacings $N_S = H_i/S_i$")
         ax.set_title(f"B = {B:.3g} J", fontsize=s["font_size"])
         ax.set_ylim(0, 1.1)
     axes[0].set_ylabel("$H_f/H_i$")
-    axes[0].legend(loc="lower right", frameon=False)
+    axes[0].legend(loc="lower right", frameon=False, title="filled: $H_f<\\gamma H_i$ (fitted)",
+                   title_fontsize=s["font_size"] - 1)
     st.save(fig, out, s)
