@@ -49,7 +49,7 @@ def main():
         # Reference numerics: measure throughput on a short run, project the full protocol.
         ref = presets.numerics("reference")
         short = {"preset": "reference", "t_pour_max": 0.01, "t_relax": 0.0, "lift_speed": 0.0,
-                 "t_settle_max": 0.005, "ke_rest": 0.0}
+                 "t_settle_max": 0.01, "ke_rest": 0.0}
         r = one({"mu": 0.4, "B": 0.166, "S_i": 1.0, "seed": 1}, 1, Path(tmp) / "ref", **short)
         t_full = (0.3 + ref["t_relax"] + (0.16 + 0.0115) / ref["lift_speed"] + 1.0)
         r.update(preset="reference (projected)", simulated_s=t_full,

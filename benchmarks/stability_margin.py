@@ -63,7 +63,7 @@ def main():
             print(f"{name:<18} dt_auto {r['dt_auto']:.2e} s ({r['limited_by']}), largest healthy "
                   f"dt {r['dt_max']:.2e} s, margin {r['dt_max'] / r['dt_auto']:.1f}x", flush=True)
     print()
-    print(f"| case | dt_auto [s] | set by | largest healthy dt [s] | margin |")
+    print("| case | dt_auto [s] | set by | largest healthy dt [s] | margin |")
     print("|---|---|---|---|---|")
     for r in rows:
         print(f"| {r['case']} | {r['dt_auto']:.2e} | {r['limited_by']} | {r['dt_max']:.2e} | "

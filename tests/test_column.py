@@ -63,7 +63,7 @@ def test_loop_beads_do_not_spin(standing):
 def test_blown_up_run_is_marked_failed_not_complete(tmp_path, small):
     ds = run(tmp_path, "boom", **small, mu=0.5, S_i=1.0, seed=1, dt=2e-4, dt_override=True)
     assert ds.attrs["status"].startswith("failed")
-    assert "health_ke" in ds.attrs["status"]  # the health monitor names what broke
+    assert "health check health_ke" in ds.attrs["status"]  # names what broke
     assert np.isnan(float(ds["H_f"])) and np.isnan(float(ds["H_f_over_H_i"]))
     assert ds.attrs["dt_override"] == 1
 

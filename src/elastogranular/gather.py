@@ -28,6 +28,7 @@ VARS = {
     "dt": ("s", "timestep"),
     "max_bond_strain": ("1", "largest loop bond strain during the run"),
     "max_overlap_over_d": ("1", "largest final grain overlap / d"),
+    "max_overlap_over_d_run": ("1", "largest grain overlap / d during the run"),
     "final_ke_per_grain": ("J", "mean grain kinetic energy at the end"),
     "lost_atoms": ("1", "atoms lost"),
 }

@@ -9,6 +9,13 @@ Protocol (phases are printed as ``PHASE <name> <t_end>`` markers the runner foll
 4. lift    the mold (a moving open cylinder, fix wall/gran/region) rises at lift_speed
            until its rim clears the column top; lift_speed = 0 removes it at once.
 5. settle  the free column comes to rest (fix halt on mean grain KE) or t_settle_max.
+(With drop_height > 0 the settled, filled column is first raised and falls onto the floor
+inside the mold: the impact scene.)
+
+Run health is checked every 50 steps in every phase (fix halt ... error hard): NaN in the
+diagnostics, mean grain kinetic energy above the largest potential energy a grain starts
+with (energy from nowhere), bond strain above STRAIN_BOUND, grain overlap above
+OVERLAP_BOUND * d; lost atoms are an error (thermo_modify lost error).
 
 Contact model (pair_style granular, same model on floor and mold walls):
   hertz/material E e nu, damping coeff_restitution (the damping that LAMMPS maps to a
@@ -32,6 +39,7 @@ from .scene import ColumnScene
 
 GRAIN, BEAD = 1, 2
 STRAIN_BOUND = 0.2  # a loop bond stretched by 20 % means the string has come apart
+OVERLAP_BOUND = 0.1  # grain overlap of 10 % of d: far outside Hertz theory (dt or stiffness)
 
 
 def data_file(scene: ColumnScene) -> str:
@@ -103,9 +111,10 @@ def input_script(scene: ColumnScene, dt: float, data_name: str = "data.lmp") -> 
     thermo_every = max(every, _steps(0.05, dt))
     ke = p["ke_rest"]
     H_col = p["H_i"] + d  # mold lift ends when its rim clears this height
-    # No grain can gain more than falling the whole box height: 10x that is a blow-up.
-    ke_bound = 10 * scene.grain_mass * p["g"] * 3 * p["H_i"] + 10 * scene.grain_mass * (
-        p["lift_speed"] ** 2)
+    # Energy bound: with gravity the only source (and the mold's slow push), the mean grain
+    # kinetic energy cannot exceed the largest potential energy any grain starts with.
+    z_top = float(scene.grains[:, 2].max()) + p["drop_height"] + d
+    ke_bound = scene.grain_mass * (p["g"] * z_top + p["lift_speed"] ** 2)
     out = [
         "# elastogranular column scene (generated; do not edit)",
         "units si",
@@ -143,16 +152,22 @@ def input_script(scene: ColumnScene, dt: float, data_name: str = "data.lmp") -> 
         "compute bmin beads reduce min c_blen inputs local",
         f"variable strain equal ternary(c_bmax+c_bmin>{2 * lp.r0:.9g},c_bmax-{lp.r0:.9g},"
         f"{lp.r0:.9g}-c_bmin)/{lp.r0:.9g}",
-        # Run health, checked during every phase: a breach stops LAMMPS with an error
-        # naming the fix (health_ke / health_strain), the step and the value.
+        "compute gpair grains pair/local dist",
+        "compute dmin grains reduce min c_gpair inputs local",
+        f"variable overlap equal ({d:.9g}-c_dmin)/{d:.9g}",
+        "variable nanflag equal (v_kepg!=v_kepg)+(v_strain!=v_strain)+(v_Htop!=v_Htop)",
+        # Run health, checked every 50 steps in every phase: a breach stops LAMMPS with an
+        # error naming the fix (health_<what>), the step and the value.
+        "fix health_nan all halt 50 v_nanflag > 0.5 error hard message yes",
         f"fix health_ke all halt 50 v_kepg > {ke_bound:.6g} error hard message yes",
         f"fix health_strain all halt 50 v_strain > {STRAIN_BOUND:g} error hard message yes",
+        f"fix health_overlap all halt 50 v_overlap > {OVERLAP_BOUND:g} error hard message yes",
         "thermo_style custom step time atoms v_kepg v_Htop v_nfp v_strain",
         "thermo_modify lost error norm no flush yes",
         f"thermo {thermo_every}",
         f'fix ts all print {every} "$(time:%.6f) $(v_Htop:%.6g) $(v_nfp) $(v_kepg:%.6g) '
-        f'$(v_strain:%.6g)" file timeseries.txt screen no title "time H_top n_footprint '
-        'ke_per_grain bond_strain"',
+        f'$(v_strain:%.6g) $(v_overlap:%.6g)" file timeseries.txt screen no title "time H_top '
+        'n_footprint ke_per_grain bond_strain overlap_over_d"',
         # 1. pour
         f"variable poured equal (time>{0.15:.6g})*(v_kepg<{ke:.6g})",
         f'print "PHASE pour {p["t_pour_max"]:.6g}"',
@@ -173,6 +188,9 @@ def input_script(scene: ColumnScene, dt: float, data_name: str = "data.lmp") -> 
         "write_dump all custom initial.dump id type mol x y z radius modify sort id",
         "unfix moldstatic",
     ]
+    if p["drop_height"] > 0:  # impact: the filled column, in its mold, falls onto the floor
+        out.insert(out.index("unfix moldstatic"),
+                   f"displace_atoms all move 0 0 {p['drop_height']:.9g} units box")
     if p["lift_speed"] > 0:
         t_lift = H_col / p["lift_speed"]
         out += [

@@ -60,6 +60,8 @@ PHYSICS: dict[str, Param] = {
     "nu_l": _p(0.4, 0.0, 0.49, "1", "loop Poisson ratio (bead contacts)"),
     "rho_l": _p(1150.0, 10.0, 2e4, "kg m-3", "loop material density (string: nylon twine)"),
     "g": _p(9.81, 0.0, 100.0, "m s-2", "gravitational acceleration"),
+    "drop_height": _p(0.0, 0.0, 1.0, "m", "the filled mold is lifted by this much and dropped "
+                      "onto the floor before the lift (impact scene; 0 = none)"),
 }
 
 # Numerics: how the physics above is simulated. Not part of a run's physical identity.

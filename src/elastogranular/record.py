@@ -41,6 +41,7 @@ SCALARS = {
     "lost_atoms": ("1", "atoms lost from the simulation"),
     "max_overlap_over_d": ("1", "largest grain-grain overlap at the end / d"),
     "max_bond_strain": ("1", "largest |r - r0|/r0 of any loop bond over the run"),
+    "max_overlap_over_d_run": ("1", "largest grain-grain overlap / d over the run"),
     "final_ke_per_grain": ("J", "mean grain kinetic energy at the end"),
     "max_bead_omega": ("rad s-1", "largest loop-bead angular velocity (beads do not spin)"),
 }
@@ -49,6 +50,7 @@ SERIES = {
     "n_footprint": ("1", "grains on the footprint"),
     "ke_per_grain": ("J", "mean grain kinetic energy"),
     "bond_strain": ("1", "largest loop bond strain"),
+    "overlap_over_d": ("1", "largest grain-grain overlap / d"),
 }
 
 

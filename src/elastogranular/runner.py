@@ -93,7 +93,7 @@ def git_commit() -> str:
 
 
 def _read_series(path: Path) -> dict[str, np.ndarray]:
-    names = ["time", "H_top", "n_footprint", "ke_per_grain", "bond_strain"]
+    names = ["time", "H_top", "n_footprint", "ke_per_grain", "bond_strain", "overlap_over_d"]
     if not path.exists():
         return {n: np.zeros(0) for n in names}
     rows = []
@@ -145,6 +145,24 @@ def _execute(cmd, env, cwd: Path, log: Path, progress: Callable[[str], None], t_
                 _kill(proc)
                 raise
     return rc, err, time.perf_counter() - t0
+
+
+HEALTH = {
+    "health_nan": "NaN in energies, bond lengths or column height",
+    "health_ke": "mean grain kinetic energy above the largest starting potential energy",
+    "health_strain": f"loop bond strain above {lammps_input.STRAIN_BOUND:g}",
+    "health_overlap": f"grain overlap above {lammps_input.OVERLAP_BOUND:g} d",
+}
+
+
+def _explain(err: str, dt: float) -> str:
+    """Prefix LAMMPS's halt message with what the breached health check means."""
+    m = re.search(r"fix-id (health_\w+) met on step (\d+) with value (\S+)", err)
+    if not m:
+        return err
+    step = int(m.group(2))
+    return (f"health check {m.group(1)} ({HEALTH.get(m.group(1), '')}) breached at step "
+            f"{step} (t = {step * dt:.4g} s), value {m.group(3)}")
 
 
 def _thermo_time(line: str) -> float | None:
@@ -239,14 +257,15 @@ def run_column(values: dict, out_dir: str | os.PathLike, ranks: int = 1, threads
     if len(series["time"]):
         scal["simulated_time"] = series["time"][-1]
         scal["max_bond_strain"] = float(np.nanmax(series["bond_strain"]))
+        scal["max_overlap_over_d_run"] = float(np.nanmax(series["overlap_over_d"]))
     status = "ok"
     loop_h = None
     try:
         if rc != 0 or not (work / "final.dump").exists():
-            raise RunFailed(err or f"LAMMPS exited with code {rc}")
+            raise RunFailed(_explain(err, dt) or f"LAMMPS exited with code {rc}")
         scal.update(_measure(sc, work))
         loop_h = scal.pop("loop_heights")
-        for k in ("H_f", "H_i", "final_ke_per_grain"):
+        for k in ("H_f", "H_i", "final_ke_per_grain", "max_overlap_over_d"):
             if not math.isfinite(scal[k]):
                 raise RunFailed(f"non-finite {k} at the end of the run")
     except RunFailed as exc:

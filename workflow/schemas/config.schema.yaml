@@ -148,6 +148,12 @@ properties:
         description: gravitational acceleration [m s-2] (default 9.81)
         minimum: 0.0
         maximum: 100.0
+      drop_height:
+        type: number
+        description: the filled mold is lifted by this much and dropped onto the floor before the lift
+          (impact scene; 0 = none) [m] (default 0)
+        minimum: 0.0
+        maximum: 1.0
   numerics:
     type: object
     additionalProperties: false
