@@ -74,7 +74,9 @@ def build(params: dict, scalars: dict, series: dict | None, loop_heights, attrs:
         t = np.asarray(series["time"], float)
         ds = ds.assign_coords(time=("time", t, {"units": "s", "long_name": "simulated time"}))
         for k, (units, long) in SERIES.items():
-            ds[k] = ("time", np.asarray(series[k], float), {"units": units, "long_name": long})
+            if k in series:
+                ds[k] = ("time", np.asarray(series[k], float), {"units": units,
+                                                                "long_name": long})
     if loop_heights is not None and len(loop_heights):
         lh = np.asarray(loop_heights, float)
         ds = ds.assign_coords(loop=("loop", np.arange(len(lh))))
