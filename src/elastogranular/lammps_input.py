@@ -1,11 +1,12 @@
 """LAMMPS text for the column scene: the data file and the input script. Pure functions.
 
 Protocol (phases are printed as ``PHASE <name> <t_end>`` markers the runner follows):
-1. pour    grains fall from a loose lattice inside the static mold (a zcylinder wall)
-           onto the floor; loops are held in place (not integrated) so grains settle
-           around them; stops early once the mean grain kinetic energy is below ke_rest.
+1. pour    grains fall from a loose lattice onto the floor inside the loops (a wall at
+           R_mold - h keeps them there, as the experiment fills the loops from inside);
+           loops are held in place (not integrated) against the mold wall so grains
+           settle around them; stops early once the mean grain KE is below ke_rest.
 2. trim    grains whose top lies above H_i are deleted (the experiment's levelled fill).
-3. relax   loops are released and everything settles briefly inside the mold.
+3. relax   loops are released and everything settles briefly inside the mold (R_mold).
 4. lift    the mold (a moving open cylinder, fix wall/gran/region) rises at lift_speed
            until its rim clears the column top; lift_speed = 0 removes it at once.
 5. settle  the free column comes to rest (fix halt on mean grain KE) or t_settle_max.
@@ -137,7 +138,9 @@ def input_script(scene: ColumnScene, dt: float, data_name: str = "data.lmp") -> 
         f"timestep {dt:.9g}",
         f"fix grav all gravity {p['g']:.6g} vector 0 0 -1",
         f"fix floor all wall/gran granular {grain_model} zplane 0.0 NULL",
-        f"fix moldstatic all wall/gran granular {mold_model} zcylinder {R:.9g}",
+        # During the pour the grains are kept inside the loops (a wall at R - h), as the
+        # experiment fills the loops from inside; no grain can wedge between loops.
+        f"fix moldgrains grains wall/gran granular {mold_model} zcylinder {R - p['h']:.9g}",
         "fix ig grains nve/sphere",
         # Diagnostics: column top on the footprint, grains there, energy, bond lengths.
         f"region footprint cylinder z 0 0 {R:.9g} INF INF units box",
@@ -181,7 +184,9 @@ def input_script(scene: ColumnScene, dt: float, data_name: str = "data.lmp") -> 
         "delete_atoms group trim compress no",
         "group above delete",
         "group trim delete",
-        # 3. relax with loops free
+        # 3. relax with loops free, grains and loops inside the mold
+        "unfix moldgrains",
+        f"fix moldstatic all wall/gran granular {mold_model} zcylinder {R:.9g}",
         "fix ib beads nve",
         f'print "PHASE relax {p["t_relax"]:.6g}"',
         f"run {_steps(p['t_relax'], dt) if p['t_relax'] > 0 else 0}",

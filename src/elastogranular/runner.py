@@ -155,10 +155,16 @@ HEALTH = {
 }
 
 
+BLOWUP = ("Too many neighbor bins", "Out of range atoms", "missing on proc", "Lost atoms",
+          "Non-numeric", "nan")
+
+
 def _explain(err: str, dt: float) -> str:
     """Prefix LAMMPS's halt message with what the breached health check means."""
     m = re.search(r"fix-id (health_\w+) met on step (\d+) with value (\S+)", err)
     if not m:
+        if any(x in err for x in BLOWUP):
+            return f"numerical blow-up between health checks (atoms flew apart): {err}"
         return err
     step = int(m.group(2))
     return (f"health check {m.group(1)} ({HEALTH.get(m.group(1), '')}) breached at step "

@@ -11,6 +11,7 @@ Candidates:
 - the rolling spring K_r acting on a grain pair (R* = d/4, I* = I/2): recorded but not
   limiting, because the sds spring force is capped at mu_r F_n, so an overshoot cannot
   grow past the Coulomb cap (runs at 5x this period stay healthy);
+- a loop bead pinched between an impacting grain and a wall (see _pinched_bead_period);
 - loop bonds: the chain's highest mode, omega^2 = 8 K / m_bead;
 - loop angles (cosine): the zigzag mode, omega^2 = 16 B_angle / (r0^2 m_bead).
 """
@@ -37,6 +38,20 @@ def _hertz_period(m1, m2, r1, r2, E1, nu1, E2, nu2, v):
     return 2 * t_c
 
 
+def _pinched_bead_period(m_grain, m_bead, r_bead, E, nu, v):
+    """A light bead squeezed between a grain hitting at v and a wall (or another grain).
+
+    The grain's momentum sets the peak Hertz force, delta = (15 m v^2 / (16 E* sqrt(R)))^0.4,
+    F = (4/3) E* sqrt(R) delta^1.5; the bead then oscillates on the two contacts' tangent
+    stiffness 1.5 F / delta each. This is what limits dt for thin, light loops.
+    """
+    E_star = E / (2 * (1 - nu**2))
+    k_h = 4 / 3 * E_star * math.sqrt(r_bead)
+    delta = (15 * m_grain * v**2 / (16 * E_star * math.sqrt(r_bead))) ** 0.4
+    k = 1.5 * k_h * math.sqrt(delta)
+    return 2 * math.pi / math.sqrt(2 * k / m_bead)
+
+
 def impact_speed(p: dict) -> float:
     """Worst expected impact: a grain falling the column height (or the pour height)."""
     return max(math.sqrt(2 * p["g"] * 1.5 * p["H_i"]), p["lift_speed"], 0.1)
@@ -60,6 +75,7 @@ def candidates(scene: ColumnScene) -> dict[str, float]:
     if len(lp.positions):
         mb, h = lp.bead_mass, p["h"]
         out["hertz_grain_bead"] = _hertz_period(m, mb, d / 2, h / 2, E, nu, p["E_l"], p["nu_l"], v)
+        out["bead_pinched"] = _pinched_bead_period(m, mb, h / 2, p["E_l"], p["nu_l"], v)
         out["bond"] = 2 * math.pi / math.sqrt(8 * lp.bond_k / mb)
         if lp.angle_b > 0:
             out["angle"] = 2 * math.pi / math.sqrt(16 * lp.angle_b / (lp.r0**2 * mb))
