@@ -15,23 +15,11 @@ import xarray as xr
 
 from . import __version__, fit, record, theory
 
-VARS = {
-    "H_f": ("m", "final column height"),
-    "H_i": ("m", "initial column height"),
-    "H_f_over_H_i": ("1", "final over initial column height"),
-    "n_remaining": ("1", "grains on the footprint at the end"),
-    "n_grains": ("1", "grains in the column after filling"),
-    "N_S": ("1", "number of loop spacings H_i/S_i"),
-    "wall_time": ("s", "run wall time"),
-    "core_seconds": ("s", "run cost in core-seconds"),
-    "steps": ("1", "timesteps"),
-    "dt": ("s", "timestep"),
-    "max_bond_strain": ("1", "largest loop bond strain during the run"),
-    "max_overlap_over_d": ("1", "largest final grain overlap / d"),
-    "max_overlap_over_d_run": ("1", "largest grain overlap / d during the run"),
-    "final_ke_per_grain": ("J", "mean grain kinetic energy at the end"),
-    "lost_atoms": ("1", "atoms lost"),
-}
+# Per-run scalars carried into heights.nc (units and long names from the run record).
+VARS = {k: record.SCALARS[k] for k in (
+    "H_f", "H_i", "H_f_over_H_i", "n_remaining", "n_grains", "N_S", "wall_time",
+    "core_seconds", "steps", "dt", "max_bond_strain", "max_overlap_over_d",
+    "max_overlap_over_d_run", "final_ke_per_grain", "lost_atoms")}
 GEOMETRY = ("d", "H_i", "R_mold", "h", "rho_g", "g", "E_g", "E_l")
 
 

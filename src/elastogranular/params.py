@@ -66,15 +66,16 @@ PHYSICS: dict[str, Param] = {
 
 # Numerics: how the physics above is simulated. Not part of a run's physical identity.
 NUMERICS: dict[str, Param] = {
-    "dt_safety": _p(0.25, 0.0, 1.0, "1", "timestep as a fraction of the shortest oscillation "
-                    "period in the scene (see timestep.py)", lo_open=True),
+    "dt_safety": _p(0.5, 0.0, 1.0, "1", "timestep as a fraction of the smallest critical "
+                    "(stability) step of the scene's elements (see timestep.py)", lo_open=True),
     "dt": _p(0.0, 0.0, 1e-2, "s", "explicit timestep; 0 = automatic"),
     "dt_override": _p(False, None, None, "", "allow an explicit dt above the automatic stable "
                       "bound (recorded)", kind=bool),
     "E_g_scale": _p(1.0, 1e-4, 1.0, "1", "grain softening: contact modulus = E_g * E_g_scale"),
     "bead_spacing": _p(2.0, 1.0, 4.0, "h", "loop bead spacing r0 in units of h (EI, EA and "
                        "linear density are kept when r0 > h)"),
-    "bead_mass_scale": _p(10.0, 1.0, 1e4, "1", "loop bead mass multiplier (inertia only, for dt)"),
+    "bead_mass_scale": _p(15.0, 1.0, 1e4, "1", "loop bead mass multiplier (a larger dt; the "
+                          "loops weigh more too)"),
     "bond_stiffness_scale": _p(0.1, 1e-4, 1.0, "1", "bond stiffness relative to Y = E_l*pi*h/8"),
     "lift_speed": _p(0.2, 0.0, 10.0, "m s-1", "mold lift speed; 0 = instant removal"),
     "t_pour_max": _p(0.6, 0.01, 20.0, "s", "maximum time for the poured grains to settle"),

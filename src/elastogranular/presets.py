@@ -1,11 +1,11 @@
 """Named numerics presets: how faithfully the physics is simulated.
 
 - reference: paper-faithful (beads of spacing h with their own mass, full bond
-  stiffness Y = E_l*pi*h/8, mold lifted at 20 mm/s, dt = 0.15 of the shortest period);
-  dt ~ 1e-6 s, set by the bonds: about an hour per paper-size column on one core.
-- standard (the default): beads at 2h carrying the string's EI, EA/10 and 10x inertia,
-  mold at 0.2 m/s, dt = 0.25 of the shortest period (grain Rayleigh time): about
-  half a core-minute per paper-size column.
+  stiffness Y = E_l*pi*h/8, mold lifted at 20 mm/s); dt ~ 8e-7 s, set by the bonds:
+  about an hour per paper-size column on one core.
+- standard (the default): beads at 2h carrying the string's EI, EA/10 and 15x inertia,
+  mold at 0.2 m/s; dt ~ 1e-5 s, set by the grains' Rayleigh time: about half a
+  core-minute per paper-size column.
 - fast: softened grains (E_g x 0.01), beads at 3h, instant-ish lift, loose rest
   criterion: for exploration and tests; its error against reference is measured, not
   assumed.
@@ -18,12 +18,12 @@ from . import params
 
 PRESETS: dict[str, dict] = {
     "reference": {
-        "dt_safety": 0.15, "E_g_scale": 1.0, "bead_spacing": 1.0, "bead_mass_scale": 1.0,
+        "dt_safety": 0.5, "E_g_scale": 1.0, "bead_spacing": 1.0, "bead_mass_scale": 1.0,
         "bond_stiffness_scale": 1.0, "lift_speed": 0.02, "t_settle_max": 3.0, "ke_rest": 1e-7,
     },
     "standard": {},
     "fast": {
-        "dt_safety": 0.25, "E_g_scale": 0.01, "bead_spacing": 3.0, "bead_mass_scale": 30.0,
+        "dt_safety": 0.5, "E_g_scale": 0.01, "bead_spacing": 3.0, "bead_mass_scale": 30.0,
         "bond_stiffness_scale": 0.01, "lift_speed": 0.5, "t_pour_max": 0.4, "t_settle_max": 1.0,
         "ke_rest": 1e-5,
     },

@@ -243,6 +243,7 @@ def run_column(values: dict, out_dir: str | os.PathLike, ranks: int = 1, threads
         "dt_auto": ts["dt_auto"],
         "dt_limited_by": ts["limited_by"],
         "dt_candidates": ts["candidates"],
+        "dt_critical_steps": ts["critical_steps"],
         "dt_override": ts["override"],
         "bead_rest_length": sc.loops.r0,
         "bond_k": sc.loops.bond_k,

@@ -1,19 +1,22 @@
-"""Automatic timestep: the shortest oscillation period among the scene's elements.
+"""Automatic timestep: a fraction of the smallest critical step among the scene's elements.
 
-Every stiff element gives a period T (seconds); dt = dt_safety * min(T). Velocity
-Verlet is stable for dt < T/pi, so dt_safety < 0.32 is stable in principle and the
-default 0.25 leaves a margin for the nonlinearity of Hertz contacts.
+Every stiff element gives an oscillation period T_i (candidates()) and from it a critical
+step, the largest dt explicit (velocity-Verlet) integration of that element survives:
+T/pi for springs and contacts (the exact bound for a linear oscillator), and 0.38 t_R for
+the grains' Rayleigh time (the usual DEM bound; benchmarks/stability_margin.py measured
+0.39-0.48 t_R on this scene). dt = dt_safety * min(critical steps); the default 0.5 keeps
+a factor 2 from the measured stability limit.
 
-Candidates:
-- grain Rayleigh time t_R = pi R sqrt(rho/G) / (0.1631 nu + 0.8766) (the usual DEM bound);
+Candidates (periods):
+- grain Rayleigh time t_R = pi R sqrt(rho/G) / (0.1631 nu + 0.8766);
 - Hertz contact, grain-grain and grain-bead, at impact speed v: period 2 t_c with
   t_c = 2.87 (m*^2 / (R* E*^2 v))^(1/5);
-- the rolling spring K_r acting on a grain pair (R* = d/4, I* = I/2): recorded but not
-  limiting, because the sds spring force is capped at mu_r F_n, so an overshoot cannot
-  grow past the Coulomb cap (runs at 5x this period stay healthy);
 - a loop bead pinched between an impacting grain and a wall (see _pinched_bead_period);
 - loop bonds: the chain's highest mode, omega^2 = 8 K / m_bead;
-- loop angles (cosine): the zigzag mode, omega^2 = 16 B_angle / (r0^2 m_bead).
+- loop angles (cosine): the zigzag mode, omega^2 = 16 B_angle / (r0^2 m_bead);
+- the rolling spring K_r acting on a grain pair (R* = d/4, I* = I/2): recorded but not
+  limiting, because the sds spring force is capped at mu_r F_n, so an overshoot cannot
+  grow past the Coulomb cap (runs at 5x this period stay healthy).
 """
 
 from __future__ import annotations
@@ -24,6 +27,13 @@ from .params import ParameterError
 from .scene import ColumnScene
 
 INFORMATIONAL = ("rolling_spring",)
+RAYLEIGH_CRITICAL = 0.38  # critical step / t_R for the grains (measured: 0.39-0.48)
+
+
+def critical_steps(cand: dict[str, float]) -> dict[str, float]:
+    """Largest stable dt per element, from its period (see the module docstring)."""
+    return {k: (RAYLEIGH_CRITICAL * T if k == "grain_rayleigh" else T / math.pi)
+            for k, T in cand.items() if k not in INFORMATIONAL}
 
 
 class TimestepError(ParameterError):
@@ -83,16 +93,16 @@ def candidates(scene: ColumnScene) -> dict[str, float]:
 
 
 def choose(scene: ColumnScene) -> dict:
-    """The timestep and why: {'dt', 'limited_by', 'candidates', 'dt_auto', 'override'}."""
+    """The timestep and why: dt, dt_auto, the limiting element, periods and critical steps."""
     p = scene.params
     cand = candidates(scene)
-    limiting = min((k for k in cand if k not in INFORMATIONAL), key=cand.get)
-    dt_auto = p["dt_safety"] * cand[limiting]
+    crit = critical_steps(cand)
+    limiting = min(crit, key=crit.get)
+    bound = crit[limiting]
+    dt_auto = p["dt_safety"] * bound
     dt = dt_auto
     override = False
     if p["dt"] > 0:
-        # Verlet's hard stability bound is T/pi; above dt_auto but below it is allowed.
-        bound = cand[limiting] / math.pi
         if p["dt"] > bound and not p["dt_override"]:
             raise TimestepError(
                 f"dt = {p['dt']:.3g} s exceeds the stable bound {bound:.3g} s set by "
@@ -105,5 +115,6 @@ def choose(scene: ColumnScene) -> dict:
         "dt_auto": dt_auto,
         "limited_by": limiting,
         "candidates": cand,
+        "critical_steps": crit,
         "override": override,
     }

@@ -2,6 +2,7 @@
 
 
 rule gather:
+    localrule: True
     input:
         all_records(),
     output:
@@ -26,6 +27,7 @@ rule gather:
 
 
 rule fit:
+    localrule: True
     input:
         f"{RESULTS}/heights.nc",
     output:

@@ -6,6 +6,7 @@ for _fig in FIGURES:
     rule:
         name:
             f"figure_{_fig}"
+        localrule: True
         input:
             heights=f"{RESULTS}/heights.nc",
             critical=f"{RESULTS}/critical_spacing.nc",

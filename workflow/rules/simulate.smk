@@ -20,7 +20,8 @@ rule simulate:
     resources:
         mem_mb=1500,
         runtime=config["run"]["timeout_s"] // 60 + 1,
-        mpi_tasks=config["run"]["ranks"],
+        tasks=config["run"]["ranks"],  # MPI ranks: SLURM --ntasks
+        cpus_per_task=1,
     message:
         "simulate column {wildcards.run} ({wildcards.preset} numerics)"
     shell:

@@ -162,8 +162,8 @@ properties:
     properties:
       dt_safety:
         type: number
-        description: timestep as a fraction of the shortest oscillation period in the scene (see timestep.py)
-          [1] (default 0.25)
+        description: timestep as a fraction of the smallest critical (stability) step of the scene's elements
+          (see timestep.py) [1] (default 0.5)
         exclusiveMinimum: 0.0
         maximum: 1.0
       dt:
@@ -187,7 +187,7 @@ properties:
         maximum: 4.0
       bead_mass_scale:
         type: number
-        description: loop bead mass multiplier (inertia only, for dt) [1] (default 10)
+        description: loop bead mass multiplier (a larger dt; the loops weigh more too) [1] (default 15)
         minimum: 1.0
         maximum: 10000.0
       bond_stiffness_scale:
