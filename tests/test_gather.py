@@ -52,3 +52,6 @@ def test_gather_with_missing_and_failed_runs(tmp_path):
     crit = gather.fit_all(back, min_points=2, n_boot=20)
     assert crit["S_c_over_d"].dims == ("mu", "B")
     assert crit.attrs["theory_d"] == 0.0115 and crit.attrs["gamma"] == 0.9
+    inside = crit["S_c_in_sampled_range"].values
+    S = crit["S_c_over_d"].values
+    assert ((inside == 1) == ((S >= 1.0) & (S <= 2.0))).all()

@@ -113,7 +113,9 @@ def cmd_fit(a) -> int:
             s = ds.sel(mu=mu, B=B)
             print(f"mu={mu:.3f} B={B:.3g} J: S_c/d = {float(s.S_c_over_d):.3f} "
                   f"+- {float(s.S_c_over_d_sigma):.3f} (theory {float(s.theory_S_c_over_d):.3f},"
-                  f" {str(s.theory_branch.values)}) {str(s.fit_reason.values)}")
+                  f" {str(s.theory_branch.values)})"
+                  f"{'' if int(s.S_c_in_sampled_range) else ' [outside the sampled S_i]'} "
+                  f"{str(s.fit_reason.values)}")
     return 0
 
 

@@ -123,6 +123,10 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
             "intercept": v(res["intercept"], "1", "fitted H_f/H_i at N_S = 0"),
             "n_points": v(npts, "1", "collapsed points used in the fit"),
             "fit_reason": v(reason.astype(str), "", "why S_c is NaN (empty if fitted)"),
+            "S_c_in_sampled_range": v(
+                ((res["S_c_over_d"] >= float(heights["S_i"].min()))
+                 & (res["S_c_over_d"] <= float(heights["S_i"].max()))).astype(int), "1",
+                "1 if S_c lies within the sampled S_i (0: extrapolated beyond the grid)"),
             "alpha": ("mu", np.degrees(th["alpha"][:, 0]), {"units": "degree",
                                                            "long_name": "arctan(mu)"}),
             "theory_S_c_f_over_d": v(np.broadcast_to(th["S_c_f_over_d"], (len(mus), len(Bs))),

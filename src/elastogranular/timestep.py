@@ -14,6 +14,8 @@ Candidates (periods):
 - a loop bead pinched between an impacting grain and a wall (see _pinched_bead_period);
 - loop bonds: the chain's highest mode, omega^2 = 8 K / m_bead;
 - loop angles (cosine): the zigzag mode, omega^2 = 16 B_angle / (r0^2 m_bead);
+- a bead bent and pinched at once: omega^2 = omega_angle^2 + omega_pinched^2 (both push
+  it across the ring; measured on the stiffest loops, angle alone was 15 % optimistic);
 - the rolling spring K_r acting on a grain pair (R* = d/4, I* = I/2): recorded but not
   limiting, because the sds spring force is capped at mu_r F_n, so an overshoot cannot
   grow past the Coulomb cap (runs at 5x this period stay healthy).
@@ -89,6 +91,9 @@ def candidates(scene: ColumnScene) -> dict[str, float]:
         out["bond"] = 2 * math.pi / math.sqrt(8 * lp.bond_k / mb)
         if lp.angle_b > 0:
             out["angle"] = 2 * math.pi / math.sqrt(16 * lp.angle_b / (lp.r0**2 * mb))
+            # Bending and pinching push the same bead across the ring: their stiffnesses add
+            # (a Gershgorin bound on that bead's highest frequency).
+            out["bead_transverse"] = 1 / math.sqrt(out["angle"] ** -2 + out["bead_pinched"] ** -2)
     return out
 
 
