@@ -39,6 +39,19 @@ def test_error_bar_is_calibrated():
     assert 0.55 < inside / trials < 0.85  # ~68 % inside 1 sigma
 
 
+def test_settled_standing_column_below_gamma_is_not_fitted():
+    """A standing column that settled to just under gamma at small S_i must not bend the
+    line: the fit keeps to the collapsed branch (spacings above the last standing one)."""
+    N_S, ratio, seed = synthetic(1.0, noise=0.0)
+    S_i = H_D / N_S
+    ratio = np.where(S_i < 0.6, 0.95, ratio)
+    ratio[np.flatnonzero(S_i < 0.6)[0]] = 0.899  # one seed at S_i = 0.5 d settled a little
+    naive = fit.critical_spacing(N_S, ratio, H_D)
+    branch = fit.critical_spacing(N_S, ratio, H_D, group=np.round(S_i, 6))
+    assert branch["S_c_over_d"] == pytest.approx(1.0, rel=1e-6)
+    assert abs(naive["S_c_over_d"] - 1.0) > 0.05  # the literal rule is pulled off
+
+
 def test_exact_line_without_noise():
     N_S, ratio, _ = synthetic(0.8, noise=0.0)
     r = fit.critical_spacing(N_S, ratio, H_D)
@@ -47,7 +60,7 @@ def test_exact_line_without_noise():
 
 def test_bootstrap_brackets_truth():
     N_S, ratio, seed = synthetic(1.2, noise=0.01, seeds=4)
-    lo, hi = fit.bootstrap(N_S, ratio, seed, H_D, n_boot=200)
+    lo, hi = fit.bootstrap(N_S, ratio, seed, H_D, n_boot=200, group=np.round(H_D / N_S, 6))
     assert lo < hi
     assert lo - 0.05 < 1.2 < hi + 0.05
 

@@ -93,14 +93,15 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
             ratio = sub["H_f_over_H_i"].values.ravel()
             N_S = sub["N_S"].values.ravel()
             seed_idx = np.broadcast_to(sub["seed"].values, sub["N_S"].shape).ravel()
+            s_idx = np.broadcast_to(sub["S_i"].values[:, None], sub["N_S"].shape).ravel()
             H_d = float(np.nanmean(sub["H_i"].values)) / geo["d"] if np.isfinite(
                 sub["H_i"].values).any() else np.nan
-            r = fit.critical_spacing(N_S, ratio, H_d, gamma, min_points)
+            r = fit.critical_spacing(N_S, ratio, H_d, gamma, min_points, group=s_idx)
             for k in names:
                 res[k][i, j] = r[k]
             npts[i, j], reason[i, j] = r["n_points"], r["reason"]
             res["boot_lo"][i, j], res["boot_hi"][i, j] = fit.bootstrap(
-                N_S, ratio, seed_idx, H_d, gamma, n_boot)
+                N_S, ratio, seed_idx, H_d, gamma, n_boot, group=s_idx, min_points=min_points)
     th = theory.critical_spacing(mus[:, None], Bs[None, :], geo["rho_g"], geo["g"], geo["H_i"],
                                  geo["R_mold"], geo["h"], phi_rlp)
     d = geo["d"]
