@@ -100,4 +100,4 @@ np.testing.assert_array_equal(a["H_i"].values, b["H_i"].values)
 print("SLURM outputs match the local run:", a["H_f_over_H_i"].values.ravel().round(3))
 PYCODE
 [ -f "$TMP/slurm.conf.orig" ] && cp "$TMP/slurm.conf.orig" /etc/slurm/slurm.conf
-echo "slurm test: 1 passed, 0 failed"
+echo "slurm: 1 passed, 0 failed"
