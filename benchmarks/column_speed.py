@@ -2,9 +2,9 @@
 
 Runs the full protocol at the default (standard) numerics for S_i = 1 d and 2 d, on
 1 and 2 MPI ranks, one after the other so each has the machine to itself, and projects
-the cost of the paper-faithful reference numerics from their measured throughput on a
-short run (a full reference column is about an hour). Prints a table and writes
-results/benchmarks/column_speed.json.
+the cost of the paper-faithful reference numerics (a full reference column is about an
+hour): its steps for the whole protocol x its particles, at the particle-steps/s measured
+here. Prints a table and writes results/benchmarks/column_speed.json.
 
     python benchmarks/column_speed.py [--quick]
 """
@@ -16,7 +16,7 @@ import json
 import tempfile
 from pathlib import Path
 
-from elastogranular import cli, presets, record, runner
+from elastogranular import cli, record, runner, scene, timestep
 
 
 def one(sweep, ranks, workdir, **overrides):
@@ -46,16 +46,24 @@ def main():
                 r["preset"] = "standard"
                 rows.append(r)
                 print(json.dumps(r), flush=True)
-        # Reference numerics: measure throughput on a short run, project the full protocol.
-        ref = presets.numerics("reference")
-        short = {"preset": "reference", "t_pour_max": 0.01, "t_relax": 0.0, "lift_speed": 0.0,
-                 "t_settle_max": 0.01, "ke_rest": 0.0}
-        r = one({"mu": 0.4, "B": 0.166, "S_i": 1.0, "seed": 1}, 1, Path(tmp) / "ref", **short)
-        t_full = (0.3 + ref["t_relax"] + (0.16 + 0.0115) / ref["lift_speed"] + 1.0)
-        r.update(preset="reference (projected)", simulated_s=t_full,
-                 steps=t_full / r["dt"], wall_s=t_full / r["dt"] / r["steps_per_s"])
-        r["core_s"] = r["wall_s"]
-        rows.append(r)
+    # Reference numerics: a full paper-faithful column costs about an hour, so its cost is
+    # projected: its step count for the whole protocol (dt from the reference preset) times
+    # its particle count, at the particle-steps/s measured above for the standard column.
+    ref_p = cli.resolve({"preset": "reference"}, {"mu": 0.4, "B": 0.166, "S_i": 1.0, "seed": 1})
+    ref_dt = timestep.choose(scene.build_column(ref_p))["dt"]
+    std1 = rows[0]
+    n_ref = std1["particles"] - len(scene.build_column(
+        cli.resolve({}, {"mu": 0.4, "B": 0.166, "S_i": 1.0, "seed": 1})).loops.positions) + len(
+        scene.build_column(ref_p).loops.positions)
+    lift = ref_p["H_i"] + ref_p["d"]  # the mold's travel [m]
+    std_lift = cli.resolve({}, {"mu": 0.4, "B": 0.166, "S_i": 1.0, "seed": 1})["lift_speed"]
+    t_full = std1["simulated_s"] - lift / std_lift + lift / ref_p["lift_speed"]
+    steps = t_full / ref_dt
+    wall = n_ref * steps / std1["particle_steps_per_s"]
+    rows.append({"preset": "reference (projected)", "S_i_d": 1.0, "ranks": 1, "dt": ref_dt,
+                 "steps": steps, "wall_s": wall, "core_s": wall, "particles": n_ref,
+                 "steps_per_s": steps / wall, "particle_steps_per_s": std1["particle_steps_per_s"],
+                 "simulated_s": t_full, "H_f_over_H_i": float("nan"), "status": "projected"})
     hdr = (f"{'preset':<22}{'S_i/d':>6}{'ranks':>6}{'dt [s]':>10}{'steps':>10}{'wall [s]':>10}"
            f"{'core-min':>9}{'steps/s':>10}{'part-steps/s':>14}{'H_f/H_i':>8}")
     print(hdr)
@@ -68,7 +76,8 @@ def main():
     if (1.0, 2) in std:
         for S in (1.0, 2.0):
             print(f"speed-up 1 -> 2 ranks at S_i = {S:g} d: "
-                  f"{std[(S, 1)]['wall_s'] / std[(S, 2)]['wall_s']:.2f}x")
+                  f"{std[(S, 2)]['steps_per_s'] / std[(S, 1)]['steps_per_s']:.2f}x in steps/s "
+                  "(runs on different rank counts diverge, so their step counts differ)")
     print(f"reference / standard cost (S_i = 1 d, 1 rank): "
           f"{rows[-1]['core_s'] / std[(1.0, 1)]['core_s']:.0f}x (reference projected)")
     out = Path("results/benchmarks/column_speed.json")

@@ -1,4 +1,4 @@
-# Default study: a real, small sweep sized to finish in about a quarter of an hour on
+# Default study: a real, small sweep (54 columns) sized to finish in under 20 minutes on
 # 2 cores. Units: SI, except S_i in units of the grain diameter d. Every key is checked
 # against workflow/schemas/config.schema.yaml (ranges and defaults live there and in
 # src/elastogranular/params.py).
