@@ -16,6 +16,8 @@ import json
 import tempfile
 from pathlib import Path
 
+import _output  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
+
 from elastogranular import cli, record, runner, scene, timestep
 
 
@@ -80,9 +82,7 @@ def main():
                   "(runs on different rank counts diverge, so their step counts differ)")
     print(f"reference / standard cost (S_i = 1 d, 1 rank): "
           f"{rows[-1]['core_s'] / std[(1.0, 1)]['core_s']:.0f}x (reference projected)")
-    out = Path("results/benchmarks/column_speed.json")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(rows, indent=2))
+    _output.write("column_speed", rows)
 
 
 if __name__ == "__main__":

@@ -11,9 +11,10 @@ side by side. Prints a table and writes results/benchmarks/mpi_scaling.json.
 
 from __future__ import annotations
 
-import json
 import tempfile
 from pathlib import Path
+
+import _output  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
 
 from elastogranular import cli, record, runner
 
@@ -43,9 +44,7 @@ def main():
     for r in rows[1:]:
         print(f"speed-up vs 1 rank, 1 thread: ranks {r['ranks']} threads {r['threads']}: "
               f"{r['steps_per_s'] / base:.2f}x (steps/s)")
-    out = Path("results/benchmarks/mpi_scaling.json")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(rows, indent=2))
+    _output.write("mpi_scaling", rows)
 
 
 if __name__ == "__main__":

@@ -12,7 +12,6 @@ criterion is safe without being wasteful.
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import sys
 import tempfile
@@ -20,6 +19,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
+import _output  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
 from hard_cases import CASES  # noqa: E402
 
 from elastogranular import cli, record, runner, scene, timestep  # noqa: E402
@@ -68,9 +68,7 @@ def main():
     for r in rows:
         print(f"| {r['case']} | {r['dt_auto']:.2e} | {r['limited_by']} | {r['dt_max']:.2e} | "
               f"{r['dt_max'] / r['dt_auto']:.1f}x {r['note']} |")
-    out = Path("results/benchmarks/stability_margin.json")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(rows, indent=2))
+    _output.write("stability_margin", rows)
 
 
 if __name__ == "__main__":
