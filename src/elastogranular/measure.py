@@ -31,34 +31,13 @@ def loop_heights(bead_xyz: np.ndarray, loop: np.ndarray) -> np.ndarray:
     return np.array([bead_xyz[loop == k, 2].mean() for k in ids])
 
 
-def loop_bending_amplitude(bead_xyz: np.ndarray, loop: np.ndarray) -> np.ndarray:
-    """Per loop: largest vertical deviation of a bead from the loop's mean height."""
-    ids = np.unique(loop)
-    return np.array([np.abs(bead_xyz[loop == k, 2] - bead_xyz[loop == k, 2].mean()).max()
-                     for k in ids])
-
-
-def bond_strain(xyz: np.ndarray, bonds: np.ndarray, r0: float) -> float:
-    """Largest |r - r0| / r0 over the bonds (positions indexed like bonds)."""
-    if len(bonds) == 0:
-        return 0.0
-    r = np.linalg.norm(xyz[bonds[:, 0]] - xyz[bonds[:, 1]], axis=1)
-    return float(np.abs(r - r0).max() / r0)
-
-
-def max_overlap(xyz: np.ndarray, radius: np.ndarray, exclude_pairs: set | None = None) -> float:
+def max_overlap(xyz: np.ndarray, radius: np.ndarray) -> float:
     """Largest overlap (r_i + r_j - |x_i - x_j|) of any contact, in metres (0 if none)."""
     if len(xyz) < 2:
         return 0.0
-    tree = cKDTree(xyz)
-    pairs = tree.query_pairs(2 * radius.max(), output_type="ndarray")
+    pairs = cKDTree(xyz).query_pairs(2 * radius.max(), output_type="ndarray")
     if len(pairs) == 0:
         return 0.0
-    if exclude_pairs:
-        keep = np.array([(a, b) not in exclude_pairs for a, b in pairs], dtype=bool)
-        pairs = pairs[keep]
-        if len(pairs) == 0:
-            return 0.0
     dist = np.linalg.norm(xyz[pairs[:, 0]] - xyz[pairs[:, 1]], axis=1)
     ov = radius[pairs[:, 0]] + radius[pairs[:, 1]] - dist
     return float(max(ov.max(), 0.0))

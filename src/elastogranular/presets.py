@@ -4,7 +4,7 @@
   stiffness Y = E_l*pi*h/8, mold lifted at 20 mm/s); dt ~ 8e-7 s, set by the bonds:
   about an hour per paper-size column on one core.
 - standard (the default): beads at 2h carrying the string's EI, EA/10 and 15x inertia,
-  mold at 0.2 m/s; dt ~ 1e-5 s, set by the grains' Rayleigh time: about half a
+  mold at 0.2 m/s; dt ~ 9e-6 s, set by the loop beads: about half a
   core-minute per paper-size column.
 - fast: softened grains (E_g x 0.01), beads at 3h, instant-ish lift, loose rest
   criterion: for exploration and tests; its error against reference is measured, not
