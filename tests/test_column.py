@@ -52,6 +52,9 @@ def test_same_seed_same_result_and_record_round_trip(tmp_path, small, standing):
     assert float(again["steps"]) > 0 and float(again["wall_time"]) > 0
     assert again["H_top"].attrs["units"] == "m"
     assert again.sizes["loop"] == int(again["n_loops"])
+    effects = again.attrs["effects"]
+    assert "rolling_friction" in effects and "mold_lift" in effects
+    assert "drop_impact" not in effects
 
 
 def test_loop_beads_do_not_spin(standing):

@@ -17,6 +17,9 @@ def run(tmp_path, **vals):
 def test_hard_case_is_healthy(tmp_path, name):
     ds = run(tmp_path, **CASES[name])
     assert ds.attrs["status"] == "ok", ds.attrs["status"]
+    if name == "frictionless":  # the record says which effects were switched on
+        assert "sliding_friction" not in ds.attrs["effects"]
+        assert "rolling_friction" not in ds.attrs["effects"]
     assert float(ds["lost_atoms"]) == 0
     assert np.isfinite(float(ds["H_f"])) and float(ds["H_f"]) >= 0  # 0: all grains left
     assert float(ds["max_bond_strain"]) < lammps_input.STRAIN_BOUND

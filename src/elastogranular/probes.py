@@ -27,11 +27,9 @@ create_box 1 box
 
 
 def _grain_model(p: dict) -> str:
-    E = p["E_g"] * p["E_g_scale"]
-    nu = p["nu_g"]
-    K_t = 4 * E / (2 * (2 - nu) * (1 + nu))
-    return lammps_input.contact_model(E, p["e_g"], nu, p["mu"], p["k_r_ratio"] * K_t,
-                                      p["gamma_r"], p["mu"] * p["mu_r_ratio"])
+    E, _, K_r = scene.grain_stiffness(p)
+    return lammps_input.contact_model(E, p["e_g"], p["nu_g"], p["mu"], K_r, p["gamma_r"],
+                                      p["mu"] * p["mu_r_ratio"])
 
 
 def restitution(p: dict, v0: float, dt: float, workdir) -> float:

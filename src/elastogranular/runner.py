@@ -252,10 +252,7 @@ def run_column(values: dict, out_dir: str | os.PathLike, ranks: int = 1, threads
         "K_t": sc.K_t,
         "K_r": sc.K_r,
         "beads_spin": 0,
-        "effects": ["gravity", "grain_contact", "sliding_friction", "rolling_friction",
-                    "twisting_friction", "floor", "mold_lift" if p["lift_speed"] > 0
-                    else "mold_instant_removal", "loops_stretching", "loops_bending",
-                    "settle_stop"],
+        "effects": _effects(p, sc),
     }
     scal = {"dt": dt, "wall_time": wall, "core_seconds": wall * ranks * threads,
             "steps": steps, "n_loops": len(sc.loops.heights),
@@ -284,11 +281,30 @@ def run_column(values: dict, out_dir: str | os.PathLike, ranks: int = 1, threads
     if not keep_files:
         shutil.rmtree(work, ignore_errors=True)
     else:
-        for f in ("data.lmp",):
-            (work / f).unlink(missing_ok=True)
+        (work / "data.lmp").unlink(missing_ok=True)  # large and rebuilt from the parameters
     progress(f"[{label}] {status}: H_f/H_i = {scal.get('H_f_over_H_i', np.nan):.3f}, "
              f"{steps} steps in {wall:.1f} s wall")
     return record.write(ds, rec_path)
+
+
+def _effects(p: dict, sc: scene.ColumnScene) -> list[str]:
+    """The effects the generated input switches on (as lammps_input.contact_model decides)."""
+    mu_r = p["mu"] * p["mu_r_ratio"]
+    on = {
+        "gravity": p["g"] > 0,
+        "grain_contact": True,
+        "sliding_friction": p["mu"] > 0,
+        "rolling_friction": mu_r > 0 and sc.K_r > 0,
+        "twisting_friction": p["mu"] > 0,
+        "floor": True,
+        "mold_lift": p["lift_speed"] > 0,
+        "mold_instant_removal": p["lift_speed"] == 0,
+        "drop_impact": p["drop_height"] > 0,
+        "loops_stretching": len(sc.loops.bonds) > 0,
+        "loops_bending": sc.loops.angle_b > 0,
+        "settle_stop": p["ke_rest"] > 0,
+    }
+    return [k for k, v in on.items() if v]
 
 
 def _measure(sc: scene.ColumnScene, work: Path) -> dict:

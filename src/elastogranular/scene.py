@@ -131,14 +131,20 @@ def grain_lattice(p: dict, n: int, rng: np.random.Generator) -> np.ndarray:
     return allp[:n]
 
 
+def grain_stiffness(p: dict) -> tuple[float, float, float]:
+    """Contact modulus after softening, the paper's K_t = 4E/(2(2-nu)(1+nu)), and K_r."""
+    E = p["E_g"] * p["E_g_scale"]
+    nu = p["nu_g"]
+    K_t = 4 * E / (2 * (2 - nu) * (1 + nu))
+    return E, K_t, p["k_r_ratio"] * K_t
+
+
 def build_column(p: dict) -> ColumnScene:
     """The paper's column scene from validated parameters (see params.validate)."""
     rng = np.random.default_rng(p["seed"])
     n = int(math.ceil(grains_needed(p) * p["fill_overfill"]))
     grains = grain_lattice(p, n, rng)
-    E = p["E_g"] * p["E_g_scale"]
-    nu = p["nu_g"]
-    K_t = 4 * E / (2 * (2 - nu) * (1 + nu))
+    E, K_t, K_r = grain_stiffness(p)
     return ColumnScene(
         params=dict(p),
         grains=grains,
@@ -146,5 +152,5 @@ def build_column(p: dict) -> ColumnScene:
         grain_mass=p["rho_g"] * math.pi / 6 * p["d"] ** 3,
         E_contact=E,
         K_t=K_t,
-        K_r=p["k_r_ratio"] * K_t,
+        K_r=K_r,
     )
