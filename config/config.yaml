@@ -25,6 +25,12 @@ fit:
   min_points: 3            # collapsed points (H_f < gamma H_i) needed for a fit [1]
   n_boot: 400              # seed-bootstrap resamples for the S_c interval [1]
 
+snapshots:                 # final columns across S_i (the paper's Fig. 1a), from the grid's runs
+  mu: 0.3                  # which runs: this mu [1], B [J] and seed, every S_i
+  B: 0.166
+  seed: 1
+  renderer: auto           # auto (OVITO if installed, else matplotlib) | ovito | matplotlib
+
 figures:
   common:                  # style shared by every figure
     width_in: 3.4          # figure width [inch] (one journal column)
@@ -35,3 +41,43 @@ figures:
   heights_vs_spacings: {}  # per-figure overrides of common
   critical_vs_alpha: {}
   sim_vs_theory: {}
+
+scenes:                    # side studies; each is its own target: snakemake --cores 2 <name>
+  rigid_rings:             # the column with rigid rings (the paper's acrylic rings): 36 runs
+    mu: [0.1, 0.3, 0.55]   # sliding friction [1]
+    S_i: [1.0, 1.5, 2.0, 2.5, 3.0, 4.0]   # initial ring spacing [d]
+    seeds: [1, 2]          # packing seeds [1]
+    scene: {}              # physical overrides for this scene only [SI]
+    numerics: {}           # numerics overrides for this scene only
+  pedestal:                # column on a pedestal of its diameter; S_i > S_c: 4 runs
+    mu: [0.3, 0.55]        # [1]; each also in grid.mu (S_c comes from the main study)
+    B: [0.166]             # [J]; each also in grid.B
+    S_i: [4.0]             # initial loop spacing [d] (the paper: ~3.6 S_c)
+    seeds: [1, 2]          # [1]
+    scene: {}
+    numerics: {}
+  pile:                    # no loops: angle of repose vs mu (mu_r = mu_s): 10 runs
+    mu: [0.1, 0.2, 0.3, 0.4, 0.55]   # [1]
+    seeds: [1, 2]          # [1]
+    scene:
+      R_mold: 0.06         # [m] a wider mold: 2.25x the grains, a heap with a longer flank
+    numerics:
+      lift_speed: 0.02     # [m/s] the paper's quasi-static lift: a heaped pile, not a slump
+  ring_compression:        # one loop pinched by two point forces (Appendix B): 1 run
+    B: 0.166               # loop bending coefficient [J]
+    scene: {}              # e.g. ring_load_max: 150 (largest F l^2/EI [1])
+    numerics: {}
+
+loop_bending:              # the paper's Fig. 4a-e: loop bending vs H, R, d, h, one at a time
+  mu: 0.3                  # sliding friction [1] (alpha ~ 17 deg)
+  B: 0.166                 # bending coefficient [J], fixed while h varies
+  S_i: 0.6                 # loop spacing [d]: below S_c, so the columns stand
+  seeds: [1, 2]            # packing seeds [1]
+  base: {H_i: 0.16, R_mold: 0.04, d: 0.0115, h: 0.0015}   # the paper's geometry [m]
+  vary:                    # each moved alone from the base [m]: 9 geometries x 2 seeds
+    H_i: [0.08, 0.32]
+    R_mold: [0.025, 0.06]
+    d: [0.008, 0.016]
+    h: [0.001, 0.0025]
+  scene: {}
+  numerics: {}

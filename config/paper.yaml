@@ -22,6 +22,12 @@ fit:
   min_points: 3            # collapsed points needed [1]
   n_boot: 400              # bootstrap resamples [1]
 
+snapshots:                 # final columns across S_i (the paper's Fig. 1a), from the grid's runs
+  mu: 0.28                  # which runs: this mu [1], B [J] and seed, every S_i
+  B: 0.166
+  seed: 1
+  renderer: auto           # auto (OVITO if installed, else matplotlib) | ovito | matplotlib
+
 figures:
   common:
     width_in: 3.4          # [inch]
@@ -32,3 +38,28 @@ figures:
   heights_vs_spacings: {}
   critical_vs_alpha: {}
   sim_vs_theory: {}
+
+scenes:                    # the paper's other scenes at the same scale
+  rigid_rings:             # acrylic-like rigid rings (Fig. 2c squares): 6 x 9 x 3 runs
+    mu: [0.1, 0.19, 0.28, 0.37, 0.46, 0.55]          # [1]
+    S_i: [0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.5, 3.0, 4.0]   # [d]
+    seeds: [1, 2, 3]       # [1]
+    scene: {}
+    numerics: {}
+  pedestal:                # Fig. 5b: S -> S_c for S_i > S_c
+    mu: [0.28, 0.55]       # [1] (in grid.mu)
+    B: [0.166]             # [J] (in grid.B)
+    S_i: [4.0]             # [d]
+    seeds: [1, 2, 3]       # [1]
+    scene: {}
+    numerics: {}
+  pile:                    # angle of repose vs mu
+    mu: [0.1, 0.19, 0.28, 0.37, 0.46, 0.55]          # [1]
+    seeds: [1, 2, 3]       # [1]
+    scene: {}
+    numerics:
+      lift_speed: 0.02     # [m/s] quasi-static lift
+  ring_compression:        # Appendix B
+    B: 0.166               # [J]
+    scene: {}
+    numerics: {}

@@ -26,6 +26,12 @@ fit:
   min_points: 2            # collapsed points needed [1]
   n_boot: 50               # bootstrap resamples [1]
 
+snapshots:                 # final columns across S_i (the paper's Fig. 1a), from the grid's runs
+  mu: 0.5                  # which runs: this mu [1], B [J] and seed, every S_i
+  B: 0.166
+  seed: 1
+  renderer: auto           # auto (OVITO if installed, else matplotlib) | ovito | matplotlib
+
 figures:
   common:
     width_in: 3.4          # [inch]
@@ -36,3 +42,41 @@ figures:
   heights_vs_spacings: {}
   critical_vs_alpha: {}
   sim_vs_theory: {}
+
+scenes:                    # tiny side studies (each its own target)
+  rigid_rings:
+    mu: [0.5]              # [1]
+    S_i: [1.5, 3.0]        # [d]
+    seeds: [1]             # [1]
+    scene: {}
+    numerics: {}
+  pedestal:
+    mu: [0.5]              # [1] (in grid.mu)
+    B: [0.166]             # [J] (in grid.B)
+    S_i: [2.0]             # [d]
+    seeds: [1]             # [1]
+    scene: {}
+    numerics: {}
+  pile:
+    mu: [0.5]              # [1]
+    seeds: [1]             # [1]
+    scene: {}
+    numerics: {}
+  ring_compression:
+    B: 0.166               # [J]
+    scene: {ring_load_levels: 6}   # load levels [1]
+    numerics: {}
+
+loop_bending:              # tiny bending study: H varied only
+  mu: 0.5                  # [1]
+  B: 0.166                 # [J]
+  S_i: 0.75                # [d]
+  seeds: [1, 2]            # [1]
+  base: {H_i: 0.06, R_mold: 0.025, d: 0.0115, h: 0.0015}   # [m]
+  vary:
+    H_i: [0.09]            # [m]
+    R_mold: []             # (the default study's lists are merged in otherwise)
+    d: []
+    h: []
+  scene: {}
+  numerics: {}

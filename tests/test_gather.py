@@ -13,7 +13,8 @@ def fake_record(path, mu, B, S_i, seed, ratio, status="ok"):
         scal.update(H_i=np.nan, H_f=np.nan, H_f_over_H_i=np.nan)
     ds = record.build(p, scal, {"time": [0, 1], "H_top": [H_i, ratio * H_i],
                                 "n_footprint": [400, 300], "ke_per_grain": [1e-3, 1e-8],
-                                "bond_strain": [0, 1e-3]}, [0.01, 0.02],
+                                "bond_strain": [0, 1e-3]},
+                      {"loop_height_final": ("loop", [0.01, 0.02])},
                       {"status": status, "lammps_version": "test"})
     record.write(ds, path)
 

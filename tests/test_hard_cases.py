@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 from hard_cases import BASE, CASES
 
-from elastogranular import lammps_input, record, runner
+from elastogranular import record, runner
+from elastogranular.effects import grains, loops
 
 pytestmark = pytest.mark.lammps
 
@@ -22,8 +23,8 @@ def test_hard_case_is_healthy(tmp_path, name):
         assert "rolling_friction" not in ds.attrs["effects"]
     assert float(ds["lost_atoms"]) == 0
     assert np.isfinite(float(ds["H_f"])) and float(ds["H_f"]) >= 0  # 0: all grains left
-    assert float(ds["max_bond_strain"]) < lammps_input.STRAIN_BOUND
-    assert float(ds["max_overlap_over_d_run"]) < lammps_input.OVERLAP_BOUND
+    assert float(ds["max_bond_strain"]) < loops.STRAIN_BOUND
+    assert float(ds["max_overlap_over_d_run"]) < grains.OVERLAP_BOUND
     assert np.isfinite(ds["ke_per_grain"].values).all()
     # energy stays bounded: never above what falling from the top of the pour could give
     m_g = 2500 * np.pi / 6 * 0.0115**3 * 9.81

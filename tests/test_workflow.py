@@ -6,6 +6,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 import xarray as xr
 import yaml
@@ -81,7 +82,7 @@ def test_tiny_study_outputs(study):
     assert c["S_c"].attrs["units"] == "m"
     assert c.attrs["theory_H_i"] == 0.06 and c.attrs["theory_phi_rlp"] == 0.55
     assert int(c["n_points"].max()) >= 2
-    for fig in ("heights_vs_spacings", "critical_vs_alpha", "sim_vs_theory"):
+    for fig in ("heights_vs_spacings", "critical_vs_alpha", "sim_vs_theory", "column_snapshots"):
         for ext in ("png", "pdf"):
             f = res / "figures" / f"{fig}.{ext}"
             assert f.stat().st_size > 5000, f
@@ -121,6 +122,48 @@ def test_rerun_scope_fit_setting(study):
         edit_config(study, lambda c: c["fit"].update(gamma=0.9))
     assert jobs == {"fit": 1, "figure_heights_vs_spacings": 1, "figure_critical_vs_alpha": 1,
                     "figure_sim_vs_theory": 1}
+
+
+def test_side_studies_run_from_config(study):
+    """Each scene is reachable from the config by its own target, and runs for real."""
+    targets = ["ring_compression", "pile", "pedestal", "rigid_rings", "loop_bending"]
+    smk(study, "--cores", "2", *targets, "--configfile", "study.yaml")
+    res = study / "results/test"
+    ring = xr.open_dataset(res / "ring_compression.nc")
+    assert ring["F"].attrs["units"] == "N" and ring["Delta"].attrs["units"] == "m"
+    for k in ("ring_radius", "circumference", "EI"):
+        assert k in ring.attrs
+    assert float(abs(ring["relative_error"]).max()) < 0.03
+    rep = xr.open_dataset(res / "repose.nc")
+    assert rep["repose_angle"].attrs["units"] == "degree" and "arctan_mu" in rep
+    ped = xr.open_dataset(res / "pedestal.nc")
+    assert (ped["status"].values == "ok").all() and ped["series_mean_over_d"].ndim == 2
+    rig = xr.open_dataset(res / "rigid_rings/critical_spacing.nc")
+    assert np.isinf(rig["B"].values).all()  # rigid: the theory's beta_he = 0
+    assert float(rig["beta_he"].max()) == 0
+    lb = xr.open_dataset(res / "loop_bending.nc")
+    assert lb.sizes["run"] == 4 and lb["y_tilde"].attrs["units"] == "m"
+    assert np.isfinite(float(lb["slope"].sel(variable="H_i")))  # the varied variable
+    assert np.isnan(float(lb["slope"].sel(variable="R_mold")))  # not varied: no slope
+    for fig in ("ring_compression", "repose_angle", "pedestal_spacings", "rigid_vs_strings",
+                "loop_bending"):
+        assert (res / "figures" / f"{fig}.png").stat().st_size > 5000, fig
+    recs = list((res / "rigid_rings/runs/standard").glob("*/record.nc"))
+    assert len(recs) == 2
+    assert "rigid_rings" in xr.open_dataset(recs[0]).attrs["effects"]
+    assert job_counts(smk(study, "-n", *targets, "--configfile", "study.yaml")) == {}
+
+
+def test_report_bundles_figures_with_captions(study):
+    smk(study, "--report", "report.html", "--configfile", "study.yaml")
+    html = (study / "report.html").read_text(errors="ignore")
+    assert "column_snapshots.png" in html and "sim_vs_theory.png" in html
+    assert "Final columns across S_i" in html  # the caption, with the config filled in
+
+
+def test_run_logs_show_progress(study):
+    log = next((study / "results/test/logs/simulate/standard").glob("*.log")).read_text()
+    assert re.search(r"phase settle at simulated \d+\.\d+ s of at most \d+\.\d+ s", log)
 
 
 def test_paper_config_plans(tmp_path):

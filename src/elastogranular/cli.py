@@ -1,10 +1,13 @@
 """Command line: what the workflow rules call, and what a user runs by hand.
 
   elastogranular run --mu 0.4 --B 0.166 --S-i 1.2 --seed 1 --out DIR [--config FILE]
+  elastogranular run --scene pile --mu 0.3 --seed 1 --out DIR
+  elastogranular run --scene ring_compression --B 0.166 --out DIR
   elastogranular theory --mu 0.3 --B 0.166
   elastogranular gather --grid grid.csv --runs-dir results/runs/standard --out heights.nc
   elastogranular fit --heights heights.nc --out critical_spacing.nc [--gamma 0.9]
-  elastogranular plot {heights_vs_spacings,critical_vs_alpha,sim_vs_theory} ...
+  elastogranular plot {heights_vs_spacings,critical_vs_alpha,sim_vs_theory,...} ...
+  elastogranular collect {repose,ring,pedestal} --rows-json ROWS --runs-dir DIR --out FILE
   elastogranular schema           (JSON schema of scene/numerics, from params.py)
 
 S_i is in units of the grain diameter d everywhere (CLI, config, records, heights.nc).
@@ -40,7 +43,18 @@ def load_run_config(path: str | None) -> dict:
     return cfg
 
 
-def resolve(cfg: dict, sweep: dict, sets: list[str] | None = None) -> dict:
+# The sweep keys each scene depends on (the others are fixed at their defaults).
+SCENE_KEYS = {
+    "column": ("mu", "B", "S_i", "seed"),
+    "pedestal": ("mu", "B", "S_i", "seed"),
+    "rigid_rings": ("mu", "S_i", "seed"),
+    "pile": ("mu", "seed"),
+    "ring_compression": ("B",),
+}
+
+
+def resolve(cfg: dict, sweep: dict, sets: list[str] | None = None, scene: str = "column"
+            ) -> dict:
     """Parameter dict for one run: preset numerics + numerics and scene overrides + sweep."""
     num = presets.numerics(cfg.get("preset", "standard"), cfg.get("numerics") or {})
     vals = {**num, **(cfg.get("scene") or {})}
@@ -50,7 +64,7 @@ def resolve(cfg: dict, sweep: dict, sets: list[str] | None = None) -> dict:
         k, v = s.split("=", 1)
         vals[k] = yaml.safe_load(v)
     vals.update({k: v for k, v in sweep.items() if v is not None})
-    return params.validate(vals)
+    return params.validate(vals, scene)
 
 
 def cmd_run(a) -> int:
@@ -62,13 +76,18 @@ def cmd_run(a) -> int:
     if a.config_json:
         extra = json.loads(a.config_json)
         cfg.update({k: v for k, v in extra.items() if v is not None})
-    p = resolve(cfg, {"mu": a.mu, "B": a.B, "S_i": a.S_i, "seed": a.seed}, a.set)
-    path = runner.run_column(p, a.out, ranks=a.ranks, threads=a.threads, timeout=a.timeout)
+    sweep = {"mu": a.mu, "B": a.B, "S_i": a.S_i, "seed": a.seed}
+    missing = [k for k in SCENE_KEYS[a.scene] if sweep[k] is None]
+    if missing:
+        flags = ", ".join("--" + k.replace("_", "-") for k in missing)
+        raise params.ParameterError(f"scene {a.scene} needs {flags}")
+    p = resolve(cfg, sweep, a.set, a.scene)
+    path = runner.run_scene(p, a.out, scene_kind=a.scene, ranks=a.ranks, threads=a.threads,
+                            timeout=a.timeout)
     ds = record.read(path)
     status = ds.attrs["status"]
-    print(json.dumps({"record": str(path), "status": status,
-                      "H_i": float(ds["H_i"]), "H_f": float(ds["H_f"]),
-                      "H_f_over_H_i": float(ds["H_f_over_H_i"]),
+    print(json.dumps({"record": str(path), "scene": a.scene, "status": status,
+                      **{k: float(ds[k]) for k in record.REQUIRED[a.scene]},
                       "wall_time_s": float(ds["wall_time"]), "steps": int(ds["steps"])}))
     return 0 if status == "ok" or not a.strict else 3
 
@@ -123,7 +142,44 @@ def cmd_plot(a) -> int:
     from . import figures
 
     style = json.loads(a.style) if a.style else {}
-    figures.render(a.figure, a.heights, a.critical, a.out, style)
+    figures.render(a.figure, a.out, style, heights=a.heights, critical=a.critical,
+                   data=a.data, rigid=a.rigid, records=a.records, renderer=a.renderer)
+    return 0
+
+
+def cmd_collect(a) -> int:
+    from . import collect, gather
+
+    rows = json.loads(a.rows_json)
+    paths = [Path(a.runs_dir) / r["run_id"] / "record.nc" for r in rows]
+    cfg = json.loads(a.config_json) if a.config_json else {}
+    if a.study == "repose":
+        ds = collect.repose(rows, paths, cfg)
+        for mu in ds["mu"].values:
+            x = ds.sel(mu=mu)
+            print(f"mu={mu:.3f}: repose angle {float(x.repose_angle_mean):.1f} deg "
+                  f"(seeds {', '.join(f'{v:.1f}' for v in x.repose_angle.values)}), "
+                  f"arctan mu = {float(x.arctan_mu):.1f} deg")
+    elif a.study == "loop_bending":
+        ds = collect.loop_bending(rows, paths, cfg)
+        for v in ds["variable"].values:
+            x = ds.sel(variable=v)
+            print(f"{v}: slope {float(x.slope):.2f} +- {float(x.slope_sigma):.2f} "
+                  f"(of the max: {float(x.slope_of_max):.2f} +- {float(x.slope_of_max_sigma):.2f})"
+                  f", model {float(x.model_slope):g}")
+    elif a.study == "ring":
+        ds = collect.ring(paths[0], cfg)
+        print(f"ring: max |Delta/l sim / elastica - 1| = "
+              f"{100 * ds.attrs['max_abs_relative_error']:.2f} % over F l^2/EI "
+              f"{float(ds.F_l2_over_EI.min()):.3g}..{float(ds.F_l2_over_EI.max()):.3g}")
+    else:
+        ds = collect.pedestal(rows, paths, cfg)
+        for k in range(ds.sizes["run"]):
+            x = ds.isel(run=k)
+            print(f"{str(x.run.values)}: final spacing mean {float(x.spacing_mean_over_d):.3f} d,"
+                  f" median {float(x.spacing_median_over_d):.3f} d, "
+                  f"{int(x.n_removed)} grains fell off, H_f/H_i {float(x.H_f_over_H_i):.3f}")
+    gather.write_netcdf(ds, a.out)
     return 0
 
 
@@ -158,12 +214,16 @@ def parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="elastogranular", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
-    r = sub.add_parser("run", help="simulate one column and write DIR/record.nc")
-    r.add_argument("--mu", type=float, required=True, help="sliding friction mu_s")
-    r.add_argument("--B", type=float, required=True, help="loop bending coefficient [J]")
-    r.add_argument("--S-i", dest="S_i", type=float, required=True,
-                   help="initial loop spacing in units of d")
-    r.add_argument("--seed", type=int, required=True)
+    r = sub.add_parser("run", help="simulate one scene and write DIR/record.nc")
+    r.add_argument("--scene", choices=params.SCENES, default="column",
+                   help="column (default), rigid_rings, pedestal, pile, ring_compression")
+    r.add_argument("--mu", type=float, help="sliding friction mu_s (column, rigid_rings, "
+                   "pedestal, pile)")
+    r.add_argument("--B", type=float, help="loop bending coefficient [J] (column, pedestal, "
+                   "ring_compression)")
+    r.add_argument("--S-i", dest="S_i", type=float,
+                   help="initial loop spacing in units of d (column, rigid_rings, pedestal)")
+    r.add_argument("--seed", type=int, help="packing seed (every scene with grains)")
     r.add_argument("--out", required=True, help="output directory of the run")
     r.add_argument("--config", help="YAML with preset:, scene: and numerics: blocks")
     r.add_argument("--config-json", help="the same blocks as a JSON string (workflow use)")
@@ -201,9 +261,21 @@ def parser() -> argparse.ArgumentParser:
     pl.add_argument("figure")
     pl.add_argument("--heights")
     pl.add_argument("--critical")
+    pl.add_argument("--data", help="a side study's netCDF (ring, repose, pedestal)")
+    pl.add_argument("--rigid", help="critical_spacing.nc of the rigid-ring study")
+    pl.add_argument("--records", help="comma-separated run records (column_snapshots)")
+    pl.add_argument("--renderer", choices=("auto", "ovito", "matplotlib"),
+                    help="column_snapshots renderer (default auto: OVITO if installed)")
     pl.add_argument("--out", required=True, help="output path without extension")
     pl.add_argument("--style", help="JSON style options")
     pl.set_defaults(func=cmd_plot)
+    co = sub.add_parser("collect", help="side-study records -> one netCDF")
+    co.add_argument("study", choices=("repose", "ring", "pedestal", "loop_bending"))
+    co.add_argument("--rows-json", required=True, help="runs as a JSON list (run_id, mu, ...)")
+    co.add_argument("--runs-dir", required=True)
+    co.add_argument("--config-json", help="the study config as JSON (provenance)")
+    co.add_argument("--out", required=True)
+    co.set_defaults(func=cmd_collect)
     pt = sub.add_parser("params", help="print the parameter table (markdown)")
     pt.set_defaults(func=cmd_params)
     s = sub.add_parser("schema", help="print the JSON schema of scene/numerics keys")

@@ -41,3 +41,129 @@ def max_overlap(xyz: np.ndarray, radius: np.ndarray) -> float:
     dist = np.linalg.norm(xyz[pairs[:, 0]] - xyz[pairs[:, 1]], axis=1)
     ov = radius[pairs[:, 0]] + radius[pairs[:, 1]] - dist
     return float(max(ov.max(), 0.0))
+
+
+def surface_profile(grains_xyz: np.ndarray, d: float, n_sectors: int = 8, width: float = 0.5
+                    ) -> tuple[np.ndarray, np.ndarray]:
+    """Heap surface: (bin centres r, surface height) in radial bins of ``width`` d.
+
+    The surface in a bin is the highest grain top (z + d/2) in each of ``n_sectors``
+    angular sectors, median over the sectors that hold grains (so one stray grain does not
+    make a surface).
+    """
+    if len(grains_xyz) == 0:
+        return np.zeros(0), np.zeros(0)
+    w = width * d
+    r = np.hypot(grains_xyz[:, 0], grains_xyz[:, 1])
+    phi = np.arctan2(grains_xyz[:, 1], grains_xyz[:, 0])
+    top = grains_xyz[:, 2] + d / 2
+    rb = (r // w).astype(int)
+    sb = ((phi + np.pi) / (2 * np.pi) * n_sectors).astype(int) % n_sectors
+    nb = rb.max() + 1
+    surf = np.full((nb, n_sectors), np.nan)
+    np.fmax.at(surf, (rb, sb), top)
+    prof = np.array([np.median(row[np.isfinite(row)]) if np.isfinite(row).any() else np.nan
+                     for row in surf])
+    return (np.arange(nb) + 0.5) * w, prof
+
+
+def repose_angle(grains_xyz: np.ndarray, d: float, lo: float = 1.5, hi: float = 0.8
+                 ) -> dict:
+    """Angle of repose of a heap: the surface slope where it is a slope.
+
+    A straight line is fitted to the surface profile (surface_profile) on the flank: from
+    the apex outwards, the contiguous bins whose height lies between ``lo`` d (above the
+    single layer of grains at the toe) and ``hi`` times the apex height (below the rounded
+    apex). Returns alpha [rad], its standard error, the apex height and the number of bins
+    fitted (alpha is NaN with fewer than 4: a heap too flat or too small to have a flank).
+    """
+    r, s = surface_profile(grains_xyz, d)
+    ok = np.isfinite(s)
+    out = {"alpha": np.nan, "alpha_sigma": np.nan, "apex": float(np.nanmax(s)) if ok.any()
+           else 0.0, "n_bins": 0}
+    if not ok.any():
+        return out
+    i_apex = int(np.nanargmax(s))
+    idx = []
+    for i in range(i_apex, len(s)):
+        if not ok[i] or s[i] < lo * d:
+            break
+        if s[i] <= hi * out["apex"]:
+            idx.append(i)
+    out["n_bins"] = len(idx)
+    if len(idx) < 4:
+        return out
+    (slope, _), cov = np.polyfit(r[idx], s[idx], 1, cov=True)
+    out["alpha"] = float(np.arctan(-slope))
+    out["alpha_sigma"] = float(np.sqrt(cov[0, 0]) / (1 + slope**2))
+    return out
+
+
+def loop_spacings(bead_xyz: np.ndarray, loop: np.ndarray, n_sectors: int = 8) -> np.ndarray:
+    """Local spacings between adjacent loops, in ``n_sectors`` angular sectors.
+
+    Each loop's beads are averaged per sector (the loop's local height there); a spacing
+    is the difference between neighbouring loops (ordered by height) in the same sector,
+    as the paper measures S_f at several points around the circumference. Loops that
+    fell below the column's foot (z < 0) are left out.
+    """
+    phi = np.arctan2(bead_xyz[:, 1], bead_xyz[:, 0])
+    sb = ((phi + np.pi) / (2 * np.pi) * n_sectors).astype(int) % n_sectors
+    z = []
+    for k in np.unique(loop):
+        m = loop == k
+        zk = np.array([bead_xyz[m & (sb == j), 2].mean() if (m & (sb == j)).any() else np.nan
+                       for j in range(n_sectors)])
+        if np.nanmean(zk) >= 0:
+            z.append(zk)
+    if len(z) < 2:
+        return np.zeros(0)
+    z = np.array(z)
+    z = z[np.argsort(np.nanmean(z, axis=1))]
+    s = np.diff(z, axis=0).ravel()
+    return s[np.isfinite(s)]
+
+
+def loop_bending(bead_xyz: np.ndarray, loop: np.ndarray) -> dict[str, np.ndarray]:
+    """Out-of-plane bending of each loop: amplitude and dominant wavelength along the ring.
+
+    A loop's mean plane is the least-squares plane z = a + b x + c y through its beads
+    (this removes the loop's height and tilt, which are not bending); its bending amplitude
+    y~ is the largest |z - plane| of its beads (a grain bends a loop locally, so the peak is
+    what the model's y~ describes). The deviation, ordered by angle around the ring, is
+    Fourier-analysed: the dominant mode m >= 2 (modes 0 and 1 are height and tilt) gives
+    the bending wavelength 2 pi r / m, r the loop's mean radius. Returns arrays per loop
+    (ordered by mean height): z_mean, y_tilde, mode, wavelength, radius, and the profiles
+    (angle, deviation) as lists.
+    """
+    out = {k: [] for k in ("z_mean", "y_tilde", "mode", "wavelength", "radius", "phi", "dev")}
+    for k in np.unique(loop):
+        p = bead_xyz[loop == k]
+        A = np.column_stack([np.ones(len(p)), p[:, 0], p[:, 1]])
+        coef, *_ = np.linalg.lstsq(A, p[:, 2], rcond=None)
+        dev = p[:, 2] - A @ coef
+        phi = np.mod(np.arctan2(p[:, 1] - p[:, 1].mean(), p[:, 0] - p[:, 0].mean()), 2 * np.pi)
+        o = np.argsort(phi)
+        spec = np.abs(np.fft.rfft(dev[o]))
+        m = int(np.argmax(spec[2:]) + 2) if len(spec) > 2 else 0
+        r = float(np.hypot(p[:, 0] - p[:, 0].mean(), p[:, 1] - p[:, 1].mean()).mean())
+        out["z_mean"].append(float(p[:, 2].mean()))
+        out["y_tilde"].append(float(np.abs(dev).max()))
+        out["mode"].append(m)
+        out["wavelength"].append(2 * np.pi * r / m if m else np.nan)
+        out["radius"].append(r)
+        out["phi"].append(phi[o])
+        out["dev"].append(dev[o])
+    order = np.argsort(out["z_mean"])
+    return {k: ([v[i] for i in order] if k in ("phi", "dev") else np.asarray(v)[order])
+            for k, v in out.items()}
+
+
+def loglog_slope(x: np.ndarray, y: np.ndarray) -> tuple[float, float]:
+    """Least-squares slope of log y against log x and its standard error (NaN if < 4)."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    ok = np.isfinite(x) & np.isfinite(y) & (x > 0) & (y > 0)
+    if ok.sum() < 4 or len(np.unique(x[ok])) < 2:
+        return np.nan, np.nan
+    (s, _), cov = np.polyfit(np.log(x[ok]), np.log(y[ok]), 1, cov=True)
+    return float(s), float(np.sqrt(cov[0, 0]))

@@ -60,6 +60,10 @@ PHYSICS: dict[str, Param] = {
     "nu_l": _p(0.4, 0.0, 0.49, "1", "loop Poisson ratio (bead contacts)"),
     "rho_l": _p(1150.0, 10.0, 2e4, "kg m-3", "loop material density (string: nylon twine)"),
     "g": _p(9.81, 0.0, 100.0, "m s-2", "gravitational acceleration"),
+    "ring_load_max": _p(250.0, 1.0, 300.0, "1", "ring_compression: largest point load as "
+                        "F l^2/EI (l = circumference; the loaded points meet near 320)"),
+    "ring_load_levels": _p(14, 2, 200, "1", "ring_compression: load levels, geometric from "
+                           "F l^2/EI = 1", kind=int),
     "drop_height": _p(0.0, 0.0, 1.0, "m", "the filled mold is lifted by this much and dropped "
                       "onto the floor before the lift (impact scene; 0 = none)"),
 }
@@ -88,6 +92,7 @@ NUMERICS: dict[str, Param] = {
 }
 
 ALL: dict[str, Param] = {**PHYSICS, **NUMERICS}
+SCENES = ("column", "rigid_rings", "pedestal", "pile", "ring_compression")
 SWEEP_KEYS = ("mu", "B", "S_i", "seed")
 
 
@@ -102,12 +107,15 @@ def _range_text(name: str, p: Param) -> str:
     return f"{lo}{name}{hi}{units}"
 
 
-def validate(values: dict[str, Any]) -> dict[str, Any]:
+def validate(values: dict[str, Any], scene: str = "column") -> dict[str, Any]:
     """Return a complete, checked parameter dict (defaults filled in).
 
     Raises ParameterError naming the key and its allowed range. Cross-parameter
-    constraints (S_i >= h, d < R_mold, ...) are checked too.
+    constraints (S_i >= h, d < R_mold, ...) are checked too, as far as ``scene`` uses
+    them (a pile has no loops; a compressed ring has no grains).
     """
+    if scene not in SCENES:
+        raise ParameterError(f"scene = {scene!r} is unknown; allowed: {list(SCENES)}")
     unknown = sorted(set(values) - set(ALL))
     if unknown:
         raise ParameterError(f"unknown parameter(s) {unknown}; allowed: {sorted(ALL)}")
@@ -115,7 +123,7 @@ def validate(values: dict[str, Any]) -> dict[str, Any]:
     for name, raw in values.items():
         p = ALL[name]
         out[name] = _coerce(name, p, raw)
-    _check_cross(out)
+    _check_cross(out, scene)
     return out
 
 
@@ -143,8 +151,22 @@ def _coerce(name: str, p: Param, raw: Any) -> Any:
     return val
 
 
-def _check_cross(v: dict[str, Any]) -> None:
+def _check_cross(v: dict[str, Any], scene: str = "column") -> None:
     d, h, R = v["d"], v["h"], v["R_mold"]
+    if scene == "ring_compression":
+        if v["B"] <= 0:
+            raise ParameterError("B = 0 leaves nothing to compress: ring_compression needs "
+                                 "0 < B <= 100 [J]")
+        if 2 * h >= R:
+            raise ParameterError(f"h = {h:g} m is too thick for a ring of radius R_mold = "
+                                 f"{R:g} m: allowed h < R_mold/2")
+        return
+    if scene == "pile":
+        if d >= R:
+            raise ParameterError(f"d = {d:g} m does not fit in the mold: allowed d < R_mold")
+        if v["H_i"] < 2 * d:
+            raise ParameterError(f"H_i = {v['H_i']:g} m is too short: allowed H_i >= 2 d")
+        return
     if d >= R - h:
         raise ParameterError(
             f"d = {d:g} m does not fit inside the loops: allowed d < R_mold - h = {R - h:.4g} m"
@@ -163,6 +185,17 @@ def _check_cross(v: dict[str, Any]) -> None:
         )
     if v["H_i"] < 2 * d:
         raise ParameterError(f"H_i = {v['H_i']:g} m is too short: allowed H_i >= 2 d = {2 * d:g} m")
+
+
+def scene_run_id(scene: str, mu: float, B: float, S_i: float, seed: int) -> str:
+    """A run's id within its scene: only the sweep keys the scene depends on."""
+    if scene == "pile":
+        return f"mu{mu:.3f}_s{int(seed)}"
+    if scene == "ring_compression":
+        return f"B{B:.3e}"
+    if scene == "rigid_rings":
+        return f"mu{mu:.3f}_S{S_i:.3f}_s{int(seed)}"
+    return run_id(mu, B, S_i, seed)
 
 
 def run_id(mu: float, B: float, S_i: float, seed: int) -> str:

@@ -45,12 +45,50 @@ SCALARS = {
     "final_ke_per_grain": ("J", "mean grain kinetic energy at the end"),
     "max_bead_omega": ("rad s-1", "largest loop-bead angular velocity (beads do not spin)"),
 }
+# Written only by the scenes that measure them.
+SCENE_SCALARS = {
+    "n_removed": ("1", "grains removed after falling off the pedestal"),
+    "repose_angle": ("degree", "angle of repose of the heap (surface slope fit)"),
+    "repose_angle_sigma": ("degree", "standard error of the repose-angle fit"),
+    "heap_apex": ("m", "heap apex height"),
+    "repose_bins": ("1", "radial bins in the repose-angle fit"),
+    "spacing_mean": ("m", "mean final local spacing between adjacent loops"),
+    "spacing_median": ("m", "median final local spacing between adjacent loops"),
+    "n_spacings": ("1", "local loop spacings measured (adjacent loops x sectors)"),
+    "ring_radius": ("m", "ring centre-line radius R"),
+    "circumference": ("m", "ring circumference l = 2 pi R"),
+    "EI": ("N m2", "ring bending rigidity EI = B h"),
+    "D0": ("m", "unloaded diameter between the loaded beads"),
+    "final_ke_ring": ("J", "ring kinetic energy at the end of the last load level"),
+    "max_Delta": ("m", "largest loaded-diameter shortening"),
+}
+ARRAYS = {
+    "loop_height_final": ("m", "final mean loop height"),
+    "surface_height": ("m", "heap surface height (median over sectors of the top grain)"),
+    "loop_com_z": ("m", "loop centre-of-mass height"),
+    "F": ("N", "applied point force (each of the two opposite loads)"),
+    "Delta": ("m", "shortening of the loaded diameter"),
+}
+COORDS = {
+    "r": ("m", "radial distance from the mold axis (bin centre)"),
+    "loop_time": ("s", "simulated time of the loop heights"),
+}
+# What a scene's run must measure (finite) to count as ok.
+REQUIRED = {
+    "column": ("H_i", "final_ke_per_grain", "max_overlap_over_d", "H_f", "H_f_over_H_i"),
+    "rigid_rings": ("H_i", "final_ke_per_grain", "max_overlap_over_d", "H_f", "H_f_over_H_i"),
+    "pedestal": ("H_i", "final_ke_per_grain", "H_f", "H_f_over_H_i"),  # loops may all fall
+    "pile": ("H_i", "final_ke_per_grain", "H_f", "heap_apex"),  # alpha may be NaN: too flat
+    "ring_compression": ("D0", "max_Delta"),
+}
 SERIES = {
     "H_top": ("m", "column top on the footprint"),
     "n_footprint": ("1", "grains on the footprint"),
     "ke_per_grain": ("J", "mean grain kinetic energy"),
     "bond_strain": ("1", "largest loop bond strain"),
     "overlap_over_d": ("1", "largest grain-grain overlap / d"),
+    "grains_removed": ("1", "grains removed so far after falling off the pedestal"),
+    "D_loaded": ("m", "distance between the two loaded beads"),
 }
 
 
@@ -64,12 +102,16 @@ def _attr(v):
     return v
 
 
-def build(params: dict, scalars: dict, series: dict | None, loop_heights, attrs: dict
+def build(params: dict, scalars: dict, series: dict | None, arrays: dict, attrs: dict
           ) -> xr.Dataset:
+    """``arrays``: name -> (dims, values[, coordinate values]) for names in ARRAYS."""
     ds = xr.Dataset()
     for k, (units, long) in SCALARS.items():
         ds[k] = xr.DataArray(float(scalars.get(k, np.nan)), attrs={"units": units,
                                                                     "long_name": long})
+    for k, (units, long) in SCENE_SCALARS.items():
+        if k in scalars:
+            ds[k] = xr.DataArray(float(scalars[k]), attrs={"units": units, "long_name": long})
     if series is not None and len(series.get("time", [])):
         t = np.asarray(series["time"], float)
         ds = ds.assign_coords(time=("time", t, {"units": "s", "long_name": "simulated time"}))
@@ -77,11 +119,15 @@ def build(params: dict, scalars: dict, series: dict | None, loop_heights, attrs:
             if k in series:
                 ds[k] = ("time", np.asarray(series[k], float), {"units": units,
                                                                 "long_name": long})
-    if loop_heights is not None and len(loop_heights):
-        lh = np.asarray(loop_heights, float)
-        ds = ds.assign_coords(loop=("loop", np.arange(len(lh))))
-        ds["loop_height_final"] = ("loop", lh, {"units": "m",
-                                                "long_name": "final mean loop height"})
+    for k, (dims, vals, *coord) in arrays.items():
+        dims = (dims,) if isinstance(dims, str) else tuple(dims)
+        vals = np.asarray(vals, float)
+        if coord:
+            cu, cl = COORDS[dims[0]]
+            ds = ds.assign_coords({dims[0]: (dims[0], np.asarray(coord[0], float),
+                                             {"units": cu, "long_name": cl})})
+        units, long = ARRAYS[k]
+        ds[k] = (dims, vals, {"units": units, "long_name": long})
     for k, v in params.items():
         ds.attrs[f"param_{k}"] = _attr(v)
     for k, v in attrs.items():

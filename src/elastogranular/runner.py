@@ -22,7 +22,9 @@ from pathlib import Path
 
 import numpy as np
 
-from . import __version__, lammps_input, measure, params, record, scene, timestep
+from . import __version__, lammps_input, measure, params, record, scene, scenes, timestep
+from .effects import grains as fx_grains
+from .effects import loops as fx_loops
 
 
 class RunFailed(RuntimeError):
@@ -93,13 +95,15 @@ def git_commit() -> str:
 
 
 def _read_series(path: Path) -> dict[str, np.ndarray]:
-    names = ["time", "H_top", "n_footprint", "ke_per_grain", "bond_strain", "overlap_over_d"]
+    """The time series a scene's effects print (columns named by the file's title line)."""
     if not path.exists():
-        return {n: np.zeros(0) for n in names}
+        return {"time": np.zeros(0)}
+    lines = path.read_text().splitlines()
+    names = lines[0].lstrip("#").split() if lines else ["time"]
     rows = []
-    for line in path.read_text().splitlines():
+    for line in lines[1:]:
         parts = line.split()
-        if len(parts) != len(names) or line.startswith("#"):
+        if len(parts) != len(names):
             continue
         try:
             rows.append([float(x) for x in parts])
@@ -116,6 +120,7 @@ def _execute(cmd, env, cwd: Path, log: Path, progress: Callable[[str], None], t_
     err = ""
     phase = "start"
     last_report = 0.0
+    t_sim_last = 0.0
     with open(log, "w") as logf:
         with subprocess.Popen(cmd, cwd=cwd, env=env, stdout=subprocess.PIPE,
                               stderr=subprocess.STDOUT, text=True,
@@ -127,12 +132,14 @@ def _execute(cmd, env, cwd: Path, log: Path, progress: Callable[[str], None], t_
                     s = line.strip()
                     if s.startswith("PHASE "):
                         phase = s.split()[1]
-                        progress(f"[{label}] phase {phase}")
+                        progress(f"[{label}] phase {phase} at simulated {t_sim_last:.3f} s of "
+                                 f"at most {t_total:.3f} s, wall {time.perf_counter() - t0:.0f} s")
                     elif s.startswith("ERROR") or "ERROR on proc" in s:
                         err = s
                     else:
                         now = time.perf_counter()
                         t_sim = _thermo_time(s)
+                        t_sim_last = t_sim if t_sim is not None else t_sim_last
                         if t_sim is not None and now - last_report > 5:
                             last_report = now
                             progress(f"[{label}] {phase}: simulated {t_sim:.3f} s of at most "
@@ -150,8 +157,8 @@ def _execute(cmd, env, cwd: Path, log: Path, progress: Callable[[str], None], t_
 HEALTH = {
     "health_nan": "NaN in energies, bond lengths or column height",
     "health_ke": "mean grain kinetic energy above the largest starting potential energy",
-    "health_strain": f"loop bond strain above {lammps_input.STRAIN_BOUND:g}",
-    "health_overlap": f"grain overlap above {lammps_input.OVERLAP_BOUND:g} d",
+    "health_strain": f"loop bond strain above {fx_loops.STRAIN_BOUND:g}",
+    "health_overlap": f"grain overlap above {fx_grains.OVERLAP_BOUND:g} d",
 }
 
 
@@ -172,9 +179,9 @@ def _explain(err: str, dt: float) -> str:
 
 
 def _thermo_time(line: str) -> float | None:
-    """Simulated time from a thermo line (step time atoms ke H nfp strain), else None."""
+    """Simulated time from a thermo line (step time atoms cpu), else None."""
     tok = line.split()
-    if len(tok) != 7 or not tok[0].isdigit():
+    if len(tok) != 4 or not tok[0].isdigit():
         return None
     try:
         return float(tok[1])
@@ -191,17 +198,24 @@ def _kill(proc: subprocess.Popen) -> None:
         proc.wait()
 
 
-def run_column(values: dict, out_dir: str | os.PathLike, ranks: int = 1, threads: int = 1,
-               timeout: float | None = None, progress: Callable[[str], None] | None = None,
-               keep_files: bool = True) -> Path:
+def run_column(values: dict, out_dir: str | os.PathLike, **kw) -> Path:
+    """The main scene: see run_scene."""
+    return run_scene(values, out_dir, scene_kind="column", **kw)
+
+
+def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "column",
+              ranks: int = 1, threads: int = 1, timeout: float | None = None,
+              progress: Callable[[str], None] | None = None, keep_files: bool = True,
+              everything: bool = False) -> Path:
     """Validate, build, simulate, measure; write ``out_dir/record.nc``. Returns its path.
 
     Parameter or timestep errors raise before LAMMPS starts. A LAMMPS failure writes a
-    record with status 'failed: ...' and NaN heights; an interrupt or timeout writes none.
+    record with status 'failed: ...' and NaN results; an interrupt or timeout writes none.
+    ``everything`` switches every effect on (the all-on baseline; benchmarks only).
     """
     progress = progress or (lambda s: print(s, file=sys.stderr, flush=True))
-    p = params.validate(values)
-    sc = scene.build_column(p)
+    p = params.validate(values, scene_kind)
+    sc = scene.build(scene_kind, p)
     ts = timestep.choose(sc)
     dt = ts["dt"]
     out = Path(out_dir)
@@ -213,27 +227,30 @@ def run_column(values: dict, out_dir: str | os.PathLike, ranks: int = 1, threads
     if work.exists():
         shutil.rmtree(work)
     work.mkdir()
-    (work / "data.lmp").write_text(lammps_input.data_file(sc))
-    (work / "in.lmp").write_text(lammps_input.input_script(sc, dt))
-    label = params.run_id(p["mu"], p["B"], p["S_i"], p["seed"])
-    t_lift = (p["H_i"] + p["d"]) / p["lift_speed"] if p["lift_speed"] > 0 else 0.0
-    t_total = p["t_pour_max"] + p["t_relax"] + t_lift + p["t_settle_max"]
-    progress(f"[{label}] dt = {dt:.3g} s (limited by {ts['limited_by']}), "
-             f"{len(sc.grains)} grains poured, {len(sc.loops.positions)} loop beads, "
-             f"{len(sc.loops.heights)} loops, ranks {ranks}, threads {threads}")
+    data, script, effect_names = lammps_input.build(sc, dt, everything)
+    (work / "data.lmp").write_text(data)
+    (work / "in.lmp").write_text(script)
+    label = params.scene_run_id(scene_kind, p["mu"], p["B"], p["S_i"], p["seed"])
+    _, phases = scenes.effects_and_phases(sc, dt, everything)
+    t_total = sum(ph.t_max for ph in phases)
+    progress(f"[{scene_kind} {label}] dt = {dt:.3g} s (limited by {ts['limited_by']}), "
+             f"{len(sc.grains)} grains, {len(sc.loops.positions)} loop beads, "
+             f"{len(sc.loops.heights)} loops, ranks {ranks}, threads {threads}; effects: "
+             f"{' '.join(effect_names)}")
     cmd, env = lammps_command(ranks)
     cmd = cmd + ["-in", "in.lmp", "-log", "none", "-nocite"]
     env["OMP_NUM_THREADS"] = str(threads)
     if threads > 1:
         cmd += ["-sf", "omp", "-pk", "omp", str(threads)]
-    rc, err, wall = _execute(cmd, env, work, out / "lammps.log", progress, t_total, timeout, label)
+    rc, err, wall = _execute(cmd, env, work, out / "lammps.log", progress, t_total, timeout,
+                             f"{scene_kind} {label}")
     log_text = (out / "lammps.log").read_text()
     steps = sum(int(m) for m in re.findall(r"Loop time of \S+ on \d+ procs for (\d+) steps",
                                            log_text))
     series = _read_series(work / "timeseries.txt")
     attrs = {
         "run_id": label,
-        "scene": "column",
+        "scene": scene_kind,
         "package_version": __version__,
         "git_commit": git_commit(),
         "lammps_version": lammps_version(),
@@ -252,62 +269,51 @@ def run_column(values: dict, out_dir: str | os.PathLike, ranks: int = 1, threads
         "K_t": sc.K_t,
         "K_r": sc.K_r,
         "beads_spin": 0,
-        "effects": _effects(p, sc),
+        "effects": effect_names,
+        "all_effects_on": int(everything),
     }
     scal = {"dt": dt, "wall_time": wall, "core_seconds": wall * ranks * threads,
             "steps": steps, "n_loops": len(sc.loops.heights),
-            "n_beads": len(sc.loops.positions), "n_poured": len(sc.grains),
-            "N_S": p["H_i"] / (p["S_i"] * p["d"])}
+            "n_beads": len(sc.loops.positions), "n_poured": len(sc.grains)}
+    if sc.has_loops and scene_kind != "ring_compression":
+        scal["N_S"] = p["H_i"] / (p["S_i"] * p["d"])
     if len(series["time"]):
         scal["simulated_time"] = series["time"][-1]
-        scal["max_bond_strain"] = float(np.nanmax(series["bond_strain"]))
-        scal["max_overlap_over_d_run"] = float(np.nanmax(series["overlap_over_d"]))
+        if "bond_strain" in series:
+            scal["max_bond_strain"] = float(np.nanmax(series["bond_strain"]))
+        if "overlap_over_d" in series:
+            scal["max_overlap_over_d_run"] = float(np.nanmax(series["overlap_over_d"]))
     status = "ok"
-    loop_h = None
+    arrays: dict = {}
     try:
         if rc != 0 or not (work / "final.dump").exists():
             raise RunFailed(_explain(err, dt) or f"LAMMPS exited with code {rc}")
-        scal.update(_measure(sc, work))
-        loop_h = scal.pop("loop_heights")
-        for k in ("H_f", "H_i", "final_ke_per_grain", "max_overlap_over_d"):
+        if scene_kind == "ring_compression":
+            res, arrays = _measure_ring(sc, work)
+        else:
+            res, arrays = _measure_grains(sc, work, dt)
+        scal.update(res)
+        for k in record.REQUIRED[scene_kind]:
             if not math.isfinite(scal[k]):
                 raise RunFailed(f"non-finite {k} at the end of the run")
     except RunFailed as exc:
         status = f"failed: {exc}"
-        for k in ("H_i", "H_f", "H_f_over_H_i", "n_remaining"):
+        for k in record.REQUIRED[scene_kind]:
             scal[k] = np.nan
+        arrays = {}
     attrs["status"] = status
-    ds = record.build(p, scal, series, loop_h, attrs)
+    ds = record.build(p, scal, series, arrays, attrs)
     if not keep_files:
         shutil.rmtree(work, ignore_errors=True)
     else:
         (work / "data.lmp").unlink(missing_ok=True)  # large and rebuilt from the parameters
-    progress(f"[{label}] {status}: H_f/H_i = {scal.get('H_f_over_H_i', np.nan):.3f}, "
+    key = record.REQUIRED[scene_kind][-1]
+    progress(f"[{scene_kind} {label}] {status}: {key} = {scal.get(key, np.nan):.4g}, "
              f"{steps} steps in {wall:.1f} s wall")
     return record.write(ds, rec_path)
 
 
-def _effects(p: dict, sc: scene.ColumnScene) -> list[str]:
-    """The effects the generated input switches on (as lammps_input.contact_model decides)."""
-    mu_r = p["mu"] * p["mu_r_ratio"]
-    on = {
-        "gravity": p["g"] > 0,
-        "grain_contact": True,
-        "sliding_friction": p["mu"] > 0,
-        "rolling_friction": mu_r > 0 and sc.K_r > 0,
-        "twisting_friction": p["mu"] > 0,
-        "floor": True,
-        "mold_lift": p["lift_speed"] > 0,
-        "mold_instant_removal": p["lift_speed"] == 0,
-        "drop_impact": p["drop_height"] > 0,
-        "loops_stretching": len(sc.loops.bonds) > 0,
-        "loops_bending": sc.loops.angle_b > 0,
-        "settle_stop": p["ke_rest"] > 0,
-    }
-    return [k for k, v in on.items() if v]
-
-
-def _measure(sc: scene.ColumnScene, work: Path) -> dict:
+def _measure_grains(sc: scene.Scene, work: Path, dt: float) -> tuple[dict, dict]:
     p = sc.params
     d, R = p["d"], p["R_mold"]
     ini = lammps_input.read_dump(work / "initial.dump")
@@ -324,19 +330,81 @@ def _measure(sc: scene.ColumnScene, work: Path) -> dict:
     om = np.column_stack([fin["omegax"], fin["omegay"], fin["omegaz"]])
     ke = 0.5 * m * (v**2).sum(1) + 0.5 * 0.1 * m * d**2 * (om[gf] ** 2).sum(1)
     grains_f = xyz_f[gf]
-    return {
+    res = {
         "H_i": H_i,
         "H_f": H_f,
         "H_f_over_H_i": H_f / H_i if H_i > 0 else np.nan,
         "n_grains": int(gi.sum()),
         "n_remaining": int(measure.footprint_mask(grains_f, R).sum()),
-        "lost_atoms": int(len(ini["id"]) - len(fin["id"])),
         "max_overlap_over_d": measure.max_overlap(grains_f, np.full(len(grains_f), d / 2)) / d,
         "final_ke_per_grain": float(ke.mean()) if len(ke) else 0.0,
-        "max_bead_omega": float(np.abs(om[bead]).max()) if bead.any() else 0.0,
-        "loop_heights": measure.loop_heights(xyz_f[bead], fin["mol"][bead]) if bead.any()
-        else np.zeros(0),
+        "max_bead_omega": float(np.abs(om[bead]).max()) if bead.any() and not sc.rigid_rings
+        else 0.0,
     }
+    # Atoms deliberately removed (grains fallen off a pedestal) are not lost.
+    removed = _last_series_value(work, "grains_removed")
+    res["n_removed"] = removed
+    res["lost_atoms"] = int(len(ini["id"]) - len(fin["id"]) - removed)
+    arrays = {}
+    if bead.any():
+        arrays["loop_height_final"] = ("loop", measure.loop_heights(xyz_f[bead], fin["mol"][bead]))
+    if sc.kind == "pile":
+        rep = measure.repose_angle(grains_f, d)
+        res.update({"repose_angle": np.degrees(rep["alpha"]),
+                    "repose_angle_sigma": np.degrees(rep["alpha_sigma"]),
+                    "heap_apex": rep["apex"], "repose_bins": rep["n_bins"]})
+        r, s = measure.surface_profile(grains_f, d)
+        arrays["surface_height"] = ("r", s, r)
+    if sc.kind == "pedestal":
+        sp = measure.loop_spacings(xyz_f[bead], fin["mol"][bead])
+        res.update({"spacing_mean": float(sp.mean()) if len(sp) else np.nan,
+                    "spacing_median": float(np.median(sp)) if len(sp) else np.nan,
+                    "n_spacings": len(sp)})
+        t, z = _read_loop_com(work / "loops.txt")
+        if len(t):
+            arrays["loop_com_z"] = (("loop_time", "loop"), z, t * dt)
+    return res, arrays
+
+
+def _last_series_value(work: Path, name: str) -> int:
+    s = _read_series(work / "timeseries.txt")
+    return int(s[name][-1]) if name in s and len(s[name]) else 0
+
+
+def _read_loop_com(path: Path) -> tuple[np.ndarray, np.ndarray]:
+    """Loop centre-of-mass heights from fix ave/time mode vector: (steps, (n_t, n_loops)).
+
+    The file holds blocks of a "<step> <rows>" line followed by "<row> <value>" lines; a
+    block cut short by the end of the run is dropped.
+    """
+    if not path.exists():
+        return np.zeros(0), np.zeros((0, 0))
+    lines = iter([ln for ln in path.read_text().splitlines()
+                  if ln.strip() and not ln.startswith("#")])
+    t, rows = [], []
+    try:
+        for head in lines:
+            step, n = (int(x) for x in head.split())
+            rows.append([float(next(lines).split()[1]) for _ in range(n)])
+            t.append(step)
+    except (StopIteration, ValueError, IndexError):
+        pass
+    n = len(rows[0]) if rows else 0
+    keep = [i for i, r in enumerate(rows[: len(t)]) if len(r) == n]
+    return np.array([t[i] for i in keep], float), np.array([rows[i] for i in keep])
+
+
+def _measure_ring(sc: scene.Scene, work: Path) -> tuple[dict, dict]:
+    """Loaded-diameter shortening per load level (loads.txt) and the ring's constants."""
+    p = sc.params
+    D0 = float((work / "d0.txt").read_text().split()[0])
+    rows = np.array([[float(x) for x in ln.split()] for ln in
+                     (work / "loads.txt").read_text().splitlines() if ln.strip()])
+    F, D = rows[:, 1], rows[:, 2]
+    R = sc.loops.ring_radius
+    res = {"ring_radius": R, "circumference": 2 * math.pi * R, "EI": p["B"] * p["h"],
+           "D0": D0, "final_ke_ring": float(rows[-1, 3]), "max_Delta": float((D0 - D).max())}
+    return res, {"F": ("load", F), "Delta": ("load", D0 - D)}
 
 
 def run_script(script: str, workdir: str | os.PathLike, files: dict[str, str] | None = None,

@@ -1,4 +1,10 @@
-"""The column scene as pure data: grain start positions, loop beads, bonds, angles, materials.
+"""Scenes as pure data: grain start positions, loop beads, bonds, angles, materials.
+
+Scenes (SCENES): ``column`` (the paper's column with flexible loops), ``rigid_rings``
+(the same column with rigid acrylic-like rings), ``pedestal`` (the column on a pedestal
+of its own diameter), ``pile`` (no loops: the grains collapse into a heap) and
+``ring_compression`` (one loop, no grains). Which effects each simulates is decided in
+scenes.py.
 
 Geometry (SI): the mold is a cylinder of inner radius R_mold on the floor z = 0. Loops
 are rings of beads of diameter h whose centre line has radius R_mold - h/2 (they lie
@@ -20,6 +26,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .params import SCENES
+
 
 @dataclass(frozen=True)
 class Loops:
@@ -37,7 +45,8 @@ class Loops:
 
 
 @dataclass(frozen=True)
-class ColumnScene:
+class Scene:
+    kind: str
     params: dict
     grains: np.ndarray  # (n, 3) initial grain centres
     loops: Loops
@@ -45,7 +54,18 @@ class ColumnScene:
     E_contact: float  # grain contact modulus after softening [Pa]
     K_t: float  # paper's tangential stiffness 4E/(2(2-nu)(1+nu)) [Pa]
     K_r: float  # rolling stiffness [N m-1]
+    rigid_rings: bool = False
     extras: dict = field(default_factory=dict)
+
+    @property
+    def has_loops(self) -> bool:
+        return len(self.loops.positions) > 0
+
+    @property
+    def has_grains(self) -> bool:
+        return len(self.grains) > 0
+
+
 
 
 def loop_heights(H_i: float, spacing: float) -> np.ndarray:
@@ -54,7 +74,9 @@ def loop_heights(H_i: float, spacing: float) -> np.ndarray:
     return spacing * np.arange(1, n + 1)
 
 
-def build_loops(p: dict) -> Loops:
+def build_loops(p: dict, heights: np.ndarray | None = None, rigid: bool = False) -> Loops:
+    """Loops at ``heights`` (default: every S_i below H_i). Rigid rings keep their beads'
+    real mass (the body, not a bead, is what moves) and carry no bonds or angles."""
     h, R = p["h"], p["R_mold"]
     ring_radius = R - h / 2
     circumference = 2 * math.pi * ring_radius
@@ -62,7 +84,8 @@ def build_loops(p: dict) -> Loops:
     n_per += n_per % 2  # even: opposite beads exist (symmetric pinch, Appendix B)
     # Chord between neighbours on the ring = actual bond rest length.
     r0 = 2 * ring_radius * math.sin(math.pi / n_per)
-    heights = loop_heights(p["H_i"], p["S_i"] * p["d"])
+    if heights is None:
+        heights = loop_heights(p["H_i"], p["S_i"] * p["d"])
     phi = 2 * math.pi * np.arange(n_per) / n_per
     ring = np.column_stack([ring_radius * np.cos(phi), ring_radius * np.sin(phi)])
     pos, idx, bonds, angles = [], [], [], []
@@ -77,19 +100,19 @@ def build_loops(p: dict) -> Loops:
     area = math.pi * h**2 / 4
     EA = p["E_l"] * area * p["bond_stiffness_scale"]
     EI = p["B"] * h
-    bead_mass = p["rho_l"] * area * r0 * p["bead_mass_scale"]
+    bead_mass = p["rho_l"] * area * r0 * (1.0 if rigid else p["bead_mass_scale"])
     bead_volume = math.pi / 6 * h**3
     empty = np.zeros((0, 3))
     return Loops(
         positions=np.vstack(pos) if pos else empty,
         loop_index=np.concatenate(idx) if idx else np.zeros(0, int),
-        bonds=np.vstack(bonds) if bonds else np.zeros((0, 2), int),
-        angles=np.vstack(angles) if angles else np.zeros((0, 3), int),
+        bonds=np.vstack(bonds) if bonds and not rigid else np.zeros((0, 2), int),
+        angles=np.vstack(angles) if angles and not rigid else np.zeros((0, 3), int),
         heights=heights,
         r0=r0,
         ring_radius=ring_radius,
-        bond_k=EA / (2 * r0),
-        angle_b=EI / r0,
+        bond_k=0.0 if rigid else EA / (2 * r0),
+        angle_b=0.0 if rigid else EI / r0,
         bead_mass=bead_mass,
         bead_density=bead_mass / bead_volume,
     )
@@ -101,7 +124,8 @@ def grains_needed(p: dict, packing: float = 0.58) -> int:
     return int(math.ceil(packing * vol / (math.pi / 6 * p["d"] ** 3)))
 
 
-def grain_lattice(p: dict, n: int, rng: np.random.Generator) -> np.ndarray:
+def grain_lattice(p: dict, n: int, rng: np.random.Generator, inner: float | None = None
+                  ) -> np.ndarray:
     """n grains on a jittered cubic lattice inside the loops, from the floor upwards.
 
     Spacing 1.1 d with jitter below 0.05 d keeps every pair apart; the layer
@@ -110,7 +134,8 @@ def grain_lattice(p: dict, n: int, rng: np.random.Generator) -> np.ndarray:
     """
     d = p["d"]
     a = 1.1 * d
-    r_max = p["R_mold"] - p["h"] - 0.55 * d
+    inner = p["R_mold"] - p["h"] if inner is None else inner  # the wall the grains fill
+    r_max = inner - 0.55 * d
     m = int(math.ceil(r_max / a))
     gx, gy = np.meshgrid(np.arange(-m, m + 1) * a, np.arange(-m, m + 1) * a)
     site = np.column_stack([gx.ravel(), gy.ravel()])
@@ -139,18 +164,31 @@ def grain_stiffness(p: dict) -> tuple[float, float, float]:
     return E, K_t, p["k_r_ratio"] * K_t
 
 
-def build_column(p: dict) -> ColumnScene:
-    """The paper's column scene from validated parameters (see params.validate)."""
-    rng = np.random.default_rng(p["seed"])
-    n = int(math.ceil(grains_needed(p) * p["fill_overfill"]))
-    grains = grain_lattice(p, n, rng)
+def no_loops() -> Loops:
+    z = np.zeros((0, 3))
+    return Loops(z, np.zeros(0, int), np.zeros((0, 2), int), np.zeros((0, 3), int),
+                 np.zeros(0), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+
+
+def build(kind: str, p: dict) -> Scene:
+    """A scene of ``kind`` (one of SCENES) from validated parameters (params.validate)."""
+    if kind not in SCENES:
+        raise ValueError(f"scene = {kind!r} is unknown; allowed: {list(SCENES)}")
     E, K_t, K_r = grain_stiffness(p)
-    return ColumnScene(
-        params=dict(p),
-        grains=grains,
-        loops=build_loops(p),
-        grain_mass=p["rho_g"] * math.pi / 6 * p["d"] ** 3,
-        E_contact=E,
-        K_t=K_t,
-        K_r=K_r,
-    )
+    rigid = kind == "rigid_rings"
+    if kind == "ring_compression":
+        grains = np.zeros((0, 3))
+        loops = build_loops(p, heights=np.zeros(1))
+    else:
+        rng = np.random.default_rng(p["seed"])
+        n = int(math.ceil(grains_needed(p) * p["fill_overfill"]))
+        grains = grain_lattice(p, n, rng, inner=p["R_mold"] - (0 if kind == "pile" else p["h"]))
+        loops = no_loops() if kind == "pile" else build_loops(p, rigid=rigid)
+    return Scene(kind=kind, params=dict(p), grains=grains, loops=loops,
+                 grain_mass=p["rho_g"] * math.pi / 6 * p["d"] ** 3, E_contact=E, K_t=K_t,
+                 K_r=K_r, rigid_rings=rigid)
+
+
+def build_column(p: dict) -> Scene:
+    """The paper's column scene from validated parameters (see params.validate)."""
+    return build("column", p)

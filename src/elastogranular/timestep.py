@@ -26,7 +26,7 @@ from __future__ import annotations
 import math
 
 from .params import ParameterError
-from .scene import ColumnScene
+from .scene import Scene
 
 INFORMATIONAL = ("rolling_spring",)
 RAYLEIGH_CRITICAL = 0.38  # critical step / t_R for the grains (measured: 0.39-0.48)
@@ -69,12 +69,22 @@ def impact_speed(p: dict) -> float:
     return max(math.sqrt(2 * p["g"] * 1.5 * p["H_i"]), p["lift_speed"], 0.1)
 
 
-def candidates(scene: ColumnScene) -> dict[str, float]:
+def candidates(scene: Scene) -> dict[str, float]:
+    """Periods of the scene's elements; only elements the scene has (no grains: no
+    contacts; rigid rings: no bonds or angles, and the whole ring's mass meets a grain)."""
     p = scene.params
     E, nu, d = scene.E_contact, p["nu_g"], p["d"]
     G = E / (2 * (1 + nu))
     m = scene.grain_mass
     v = impact_speed(p)
+    out = {}
+    lp = scene.loops
+    if not scene.has_grains:
+        if len(lp.bonds):
+            out["bond"] = 2 * math.pi / math.sqrt(8 * lp.bond_k / lp.bead_mass)
+        if lp.angle_b > 0:
+            out["angle"] = 2 * math.pi / math.sqrt(16 * lp.angle_b / (lp.r0**2 * lp.bead_mass))
+        return out
     out = {
         "grain_rayleigh": math.pi * (d / 2) * math.sqrt(p["rho_g"] / G) / (0.1631 * nu + 0.8766),
         "hertz_grain_grain": _hertz_period(m, m, d / 2, d / 2, E, nu, E, nu, v),
@@ -83,8 +93,12 @@ def candidates(scene: ColumnScene) -> dict[str, float]:
         I_red = 0.5 * (0.4 * m * (d / 2) ** 2)
         omega = math.sqrt(scene.K_r * (d / 4) ** 2 / I_red)
         out["rolling_spring"] = 2 * math.pi / omega
-    lp = scene.loops
-    if len(lp.positions):
+    if scene.rigid_rings and len(lp.positions):
+        mr = lp.bead_mass * len(lp.positions) / max(len(lp.heights), 1)
+        h = p["h"]
+        out["hertz_grain_bead"] = _hertz_period(m, mr, d / 2, h / 2, E, nu, p["E_l"], p["nu_l"], v)
+        out["bead_pinched"] = _pinched_bead_period(m, mr, h / 2, p["E_l"], p["nu_l"], v)
+    elif len(lp.positions):
         mb, h = lp.bead_mass, p["h"]
         out["hertz_grain_bead"] = _hertz_period(m, mb, d / 2, h / 2, E, nu, p["E_l"], p["nu_l"], v)
         out["bead_pinched"] = _pinched_bead_period(m, mb, h / 2, p["E_l"], p["nu_l"], v)
@@ -97,7 +111,7 @@ def candidates(scene: ColumnScene) -> dict[str, float]:
     return out
 
 
-def choose(scene: ColumnScene) -> dict:
+def choose(scene: Scene) -> dict:
     """The timestep and why: dt, dt_auto, the limiting element, periods and critical steps."""
     p = scene.params
     cand = candidates(scene)

@@ -68,6 +68,7 @@ FIGURES = ["heights_vs_spacings", "critical_vs_alpha", "sim_vs_theory"]
 
 
 def final_outputs():
+    snaps = ["column_snapshots"] if config.get("snapshots") else []
     return [f"{RESULTS}/heights.nc", f"{RESULTS}/critical_spacing.nc"] + [
-        f"{RESULTS}/figures/{f}.{ext}" for f in FIGURES for ext in ("png", "pdf")
+        f"{RESULTS}/figures/{f}.{ext}" for f in FIGURES + snaps for ext in ("png", "pdf")
     ]

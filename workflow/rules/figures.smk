@@ -11,7 +11,8 @@ for _fig in FIGURES:
             heights=f"{RESULTS}/heights.nc",
             critical=f"{RESULTS}/critical_spacing.nc",
         output:
-            png=f"{RESULTS}/figures/{_fig}.png",
+            png=report(f"{RESULTS}/figures/{_fig}.png", caption=f"../report/{_fig}.rst",
+                       category="Main study"),
             pdf=f"{RESULTS}/figures/{_fig}.pdf",
         params:
             figure=_fig,
@@ -30,4 +31,46 @@ for _fig in FIGURES:
         shell:
             "elastogranular plot {params.figure} --heights {input.heights} "
             "--critical {input.critical} --out {params.prefix} --style '{params.style}' "
+            "> {log} 2>&1"
+
+
+SNAP = config.get("snapshots")
+if SNAP:
+
+    def snapshot_records():
+        g = GRID[(GRID.mu == float(SNAP["mu"])) & (GRID.B == float(SNAP["B"]))
+                 & (GRID.seed == int(SNAP["seed"]))]
+        if g.empty:
+            raise WorkflowError(f"snapshots: no runs with mu = {SNAP['mu']}, B = {SNAP['B']}, "
+                                f"seed = {SNAP['seed']} in the grid (allowed: grid.mu "
+                                f"{config['grid']['mu']}, grid.B {config['grid']['B']}, "
+                                f"grid.seeds {config['grid']['seeds']})")
+        return [record_path(r) for r in g.index]
+
+    rule figure_column_snapshots:
+        localrule: True
+        input:
+            snapshot_records(),
+        output:
+            png=report(f"{RESULTS}/figures/column_snapshots.png",
+                       caption="../report/column_snapshots.rst", category="Main study"),
+            pdf=f"{RESULTS}/figures/column_snapshots.pdf",
+        params:
+            style=json.dumps(figure_style("column_snapshots"), sort_keys=True),
+            prefix=f"{RESULTS}/figures/column_snapshots",
+            records=lambda wc, input: ",".join(input),
+            renderer=SNAP["renderer"],
+        log:
+            f"{RESULTS}/logs/figure_column_snapshots/figure_column_snapshots.log",
+        benchmark:
+            f"{RESULTS}/benchmarks/figure_column_snapshots/figure_column_snapshots.tsv"
+        threads: 1
+        resources:
+            mem_mb=2000,
+            runtime=10,
+        message:
+            "render the final columns across S_i (mu = {SNAP[mu]}, seed {SNAP[seed]})"
+        shell:
+            "elastogranular plot column_snapshots --records {params.records} "
+            "--renderer {params.renderer} --out {params.prefix} --style '{params.style}' "
             "> {log} 2>&1"

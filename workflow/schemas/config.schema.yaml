@@ -54,7 +54,7 @@ properties:
           exclusiveMinimum: 0
           maximum: 100
         description: initial loop spacings [d]
-      seeds:
+      seeds: &id001
         type: array
         minItems: 1
         uniqueItems: true
@@ -148,6 +148,17 @@ properties:
         description: gravitational acceleration [m s-2] (default 9.81)
         minimum: 0.0
         maximum: 100.0
+      ring_load_max:
+        type: number
+        description: 'ring_compression: largest point load as F l^2/EI (l = circumference; the loaded
+          points meet near 320) [1] (default 250)'
+        minimum: 1.0
+        maximum: 300.0
+      ring_load_levels:
+        type: integer
+        description: 'ring_compression: load levels, geometric from F l^2/EI = 1 [1] (default 14)'
+        minimum: 2
+        maximum: 200
       drop_height:
         type: number
         description: the filled mold is lifted by this much and dropped onto the floor before the lift
@@ -286,5 +297,284 @@ properties:
       sim_vs_theory:
         type: object
         default: {}
+  scenes:
+    type: object
+    additionalProperties: false
+    description: side studies; each is its own target (snakemake --cores 2 <name>)
+    required:
+    - rigid_rings
+    - pedestal
+    - pile
+    - ring_compression
+    properties:
+      rigid_rings:
+        type: object
+        additionalProperties: false
+        required:
+        - mu
+        - S_i
+        - seeds
+        description: 'the column with rigid rings: S_c sweep comparable to strings'
+        properties:
+          mu:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              type: number
+              minimum: 0
+              maximum: 2
+            description: sliding friction coefficients [1]
+          S_i:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              type: number
+              exclusiveMinimum: 0
+              maximum: 100
+            description: initial ring spacings [d]
+          seeds:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              type: integer
+              minimum: 0
+            description: packing seeds
+          scene:
+            type: object
+            default: {}
+            description: physical overrides for this scene only (keys of scene:) [SI]
+          numerics:
+            type: object
+            default: {}
+            description: numerics overrides for this scene only (keys of numerics:)
+      pedestal:
+        type: object
+        additionalProperties: false
+        required:
+        - mu
+        - B
+        - S_i
+        - seeds
+        description: 'the column on a pedestal of its diameter (S_i > S_c): loop spacings vs time'
+        properties:
+          mu:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              type: number
+              minimum: 0
+              maximum: 2
+            description: sliding friction coefficients [1] (each must be in grid.mu)
+          B:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              type: number
+              minimum: 0
+              maximum: 100
+            description: loop bending coefficients [J] (each in grid.B)
+          S_i:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              type: number
+              exclusiveMinimum: 0
+              maximum: 100
+            description: initial loop spacings [d]
+          seeds:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              type: integer
+              minimum: 0
+            description: packing seeds
+          scene:
+            type: object
+            default: {}
+            description: physical overrides for this scene only (keys of scene:) [SI]
+          numerics:
+            type: object
+            default: {}
+            description: numerics overrides for this scene only (keys of numerics:)
+      pile:
+        type: object
+        additionalProperties: false
+        required:
+        - mu
+        - seeds
+        description: 'no loops: the grains collapse into a heap; angle of repose vs mu'
+        properties:
+          mu:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              type: number
+              minimum: 0
+              maximum: 2
+            description: sliding friction coefficients [1] (mu_r = mu_r_ratio mu)
+          seeds:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              type: integer
+              minimum: 0
+            description: packing seeds
+          scene:
+            type: object
+            default: {}
+            description: physical overrides for this scene only (keys of scene:) [SI]
+          numerics:
+            type: object
+            default: {}
+            description: numerics overrides for this scene only (keys of numerics:)
+      ring_compression:
+        type: object
+        additionalProperties: false
+        required:
+        - B
+        description: one loop pinched by two opposite point forces (Appendix B)
+        properties:
+          B:
+            type: number
+            exclusiveMinimum: 0
+            maximum: 100
+            description: loop bending coefficient [J]
+          scene:
+            type: object
+            default: {}
+            description: physical overrides for this scene only (keys of scene:) [SI]
+          numerics:
+            type: object
+            default: {}
+            description: numerics overrides for this scene only (keys of numerics:)
+  snapshots:
+    type: object
+    additionalProperties: false
+    required:
+    - mu
+    - B
+    - seed
+    - renderer
+    description: final-column snapshots across S_i (runs of the main grid)
+    properties:
+      mu:
+        type: number
+        minimum: 0
+        maximum: 2
+        description: 'which runs: mu_s [1] (in grid.mu)'
+      B:
+        type: number
+        minimum: 0
+        maximum: 100
+        description: 'which runs: B [J] (in grid.B)'
+      seed:
+        type: integer
+        minimum: 0
+        description: 'which runs: seed (in grid.seeds)'
+      renderer:
+        type: string
+        enum:
+        - auto
+        - ovito
+        - matplotlib
+        default: auto
+        description: 'auto: OVITO if installed, else matplotlib'
+  loop_bending:
+    type: object
+    additionalProperties: false
+    required:
+    - mu
+    - B
+    - S_i
+    - seeds
+    - base
+    - vary
+    description: loop bending amplitude vs H, R, d, h (one varied at a time from base)
+    properties:
+      mu:
+        type: number
+        minimum: 0
+        maximum: 2
+        description: sliding friction [1]
+      B:
+        type: number
+        minimum: 0
+        maximum: 100
+        description: bending coefficient [J]
+      S_i:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 100
+        description: loop spacing [d]
+      seeds: *id001
+      base:
+        type: object
+        additionalProperties: false
+        properties:
+          H_i:
+            type: number
+            exclusiveMinimum: 0
+          R_mold:
+            type: number
+            exclusiveMinimum: 0
+          d:
+            type: number
+            exclusiveMinimum: 0
+          h:
+            type: number
+            exclusiveMinimum: 0
+        required:
+        - H_i
+        - R_mold
+        - d
+        - h
+        description: base geometry [m]
+      vary:
+        type: object
+        additionalProperties: false
+        minProperties: 1
+        description: values each variable takes, the others at base [m]
+        properties:
+          H_i:
+            type: array
+            minItems: 0
+            items:
+              type: number
+              exclusiveMinimum: 0
+          R_mold:
+            type: array
+            minItems: 0
+            items:
+              type: number
+              exclusiveMinimum: 0
+          d:
+            type: array
+            minItems: 0
+            items:
+              type: number
+              exclusiveMinimum: 0
+          h:
+            type: array
+            minItems: 0
+            items:
+              type: number
+              exclusiveMinimum: 0
+      scene:
+        type: object
+        default: {}
+        description: physical overrides [SI]
+      numerics:
+        type: object
+        default: {}
+        description: numerics overrides
 required:
 - grid

@@ -10,7 +10,7 @@ from .. import theory
 from . import style as st
 
 
-def render(heights, critical, out, style):
+def render(out, style, heights=None, critical=None):
     s = st.setup(style)
     c = xr.load_dataset(critical)
     rho = c.attrs["theory_rho_g"]

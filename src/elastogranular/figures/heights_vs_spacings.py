@@ -8,7 +8,7 @@ import xarray as xr
 from . import style as st
 
 
-def render(heights, critical, out, style):
+def render(out, style, heights=None, critical=None):
     s = st.setup(style)
     h = xr.load_dataset(heights)
     c = xr.load_dataset(critical)

@@ -1,0 +1,246 @@
+"""Side-study datasets from run records: repose angles, the ring curve, pedestal spacings.
+
+Each function takes record paths (and what the workflow knows of them) and returns an
+xarray Dataset with units, long names and provenance; cli ``collect`` writes them.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from . import __version__, record, ring_theory, theory
+
+
+def _provenance(ds: xr.Dataset, recs: list[xr.Dataset], cfg: dict | None) -> xr.Dataset:
+    ds.attrs["package_version"] = __version__
+    ds.attrs["lammps_version"] = ",".join(sorted({str(r.attrs.get("lammps_version", ""))
+                                                  for r in recs}))
+    ds.attrs["config"] = json.dumps(cfg or {}, sort_keys=True, default=str)
+    ds.attrs["n_runs"] = len(recs)
+    ds.attrs["n_runs_ok"] = sum(r.attrs.get("status") == "ok" for r in recs)
+    if recs:
+        p = record.params_of(recs[0])
+        for k in ("d", "R_mold", "H_i", "h", "E_g", "E_g_scale", "lift_speed", "mu_r_ratio"):
+            if k in p:
+                ds.attrs[f"param_{k}"] = p[k]
+    return ds
+
+
+def repose(rows: list[dict], paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
+    """Angle of repose per (mu, seed), with arctan(mu) (what the theory assumes)."""
+    mus = np.unique([float(r["mu"]) for r in rows])
+    seeds = np.unique([int(r["seed"]) for r in rows])
+    alpha = np.full((len(mus), len(seeds)), np.nan)
+    sigma, apex = alpha.copy(), alpha.copy()
+    status = np.full(alpha.shape, "missing", dtype=object)
+    recs = []
+    for r, path in zip(rows, paths, strict=True):
+        i, j = np.searchsorted(mus, float(r["mu"])), np.searchsorted(seeds, int(r["seed"]))
+        ds = record.read(path)
+        recs.append(ds)
+        status[i, j] = ds.attrs["status"]
+        if ds.attrs["status"] == "ok":
+            alpha[i, j] = float(ds["repose_angle"])
+            sigma[i, j] = float(ds["repose_angle_sigma"])
+            apex[i, j] = float(ds["heap_apex"])
+    out = xr.Dataset(
+        {"repose_angle": (("mu", "seed"), alpha, {"units": "degree",
+                                                   "long_name": "measured angle of repose"}),
+         "repose_angle_sigma": (("mu", "seed"), sigma, {"units": "degree",
+                                                        "long_name": "fit standard error"}),
+         "heap_apex": (("mu", "seed"), apex, {"units": "m", "long_name": "heap apex height"}),
+         "status": (("mu", "seed"), status.astype(str), {"long_name": "run status"}),
+         "repose_angle_mean": ("mu", np.nanmean(alpha, axis=1) if np.isfinite(alpha).any()
+                               else np.full(len(mus), np.nan),
+                               {"units": "degree", "long_name": "seed mean angle of repose"}),
+         "arctan_mu": ("mu", np.degrees(theory.repose_angle(mus)),
+                       {"units": "degree", "long_name": "arctan(mu_s), as the theory assumes"})},
+        coords={"mu": ("mu", mus, {"units": "1", "long_name": "sliding friction mu_s"}),
+                "seed": ("seed", seeds, {"units": "1", "long_name": "packing seed"})})
+    return _provenance(out, recs, cfg)
+
+
+def ring(path: str | Path, cfg: dict | None = None) -> xr.Dataset:
+    """The ring-compression curve, F l^2/EI vs Delta/l, with both beam theories."""
+    ds = record.read(path)
+    if ds.attrs["status"] != "ok":
+        raise RuntimeError(f"ring_compression run failed: {ds.attrs['status']}")
+    R, length, EI = float(ds["ring_radius"]), float(ds["circumference"]), float(ds["EI"])
+    F, Delta = ds["F"].values, ds["Delta"].values
+    f = F * length**2 / EI
+    out = xr.Dataset(
+        {"F": ("load", F, {"units": "N", "long_name": "applied point force"}),
+         "Delta": ("load", Delta, {"units": "m", "long_name": "loaded-diameter shortening"}),
+         "F_l2_over_EI": ("load", f, {"units": "1", "long_name": "load F l^2/EI"}),
+         "Delta_over_l": ("load", Delta / length, {"units": "1", "long_name": "Delta / l"}),
+         "elastica_Delta_over_l": ("load", ring_theory.elastica_curve(f), {
+             "units": "1", "long_name": "Euler-Bernoulli elastica (large deflection)"}),
+         "small_deflection_Delta_over_l": ("load", ring_theory.small_deflection(f), {
+             "units": "1", "long_name": "Euler-Bernoulli small deflection"})},
+        coords={"load": ("load", np.arange(len(F)))})
+    out["relative_error"] = ("load", (out["Delta_over_l"] / out["elastica_Delta_over_l"] - 1)
+                             .values, {"units": "1", "long_name": "simulation / elastica - 1"})
+    out.attrs.update({"ring_radius": R, "ring_radius_units": "m", "circumference": length,
+                      "circumference_units": "m", "EI": EI, "EI_units": "N m2",
+                      "B": float(ds.attrs["param_B"]), "h": float(ds.attrs["param_h"]),
+                      "bead_spacing_r0": float(ds.attrs["bead_rest_length"]),
+                      "n_beads": int(ds["n_beads"]), "dt": float(ds["dt"]),
+                      "max_abs_relative_error": float(np.abs(out["relative_error"]).max())})
+    return _provenance(out, [ds], cfg)
+
+
+def pedestal(rows: list[dict], paths: list[str | Path], cfg: dict | None = None
+             ) -> xr.Dataset:
+    """Final loop spacings (mean, median) and loop-spacing time series per run."""
+    recs, runs = [], []
+    for r, path in zip(rows, paths, strict=True):
+        ds = record.read(path)
+        recs.append(ds)
+        runs.append(r)
+    n = len(runs)
+    mean = np.full(n, np.nan)
+    med, Hr = mean.copy(), mean.copy()
+    removed = np.zeros(n)
+    series = []
+    for k, ds in enumerate(recs):
+        if ds.attrs["status"] != "ok":
+            series.append(None)
+            continue
+        d = float(ds.attrs["param_d"])
+        mean[k] = float(ds["spacing_mean"]) / d
+        med[k] = float(ds["spacing_median"]) / d
+        Hr[k] = float(ds["H_f_over_H_i"])
+        removed[k] = float(ds["n_removed"]) if "n_removed" in ds else 0
+        if "loop_com_z" in ds:
+            z = np.sort(ds["loop_com_z"].values, axis=1)
+            z = np.where(z >= 0, z, np.nan)
+            s = np.diff(z, axis=1) / d
+            series.append((ds["loop_time"].values, np.nanmean(s, axis=1),
+                           np.nanmedian(s, axis=1)))
+        else:
+            series.append(None)
+    nt = max((len(s[0]) for s in series if s is not None), default=0)
+    ts = np.full((n, nt), np.nan)
+    sm, sd = ts.copy(), ts.copy()
+    for k, s in enumerate(series):
+        if s is not None:
+            m = len(s[0])
+            ts[k, :m], sm[k, :m], sd[k, :m] = s
+    out = xr.Dataset(
+        {"mu": ("run", [float(r["mu"]) for r in runs], {"units": "1", "long_name": "mu_s"}),
+         "B": ("run", [float(r["B"]) for r in runs], {"units": "J", "long_name": "loop B"}),
+         "S_i": ("run", [float(r["S_i"]) for r in runs], {"units": "d",
+                                                          "long_name": "initial spacing / d"}),
+         "seed": ("run", [int(r["seed"]) for r in runs], {"units": "1", "long_name": "seed"}),
+         "status": ("run", [str(ds.attrs["status"]) for ds in recs], {"long_name": "status"}),
+         "spacing_mean_over_d": ("run", mean, {"units": "1", "long_name":
+                                               "final mean local loop spacing / d"}),
+         "spacing_median_over_d": ("run", med, {"units": "1", "long_name":
+                                                "final median local loop spacing / d"}),
+         "H_f_over_H_i": ("run", Hr, {"units": "1", "long_name": "final / initial height"}),
+         "n_removed": ("run", removed, {"units": "1", "long_name": "grains fallen off"}),
+         "time": (("run", "sample"), ts, {"units": "s", "long_name": "simulated time"}),
+         "series_mean_over_d": (("run", "sample"), sm, {
+             "units": "1", "long_name": "mean spacing of adjacent loop centres / d"}),
+         "series_median_over_d": (("run", "sample"), sd, {
+             "units": "1", "long_name": "median spacing of adjacent loop centres / d"})},
+        coords={"run": ("run", [r["run_id"] for r in runs])})
+    return _provenance(out, recs, cfg)
+
+
+MODEL_SLOPES = {"H_i": 1.0, "R_mold": 4.0, "d": 0.0, "h": -1.0}
+
+
+def loop_bending(rows: list[dict], paths: list[str | Path], cfg: dict | None = None,
+                 gamma: float = 0.9) -> xr.Dataset:
+    """Loop bending amplitude y~ vs H, R, d, h (one varied at a time) and log-log slopes.
+
+    Per run, from the final dump: y~ of each loop (measure.loop_bending) off the floor
+    (loops whose mean height is above d/2; the lowest loop rests on the floor), its mean over
+    those loops (y_tilde, the fitted quantity: less noisy than one loop's peak) and its
+    maximum (y_tilde_max). Only standing columns (H_f/H_i >= gamma) enter the fits; each
+    slope is fitted to the base runs and the runs varying that variable, normalised by the
+    base value and the base runs' mean y~.
+    """
+    from . import lammps_input, measure
+
+    n = len(rows)
+    recs = [record.read(p) for p in paths]
+    yt, ym, mode, lam, ratio = (np.full(n, np.nan) for _ in range(5))
+    prof_phi, prof_dev = [], []
+    for k, (ds, path) in enumerate(zip(recs, paths, strict=True)):
+        prof_phi.append(np.zeros(0))
+        prof_dev.append(np.zeros(0))
+        if ds.attrs["status"] != "ok":
+            continue
+        ratio[k] = float(ds["H_f_over_H_i"])
+        dump = lammps_input.read_dump(Path(path).parent / "lammps" / "final.dump")
+        b = dump["type"] == lammps_input.BEAD
+        xyz = np.column_stack([dump["x"], dump["y"], dump["z"]])[b]
+        lb = measure.loop_bending(xyz, dump["mol"][b])
+        off = lb["z_mean"] > float(rows[k]["d"]) / 2
+        if not off.any():
+            continue
+        yt[k] = float(lb["y_tilde"][off].mean())
+        ym[k] = float(lb["y_tilde"][off].max())
+        mode[k] = float(np.median(lb["mode"][off]))
+        lam[k] = float(np.median(lb["wavelength"][off]))
+        j = int(np.flatnonzero(off)[np.argmax(lb["y_tilde"][off])])
+        prof_phi[k], prof_dev[k] = lb["phi"][j], lb["dev"][j]
+    nb = max((len(p) for p in prof_phi), default=0)
+    P = np.full((n, nb), np.nan)
+    D = P.copy()
+    for k in range(n):
+        P[k, :len(prof_phi[k])] = prof_phi[k]
+        D[k, :len(prof_dev[k])] = prof_dev[k]
+    varied = np.array([str(r["varied"]) for r in rows])
+    standing = ratio >= gamma
+    out = xr.Dataset(
+        {"varied": ("run", varied, {"long_name": "variable varied from the base ('base')"}),
+         **{k: ("run", np.array([float(r[k]) for r in rows]), {"units": "m", "long_name": k})
+            for k in MODEL_SLOPES},
+         "seed": ("run", np.array([int(r["seed"]) for r in rows]), {"units": "1"}),
+         "status": ("run", [str(ds.attrs["status"]) for ds in recs], {"long_name": "status"}),
+         "H_f_over_H_i": ("run", ratio, {"units": "1", "long_name": "final / initial height"}),
+         "standing": ("run", standing.astype(int), {"units": "1",
+                                                    "long_name": f"H_f/H_i >= {gamma}"}),
+         "y_tilde": ("run", yt, {"units": "m", "long_name":
+                                 "mean over loops of each loop's largest out-of-plane deviation"}),
+         "y_tilde_max": ("run", ym, {"units": "m", "long_name": "largest deviation of any loop"}),
+         "mode": ("run", mode, {"units": "1", "long_name": "median dominant Fourier mode (>= 2)"}),
+         "wavelength": ("run", lam, {"units": "m", "long_name": "median bending wavelength"}),
+         "profile_phi": (("run", "bead"), P, {"units": "rad",
+                                              "long_name": "angle along the most bent loop"}),
+         "profile_dev": (("run", "bead"), D, {"units": "m", "long_name":
+                                              "out-of-plane deviation of the most bent loop"})},
+        coords={"run": ("run", [r["run_id"] for r in rows])})
+    base = (varied == "base") & standing
+    slopes, sig, slopes_m, sig_m = [], [], [], []
+    for var in MODEL_SLOPES:
+        sel = ((varied == var) | (varied == "base")) & standing
+        x0 = float(np.nanmean(out[var].values[varied == "base"]))
+        res = []
+        for q in ("y_tilde", "y_tilde_max"):
+            y0 = float(np.nanmean(out[q].values[base])) if base.any() else np.nan
+            res.append(measure.loglog_slope(out[var].values[sel] / x0, out[q].values[sel] / y0))
+        (s, e), (sm, em) = res
+        slopes.append(s)
+        sig.append(e)
+        slopes_m.append(sm)
+        sig_m.append(em)
+    vdim = ("variable", list(MODEL_SLOPES))
+    out = out.assign_coords(variable=vdim[1])
+    out["slope"] = ("variable", slopes, {"units": "1", "long_name":
+                                         "fitted d log(y~/y~0) / d log(X/X0)"})
+    out["slope_sigma"] = ("variable", sig, {"units": "1", "long_name": "slope standard error"})
+    out["slope_of_max"] = ("variable", slopes_m, {"units": "1",
+                                                  "long_name": "slope of y_tilde_max"})
+    out["slope_of_max_sigma"] = ("variable", sig_m, {"units": "1"})
+    out["model_slope"] = ("variable", list(MODEL_SLOPES.values()),
+                          {"units": "1", "long_name": "the paper's model: y~ ~ H R^4 d^0 / h"})
+    out.attrs["gamma_standing"] = gamma
+    return _provenance(out, recs, cfg)

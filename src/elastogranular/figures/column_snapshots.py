@@ -1,0 +1,62 @@
+"""Final columns across S_i, standing to collapsed, loops drawn apart from grains (Fig. 1a).
+
+Rendered headless from each run's final dump (snapshots.py): OVITO when available
+(renderer 'auto' or 'ovito'), else discs in a front view with matplotlib.
+"""
+
+from __future__ import annotations
+
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from .. import record, snapshots
+from . import style as st
+
+
+def render(out, style, records, renderer="auto"):
+    s = st.setup(style)
+    paths = [Path(p) for p in records.split(",")] if isinstance(records, str) else records
+    recs = [record.read(p) for p in paths]
+    order = np.argsort([float(r.attrs["param_S_i"]) for r in recs])
+    recs = [recs[i] for i in order]
+    paths = [paths[i] for i in order]
+    dumps = [p.parent / "lammps" / "final.dump" for p in paths]
+    R = float(recs[0].attrs["param_R_mold"])
+    z1 = 1.05 * max(float(r["H_i"]) for r in recs)
+    reach = max(np.abs(snapshots.particles(d)["xyz"][:, :2]).max() for d in dumps)
+    window = (min(max(1.3 * R, reach), 2.5 * R), -0.02 * z1, z1)
+    use_ovito = renderer == "ovito" or (renderer == "auto" and snapshots.ovito_available())
+    import matplotlib.pyplot as plt
+
+    panel_w = s["height_in"] * 2 * window[0] / (window[2] - window[1])
+    fig, axes = plt.subplots(1, len(recs), figsize=(panel_w * len(recs), s["height_in"] + 0.5),
+                             constrained_layout=True)
+    axes = np.atleast_1d(axes)
+    used = "matplotlib"
+    with tempfile.TemporaryDirectory() as tmp:
+        for k, (ax, dump, rec) in enumerate(zip(axes, dumps, recs, strict=True)):
+            if use_ovito:
+                try:
+                    import matplotlib.image as mpimg
+
+                    png = Path(tmp) / f"c{k}.png"
+                    aspect = 2 * window[0] / (window[2] - window[1])
+                    snapshots.render_ovito(dump, png, window, (int(400 * aspect), 400))
+                    ax.imshow(mpimg.imread(png))
+                    ax.axis("off")
+                    used = "ovito"
+                except Exception:  # noqa: BLE001  (no Vulkan driver: fall back, say so)
+                    if renderer == "ovito":
+                        raise
+                    use_ovito = False
+            if not use_ovito:
+                snapshots.render_matplotlib(dump, ax, window)
+            ax.set_title(f"$S_i$ = {float(rec.attrs['param_S_i']):g} d\n"
+                         f"$H_f/H_i$ = {float(rec['H_f_over_H_i']):.2f}",
+                         fontsize=s["font_size"] - 1)
+    fig.suptitle(f"$\\mu$ = {float(recs[0].attrs['param_mu']):g}, B = "
+                 f"{float(recs[0].attrs['param_B']):g} J, seed {int(recs[0].attrs['param_seed'])}"
+                 f" (rendered with {used})", fontsize=s["font_size"])
+    st.save(fig, out, s)

@@ -1,0 +1,150 @@
+"""Which effects each scene simulates, and its protocol (phases). Pure functions.
+
+A scene is its geometry (scene.py) plus the list of effects below; ``everything=True``
+switches every effect of the grain scenes on at physically equivalent settings (zero
+friction written as friction models with mu = 0, an angle style at B = 0, the floor
+under a pedestal, no removal of fallen grains): the baseline a write-everything input
+generator pays for (benchmarks/effects_cost.py).
+
+Column protocol (phases ``pour``, ``relax``, ``lift``, ``settle``):
+1. pour    grains fall from a loose lattice onto the floor inside the loops (a pour wall
+           at R_mold - h keeps them there); loops are held in place (not integrated) so
+           grains settle around them; stops early once the mean grain KE is below ke_rest.
+2. trim    grains whose top lies above H_i are deleted (the experiment's levelled fill).
+3. relax   loops are released and everything settles briefly inside the mold (R_mold).
+4. lift    the mold (an open cylinder moving at lift_speed) rises until its rim clears
+           the column top; lift_speed = 0 removes it at once (no lift phase).
+5. settle  the free column comes to rest (mean grain KE below ke_rest) or t_settle_max.
+With drop_height > 0 the settled, filled column is raised and falls onto the floor inside
+the mold before the lift (the impact scene).
+
+Ring compression (Appendix B): one loop, no grains, no gravity, no walls; point loads
+raised level by level (phases ``load0``, ``load1``, ...) under viscous damping.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from . import effects as fx
+from .effects import Phase, contact, grains, gravity, loads, loops, removal, settle, walls
+from .scene import Scene
+
+
+def output_steps(p: dict, dt: float) -> int:
+    return fx.steps(p["output_every"], dt)
+
+
+def _ke_bound(sc: Scene) -> float:
+    """Mean grain KE cannot exceed the largest potential energy a grain starts with (with
+    gravity the only source, plus the mold's slow push)."""
+    p = sc.params
+    z_top = float(sc.grains[:, 2].max()) + p["drop_height"] + p["d"]
+    return sc.grain_mass * (p["g"] * z_top + p["lift_speed"] ** 2)
+
+
+def _grain_blocks(sc: Scene, dt: float, everything: bool) -> list:
+    p = sc.params
+    kind = sc.kind
+    lift = p["lift_speed"] > 0
+    post = ("relax", "lift", "settle")
+    b = []
+    if p["g"] > 0 or everything:
+        b.append(gravity.gravity(p["g"]))
+    b.append(contact.grain_contact(sc, beads=sc.has_loops, everything=everything))
+    if kind == "pedestal":
+        b.append(walls.pedestal(sc, everything))
+        if everything:
+            # the ground at the pedestal's foot: fallen grains pile up there and stay simulated
+            b.append(walls.floor(sc, everything, z=-p["H_i"]))
+        else:
+            b.append(removal.fallen_grains(p["d"], output_steps(p, dt), p["seed"]))
+    else:
+        b.append(walls.floor(sc, everything))
+    inner = p["R_mold"] - (p["h"] if sc.has_loops else 0.0)
+    b.append(walls.pour_wall(sc, inner, everything=everything))
+    b.append(walls.mold_static(sc, everything=everything))
+    if lift:
+        b.append(walls.mold_lift(sc, everything))
+    b.append(grains.grains(sc, _ke_bound(sc)))
+    if p["ke_rest"] > 0 or everything:
+        b += [settle.pour_stop(p["ke_rest"]), settle.settle_stop(p["ke_rest"])]
+    b.append(grains.trim(p["H_i"], p["d"]))
+    if p["drop_height"] > 0:
+        b.append(grains.drop(p["drop_height"], "lift" if lift else "settle"))
+    if sc.rigid_rings:
+        b.append(loops.rigid_rings(post))
+    elif sc.has_loops:
+        b.append(loops.stretching(sc.loops))
+        if sc.loops.angle_b > 0 or everything:
+            b.append(loops.bending(sc.loops))
+        b.append(loops.bead_motion(post))
+    if kind == "pedestal":
+        b.append(loops.tracking(output_steps(p, dt)))
+    b.append(grains.snapshots("relax", "settle", mol=sc.has_loops))
+    return b
+
+
+def _grain_phases(sc: Scene) -> list[Phase]:
+    p = sc.params
+    stop = p["ke_rest"] > 0
+    ph = [Phase("pour", p["t_pour_max"], "poured" if stop else None),
+          Phase("relax", p["t_relax"])]
+    if p["lift_speed"] > 0:
+        ph.append(Phase("lift", walls.lift_time(p)))
+    ph.append(Phase("settle", p["t_settle_max"], "rested" if stop else None))
+    return ph
+
+
+def ring_loads(sc: Scene) -> np.ndarray:
+    """Point-load levels F [N]: geometric from F l^2/EI = 1 up to ring_load_max."""
+    p = sc.params
+    EI = p["B"] * p["h"]
+    length = 2 * math.pi * sc.loops.ring_radius
+    f = np.geomspace(1.0, p["ring_load_max"], int(p["ring_load_levels"]))
+    return f * EI / length**2
+
+
+def ring_loaded_beads(sc: Scene) -> tuple[int, int]:
+    """LAMMPS ids of the two opposite beads at phi = 0 (x = +R) and phi = pi (x = -R)."""
+    n = len(sc.loops.positions)
+    return 1, n // 2 + 1
+
+
+def ring_settle_time(sc: Scene) -> tuple[float, float]:
+    """(viscous drag coefficient [kg/s], time per load level [s]) for the ring.
+
+    The drag damps the ring's lowest (ovalisation) mode critically,
+    omega_2^2 = 36 EI / (5 m_l R^4); each level runs 40 / omega_2 (the slowest mode's
+    amplitude decays by e^-40 at critical damping).
+    """
+    p, lp = sc.params, sc.loops
+    m_line = lp.bead_mass / lp.r0
+    om2 = math.sqrt(36 * p["B"] * p["h"] / (5 * m_line * lp.ring_radius**4))
+    return 2 * om2 * lp.bead_mass, 40.0 / om2
+
+
+def _ring(sc: Scene) -> tuple[list, list[Phase]]:
+    F = ring_loads(sc)
+    gamma, t_level = ring_settle_time(sc)
+    i0, i1 = ring_loaded_beads(sc)
+    b = [loops.stretching(sc.loops, pair_cutoff=False)]
+    if sc.loops.angle_b > 0:
+        b.append(loops.bending(sc.loops))
+    b += [loops.bead_motion([f"load{k}" for k in range(len(F))]),
+          loads.viscous(gamma), loads.pinch(i0, i1, F),
+          grains.snapshots(None, f"load{len(F) - 1}")]
+    return b, [Phase(f"load{k}", t_level) for k in range(len(F))]
+
+
+def effects_and_phases(sc: Scene, dt: float, everything: bool = False):
+    if sc.kind == "ring_compression":
+        return _ring(sc)
+    return _grain_blocks(sc, dt, everything), _grain_phases(sc)
+
+
+def boundary(sc: Scene) -> str:
+    # Fixed floor (grains never go below z = 0) unless grains fall off a pedestal.
+    return "m m fm" if sc.kind in ("column", "rigid_rings", "pile") else "m m m"

@@ -1,0 +1,208 @@
+"""Scenes simulate only the effects they call for; each scene runs (real LAMMPS)."""
+
+import math
+import re
+
+import numpy as np
+import pytest
+
+from elastogranular import lammps_input, measure, params, record, runner, scene, timestep
+
+SMALL = {"R_mold": 0.025, "H_i": 0.06}
+
+
+def built(kind, everything=False, **kw):
+    p = params.validate({**SMALL, "mu": 0.5, "S_i": 1.5, **kw}, kind)
+    sc = scene.build(kind, p)
+    data, script, names = lammps_input.build(sc, timestep.choose(sc)["dt"], everything)
+    return data, script, names
+
+
+def styles(script):
+    """The LAMMPS commands used, as 'command style' pairs (fix styles by their style)."""
+    out = set()
+    for line in script.splitlines():
+        tok = line.split()
+        if not tok or tok[0].startswith("#"):
+            continue
+        if tok[0] == "fix" and len(tok) > 3:
+            out.add(f"fix {tok[3]}")
+        elif tok[0] in ("pair_style", "bond_style", "angle_style", "atom_style"):
+            out.add(" ".join(tok[:3]) if tok[1] == "hybrid" else " ".join(tok[:2]))
+    return out
+
+
+def test_column_switches_on_what_it_needs():
+    data, script, names = built("column")
+    s = styles(script)
+    assert {"pair_style granular", "bond_style harmonic", "angle_style cosine",
+            "fix gravity", "fix wall/gran", "fix wall/gran/region", "fix nve",
+            "fix nve/sphere"} <= s
+    assert "fix rigid" not in s and "fix evaporate" not in s and "fix addforce" not in s
+    assert "tangential mindlin" in script and "rolling sds" in script
+    assert {"sliding_friction", "rolling_friction", "twisting_friction", "loop_bending"} <= set(
+        names)
+    assert re.search(r"^\d+ angles$", data, re.M)
+
+
+def test_unused_effects_are_left_out():
+    _, script, names = built("column", B=0.0)
+    data = built("column", B=0.0)[0]
+    assert "angle_style" not in script and "Angles" not in data and "angles" not in data
+    assert "atom_style hybrid sphere bond" in script and "loop_bending" not in names
+    _, script, names = built("column", mu_r_ratio=0.0)
+    assert "rolling" not in script and "rolling_friction" not in names
+    _, script, names = built("column", mu=0.0)
+    assert "mindlin" not in script and "twisting" not in script
+    assert "tangential linear_nohistory" in script and "sliding_friction" not in names
+    _, script, names = built("column", lift_speed=0.0)
+    assert "wall/gran/region" not in script and "PHASE lift" not in script
+    _, script, names = built("column", ke_rest=0.0)
+    assert "v_rested" not in script and "settle_stop" not in names
+
+
+def test_pile_has_no_loops_at_all():
+    data, script, names = built("pile")
+    assert "atom_style sphere" in script
+    assert not {"bond_style", "angle_style"} & {x.split()[0] for x in styles(script)}
+    assert "1 atom types" in data and "group beads" not in script
+    assert "Bonds" not in data and not any(n.startswith("loop") for n in names)
+
+
+def test_ring_compression_has_no_grains_gravity_or_walls():
+    data, script, names = built("ring_compression", B=0.166)
+    s = styles(script)
+    assert not any(x.startswith("pair_style") for x in s)
+    assert "fix gravity" not in s and not any("wall" in x for x in s)
+    assert {"fix addforce", "fix viscous", "bond_style harmonic", "angle_style cosine"} <= s
+    assert set(names) >= {"loop_stretching", "loop_bending", "point_loads", "viscous_damping"}
+    assert "grain_contact" not in names
+
+
+def test_rigid_rings_are_rigid_bodies_without_bonds():
+    data, script, names = built("rigid_rings")
+    s = styles(script)
+    assert "fix rigid" in s and "atom_style sphere" in s
+    assert "bond_style" not in script and "angle_style" not in script
+    assert "Molecules" in data and "Bonds" not in data
+    assert "fix nve" not in s  # the beads move only as rings
+    assert "rigid_rings" in names and "loop_stretching" not in names
+
+
+def test_pedestal_removes_fallen_grains_and_all_on_keeps_them():
+    _, script, names = built("pedestal")
+    assert "region pedestal" in script and "fix removal grains evaporate" in script
+    assert "zplane" not in script and "loop_tracking" in names
+    _, script_all, names_all = built("pedestal", everything=True)
+    assert "evaporate" not in script_all and "zplane" in script_all
+    assert "floor" in names_all and "fallen_grain_removal" not in names_all
+
+
+def test_everything_on_writes_null_effects():
+    _, script, names = built("column", everything=True, mu=0.0, B=0.0)
+    assert "tangential mindlin NULL 1.0 0 " in script and "rolling sds" in script
+    assert "angle_style cosine" in script and "loop_bending" in names
+
+
+def _setup_in_lammps(tmp_path, kind, **kw):
+    """Execute a scene's generated input up to its first run, then query LAMMPS."""
+    data, script, _ = built(kind, **kw)
+    (tmp_path / "data.lmp").write_text(data)
+    lmp = runner.lammps_module("-screen", "none", "-log", "none", "-nocite")
+    lines = script.splitlines()
+    first_run = next(i for i, s in enumerate(lines) if s.startswith("run "))
+    import os
+
+    cwd = os.getcwd()
+    os.chdir(tmp_path)
+    try:
+        for line in lines[:first_run]:
+            lmp.command(line)
+        lmp.command("run 0")
+    finally:
+        os.chdir(cwd)
+    return lmp
+
+
+@pytest.mark.lammps
+def test_frictionless_scene_keeps_no_tangential_history(tmp_path):
+    """Behaviour, not text: LAMMPS allocates contact history only when friction acts."""
+    fr = _setup_in_lammps(tmp_path, "column", mu=0.0)
+    try:
+        assert "NEIGH_HISTORY_GRANULAR" not in fr.available_ids("fix")
+        assert fr.extract_global("nangles") > 0
+    finally:
+        fr.close()
+    wf = _setup_in_lammps(tmp_path, "column", mu=0.5, B=0.0)
+    try:
+        assert "NEIGH_HISTORY_GRANULAR" in wf.available_ids("fix")
+        assert wf.extract_global("nangles") == 0 and wf.extract_global("nbonds") > 0
+    finally:
+        wf.close()
+
+
+def test_repose_angle_of_a_synthetic_cone():
+    """Grains stacked under a cone surface of known slope give that slope back."""
+    d = 0.01
+    rng = np.random.default_rng(0)
+    for alpha_deg in (10.0, 20.0, 30.0):
+        t = math.tan(math.radians(alpha_deg))
+        H = 12 * d
+        pts = []
+        for r in np.arange(0, H / t, d / 2):
+            for phi in np.linspace(0, 2 * np.pi, max(8, int(2 * np.pi * r / d)), endpoint=False):
+                top = max(H - r * t, d / 2)
+                for z in np.arange(d / 2, top - d / 2 + 1e-12, d):
+                    pts.append((r * np.cos(phi), r * np.sin(phi), z))
+                pts.append((r * np.cos(phi), r * np.sin(phi), top - d / 2))
+        xyz = np.array(pts) + rng.normal(0, 0.02 * d, (len(pts), 3))
+        rep = measure.repose_angle(xyz, d)
+        assert math.degrees(rep["alpha"]) == pytest.approx(alpha_deg, abs=1.5)
+        assert rep["n_bins"] >= 4
+
+
+def test_repose_angle_is_nan_for_a_monolayer():
+    xyz = np.column_stack([np.random.default_rng(1).uniform(-0.1, 0.1, (400, 2)),
+                           np.full(400, 0.005)])
+    assert math.isnan(measure.repose_angle(xyz, 0.01)["alpha"])
+
+
+def test_loop_spacings_of_tilted_loops():
+    phi = np.linspace(0, 2 * np.pi, 64, endpoint=False)
+    xyz, idx = [], []
+    for k, z in enumerate((0.02, 0.05, 0.09)):
+        tilt = 0.002 * np.cos(phi)  # every loop tilted alike: local spacing unchanged
+        xyz.append(np.column_stack([np.cos(phi), np.sin(phi), z + tilt]))
+        idx.append(np.full(64, k))
+    xyz.append(np.column_stack([np.cos(phi), np.sin(phi), np.full(64, -0.3)]))  # fell off
+    idx.append(np.full(64, 3))
+    s = measure.loop_spacings(np.vstack(xyz), np.concatenate(idx))
+    assert len(s) == 16
+    assert np.sort(np.unique(np.round(s, 9))).tolist() == [0.03, 0.04]
+
+
+
+@pytest.mark.lammps
+@pytest.mark.parametrize("kind, extra", [
+    ("pile", {"mu": 0.5, "seed": 1}),
+    ("rigid_rings", {"mu": 0.5, "S_i": 1.5, "seed": 1}),
+    ("pedestal", {"mu": 0.1, "B": 0.166, "S_i": 1.5, "seed": 1}),
+])
+def test_scene_runs_and_records_its_effects(tmp_path, kind, extra):
+    p = params.validate({**SMALL, **extra}, kind)
+    ds = record.read(runner.run_scene(p, tmp_path, kind, progress=lambda s: None))
+    assert ds.attrs["status"] == "ok", ds.attrs["status"]
+    assert ds.attrs["scene"] == kind
+    eff = ds.attrs["effects"]
+    assert float(ds["lost_atoms"]) == 0
+    if kind == "pile":
+        assert "loop" not in eff and 0 < float(ds["H_f"]) < float(ds["H_i"])
+        assert float(ds["heap_apex"]) > 0
+    if kind == "rigid_rings":
+        assert "rigid_rings" in eff and "loop_stretching" not in eff
+        assert float(ds["H_f_over_H_i"]) > 0.5
+    if kind == "pedestal":
+        # low friction, wide loops: grains escape and fall off; none is simulated after
+        assert float(ds["n_removed"]) > 0
+        assert float(ds["n_remaining"]) + float(ds["n_removed"]) <= float(ds["n_grains"])
+        assert "loop_com_z" in ds and ds["loop_com_z"].shape[1] == int(ds["n_loops"])
