@@ -81,3 +81,12 @@ loop_bending:              # the paper's Fig. 4a-e: loop bending vs H, R, d, h, 
     h: [0.001, 0.0025]
   scene: {}
   numerics: {}
+
+animation:                 # a GIF of one mold lift (target: animation), from a trajectory dump
+  mu: [0.3]                # [1]
+  B: [0.166]               # [J]
+  S_i: [3.0]               # [d]: above S_c, so grains escape
+  seeds: [1]               # [1]
+  scene: {}
+  numerics:
+    dump_every: 0.02       # frame cadence [s]

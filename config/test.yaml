@@ -57,11 +57,11 @@ scenes:                    # tiny side studies (each its own target)
     seeds: [1]             # [1]
     scene: {}
     numerics: {}
-  pile:
+  pile:                    # (nested keys merge into config.yaml's: set them here)
     mu: [0.5]              # [1]
     seeds: [1]             # [1]
-    scene: {}
-    numerics: {}
+    scene: {R_mold: 0.025} # [m]
+    numerics: {lift_speed: 0.2}   # [m/s]
   ring_compression:
     B: 0.166               # [J]
     scene: {ring_load_levels: 6}   # load levels [1]
@@ -74,7 +74,7 @@ loop_bending:              # tiny bending study: H varied only
   seeds: [1, 2]            # [1]
   base: {H_i: 0.06, R_mold: 0.025, d: 0.0115, h: 0.0015}   # [m]
   vary:
-    H_i: [0.09]            # [m]
+    H_i: [0.04]            # [m] (shorter: a taller narrow column may collapse)
     R_mold: []             # (the default study's lists are merged in otherwise)
     d: []
     h: []

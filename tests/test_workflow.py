@@ -126,7 +126,8 @@ def test_rerun_scope_fit_setting(study):
 
 def test_side_studies_run_from_config(study):
     """Each scene is reachable from the config by its own target, and runs for real."""
-    targets = ["ring_compression", "pile", "pedestal", "rigid_rings", "loop_bending"]
+    targets = ["ring_compression", "pile", "pedestal", "rigid_rings", "loop_bending",
+               "animation"]
     smk(study, "--cores", "2", *targets, "--configfile", "study.yaml")
     res = study / "results/test"
     ring = xr.open_dataset(res / "ring_compression.nc")
@@ -148,6 +149,10 @@ def test_side_studies_run_from_config(study):
     for fig in ("ring_compression", "repose_angle", "pedestal_spacings", "rigid_vs_strings",
                 "loop_bending"):
         assert (res / "figures" / f"{fig}.png").stat().st_size > 5000, fig
+    from PIL import Image
+
+    with Image.open(res / "figures/lift_animation.gif") as gif:
+        assert gif.n_frames > 5
     recs = list((res / "rigid_rings/runs/standard").glob("*/record.nc"))
     assert len(recs) == 2
     assert "rigid_rings" in xr.open_dataset(recs[0]).attrs["effects"]

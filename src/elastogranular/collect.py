@@ -156,13 +156,14 @@ MODEL_SLOPES = {"H_i": 1.0, "R_mold": 4.0, "d": 0.0, "h": -1.0}
 
 
 def loop_bending(rows: list[dict], paths: list[str | Path], cfg: dict | None = None,
-                 gamma: float = 0.9) -> xr.Dataset:
+                 gamma: float = 0.8) -> xr.Dataset:
     """Loop bending amplitude y~ vs H, R, d, h (one varied at a time) and log-log slopes.
 
     Per run, from the final dump: y~ of each loop (measure.loop_bending) off the floor
     (loops whose mean height is above d/2; the lowest loop rests on the floor), its mean over
     those loops (y_tilde, the fitted quantity: less noisy than one loop's peak) and its
-    maximum (y_tilde_max). Only standing columns (H_f/H_i >= gamma) enter the fits; each
+    maximum (y_tilde_max). Only standing columns (H_f/H_i >= gamma; dense loops settle to
+    0.89-0.98, a collapsed column ends near 0.5) enter the fits; each
     slope is fitted to the base runs and the runs varying that variable, normalised by the
     base value and the base runs' mean y~.
     """

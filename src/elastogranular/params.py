@@ -89,6 +89,8 @@ NUMERICS: dict[str, Param] = {
                   "is at rest (early stop); 0 = never stop early"),
     "fill_overfill": _p(1.3, 1.0, 3.0, "1", "grains poured / grains needed to reach H_i"),
     "output_every": _p(0.01, 1e-5, 1.0, "s", "time-series cadence (not part of identity)"),
+    "dump_every": _p(0.0, 0.0, 1.0, "s", "trajectory dump cadence for animations (traj.dump; "
+                     "0 = none; not part of identity)"),
 }
 
 ALL: dict[str, Param] = {**PHYSICS, **NUMERICS}

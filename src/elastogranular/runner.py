@@ -114,8 +114,10 @@ def _read_series(path: Path) -> dict[str, np.ndarray]:
 
 
 def _execute(cmd, env, cwd: Path, log: Path, progress: Callable[[str], None], t_total: float,
-             timeout: float | None, label: str) -> tuple[int, str, float]:
-    """Run LAMMPS, stream progress, return (exit code, last error text, wall seconds)."""
+             timeout: float | None, label: str, starts: dict | None = None
+             ) -> tuple[int, str, float]:
+    """Run LAMMPS, stream progress, return (exit code, last error text, wall seconds).
+    ``starts`` (if given) receives each phase's simulated start time."""
     t0 = time.perf_counter()
     err = ""
     phase = "start"
@@ -132,6 +134,8 @@ def _execute(cmd, env, cwd: Path, log: Path, progress: Callable[[str], None], t_
                     s = line.strip()
                     if s.startswith("PHASE "):
                         phase = s.split()[1]
+                        if starts is not None:
+                            starts[phase] = t_sim_last
                         progress(f"[{label}] phase {phase} at simulated {t_sim_last:.3f} s of "
                                  f"at most {t_total:.3f} s, wall {time.perf_counter() - t0:.0f} s")
                     elif s.startswith("ERROR") or "ERROR on proc" in s:
@@ -242,8 +246,9 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
     env["OMP_NUM_THREADS"] = str(threads)
     if threads > 1:
         cmd += ["-sf", "omp", "-pk", "omp", str(threads)]
+    starts: dict[str, float] = {}
     rc, err, wall = _execute(cmd, env, work, out / "lammps.log", progress, t_total, timeout,
-                             f"{scene_kind} {label}")
+                             f"{scene_kind} {label}", starts)
     log_text = (out / "lammps.log").read_text()
     steps = sum(int(m) for m in re.findall(r"Loop time of \S+ on \d+ procs for (\d+) steps",
                                            log_text))
@@ -271,6 +276,7 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
         "beads_spin": 0,
         "effects": effect_names,
         "all_effects_on": int(everything),
+        "phase_start_times": starts,  # simulated time [s] at which each phase began
     }
     scal = {"dt": dt, "wall_time": wall, "core_seconds": wall * ranks * threads,
             "steps": steps, "n_loops": len(sc.loops.heights),

@@ -84,6 +84,8 @@ def _grain_blocks(sc: Scene, dt: float, everything: bool) -> list:
     if kind == "pedestal":
         b.append(loops.tracking(output_steps(p, dt)))
     b.append(grains.snapshots("relax", "settle", mol=sc.has_loops))
+    if p["dump_every"] > 0:
+        b.append(grains.trajectory(fx.steps(p["dump_every"], dt), mol=sc.has_loops))
     return b
 
 

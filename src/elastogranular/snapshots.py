@@ -22,6 +22,21 @@ GRAIN_RGB = (0.80, 0.68, 0.48)
 BEAD_RGB = (0.80, 0.10, 0.10)
 
 
+def frames(path: str | Path):
+    """(timestep, particles) for each frame of a multi-frame custom dump."""
+    lines = Path(path).read_text().splitlines()
+    i = 0
+    while i < len(lines):
+        step = int(lines[i + 1])
+        n = int(lines[i + 3])
+        names = lines[i + 8].split()[2:]
+        arr = np.array([r.split() for r in lines[i + 9:i + 9 + n]], float).reshape(n, -1)
+        d = {k: arr[:, j] for j, k in enumerate(names)}
+        yield step, {"xyz": np.column_stack([d["x"], d["y"], d["z"]]), "radius": d["radius"],
+                     "type": d["type"].astype(int)}
+        i += 9 + n
+
+
 def particles(dump: str | Path) -> dict[str, np.ndarray]:
     """Positions, radii and types from a dump (custom, OVITO-readable)."""
     d = read_dump(dump)
@@ -29,12 +44,13 @@ def particles(dump: str | Path) -> dict[str, np.ndarray]:
             "type": d["type"].astype(int)}
 
 
-def render_matplotlib(dump: str | Path, ax, window: tuple[float, float, float]) -> None:
-    """Draw one column on ``ax`` in a front view; window = (half width, z_min, z_max)."""
+def render_matplotlib(dump, ax, window: tuple[float, float, float]) -> None:
+    """Draw one column on ``ax`` in a front view; window = (half width, z_min, z_max).
+    ``dump`` is a dump file or a particles() dict."""
     from matplotlib.collections import PatchCollection
     from matplotlib.patches import Circle
 
-    p = particles(dump)
+    p = dump if isinstance(dump, dict) else particles(dump)
     xyz, r, t = p["xyz"], p["radius"], p["type"]
     order = np.argsort(-xyz[:, 1])  # camera at -y: far (large y) first
     y = xyz[:, 1]

@@ -3,11 +3,13 @@
 # parameters are looked up in SCENE_GRIDS by run id, never parsed from the path.
 
 SCENE_CFG = dict(config.get("scenes", {}))
-if config.get("loop_bending"):
-    SCENE_CFG["loop_bending"] = config["loop_bending"]
+for _study in ("loop_bending", "animation"):
+    if config.get(_study):
+        SCENE_CFG[_study] = config[_study]
 # Study -> the scene it runs (loop_bending runs columns of several geometries).
 STUDY_SCENE = {"rigid_rings": "rigid_rings", "pedestal": "pedestal", "pile": "pile",
-               "ring_compression": "ring_compression", "loop_bending": "column"}
+               "ring_compression": "ring_compression", "loop_bending": "column",
+               "animation": "column"}
 GEOMETRY_KEYS = ("H_i", "R_mold", "d", "h")
 
 
@@ -62,12 +64,13 @@ def _scene_grid(name) -> pd.DataFrame:
     rows = [{"mu": mu, "B": B, "S_i": S, "seed": seed} for mu in vals["mu"] for B in vals["B"]
             for S in vals["S_i"] for seed in vals["seed"]]
     df = pd.DataFrame(rows)
-    df.insert(0, "run_id", [eg_params.scene_run_id(name, r.mu or 0, r.B or 0, r.S_i or 0,
+    kind = STUDY_SCENE[name]
+    df.insert(0, "run_id", [eg_params.scene_run_id(kind, r.mu or 0, r.B or 0, r.S_i or 0,
                                                    r.seed or 0) for r in df.itertuples()])
     for r in df.itertuples():
         sweep = {k: getattr(r, k) for k in keys}
         try:
-            eg_cli.resolve(_scene_blocks(name), sweep, scene=name)
+            eg_cli.resolve(_scene_blocks(name), sweep, scene=kind)
         except eg_params.ParameterError as exc:
             raise WorkflowError(f"invalid {name} run {r.run_id}: {exc}") from None
     return df.set_index("run_id", drop=False)
@@ -108,7 +111,7 @@ rule simulate_scene:
     output:
         record=f"{RESULTS}/{{scene}}/runs/{{preset}}/{{run}}/record.nc",
     wildcard_constraints:
-        scene="rigid_rings|pedestal|pile|ring_compression|loop_bending",
+        scene="rigid_rings|pedestal|pile|ring_compression|loop_bending|animation",
         run=r"[A-Za-z0-9_.+-]+",
     params:
         mu=scene_param("mu"),
@@ -273,7 +276,36 @@ for _fig, (_scene, _inputs) in SCENE_FIGURES.items():
             "--style '{params.style}' > {log} 2>&1"
 
 
+if "animation" in SCENE_GRIDS:
+
+    rule figure_lift_animation:
+        localrule: True
+        input:
+            scene_records("animation")[0],
+        output:
+            report(f"{RESULTS}/figures/lift_animation.gif", caption="../report/lift_animation.rst",
+                   category="Side studies"),
+        params:
+            style=json.dumps(figure_style("lift_animation"), sort_keys=True),
+            prefix=f"{RESULTS}/figures/lift_animation",
+        log:
+            f"{RESULTS}/logs/figure_lift_animation/figure_lift_animation.log",
+        benchmark:
+            f"{RESULTS}/benchmarks/figure_lift_animation/figure_lift_animation.tsv"
+        threads: 1
+        resources:
+            mem_mb=2000,
+            runtime=10,
+        message:
+            "animate the mold lift of {input}"
+        shell:
+            "elastogranular plot lift_animation --records {input} --out {params.prefix} "
+            "--style '{params.style}' > {log} 2>&1"
+
+
 def scene_target(name):
+    if name == "animation":
+        return [f"{RESULTS}/figures/lift_animation.gif"]
     outs = {"rigid_rings": [f"{RESULTS}/rigid_rings/critical_spacing.nc"],
             "pedestal": [f"{RESULTS}/pedestal.nc"], "pile": [f"{RESULTS}/repose.nc"],
             "loop_bending": [f"{RESULTS}/loop_bending.nc"],

@@ -242,6 +242,12 @@ properties:
         description: time-series cadence (not part of identity) [s] (default 0.01)
         minimum: 1.0e-05
         maximum: 1.0
+      dump_every:
+        type: number
+        description: trajectory dump cadence for animations (traj.dump; 0 = none; not part of identity)
+          [s] (default 0)
+        minimum: 0.0
+        maximum: 1.0
   run:
     type: object
     additionalProperties: false
@@ -576,5 +582,58 @@ properties:
         type: object
         default: {}
         description: numerics overrides
+  animation:
+    type: object
+    additionalProperties: false
+    required:
+    - mu
+    - B
+    - S_i
+    - seeds
+    description: a GIF of one mold lift (the first run of this grid), from a trajectory dump
+    properties:
+      mu:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items:
+          type: number
+          minimum: 0
+          maximum: 2
+        description: sliding friction coefficients [1]
+      B:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items:
+          type: number
+          minimum: 0
+          maximum: 100
+        description: loop bending coefficients [J]
+      S_i:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items:
+          type: number
+          exclusiveMinimum: 0
+          maximum: 100
+        description: initial loop spacings [d]
+      seeds:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items:
+          type: integer
+          minimum: 0
+        description: packing seeds
+      scene:
+        type: object
+        default: {}
+        description: physical overrides for this scene only (keys of scene:) [SI]
+      numerics:
+        type: object
+        default: {}
+        description: numerics overrides for this scene only (keys of numerics:)
 required:
 - grid

@@ -62,3 +62,10 @@ def drop(height: float, before: str) -> Block:
     """Impact: the settled, filled column is raised by ``height`` and falls (in its mold)."""
     return Block("drop_impact", actions=((f"before:{before}",
                                           f"displace_atoms all move 0 0 {height:.9g} units box"),))
+
+
+def trajectory(every: int, mol: bool = True) -> Block:
+    """Every ``every`` steps a frame of every particle (traj.dump): for animations."""
+    cols = "id type mol x y z radius" if mol else "id type x y z radius"
+    return Block("trajectory", setup=(f"dump traj all custom {every} traj.dump {cols}",
+                                      "dump_modify traj sort id"), outputs=("traj.dump",))

@@ -39,6 +39,8 @@ def render(out, style, data):
         ax.set_xlabel(f"${LABEL[var]}$")
         ax.set_xlim(0.4, 2.5)
         ax.set_ylim(0.1, 10)
+        ax.set_xticks([0.5, 1, 2], ["0.5", "1", "2"])
+        ax.minorticks_off()
     axes[0].set_ylabel(r"$\tilde y/\tilde y_0$")
     axes[0].legend(loc="upper left", frameon=False, fontsize=s["font_size"] - 2)
     ax = axes[4]
@@ -50,7 +52,7 @@ def render(out, style, data):
             ax.plot(ds["profile_phi"].values[k], ds["profile_dev"].values[k] / d, "-", lw=0.8,
                     color=col, label=f"d/R = {dr[k]:.2f}, $\\lambda$ = "
                     f"{float(ds['wavelength'][k]) / d:.1f} d")
-    ax.set_xlabel(r"angle along the ring $\varphi$ [rad]")
-    ax.set_ylabel(r"out-of-plane deviation / d")
+    ax.set_xlabel(r"$\varphi$ along the ring [rad]")
+    ax.set_ylabel(r"deviation from the loop plane / d")
     ax.legend(loc="upper right", frameon=False, fontsize=s["font_size"] - 2)
     st.save(fig, out, s)
