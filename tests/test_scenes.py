@@ -206,3 +206,39 @@ def test_scene_runs_and_records_its_effects(tmp_path, kind, extra):
         assert float(ds["n_removed"]) > 0
         assert float(ds["n_remaining"]) + float(ds["n_removed"]) <= float(ds["n_grains"])
         assert "loop_com_z" in ds and ds["loop_com_z"].shape[1] == int(ds["n_loops"])
+
+
+def test_cli_names_the_sweep_keys_a_scene_needs(tmp_path, capsys):
+    from elastogranular import cli
+
+    assert cli.main(["run", "--scene", "pile", "--seed", "1", "--out", str(tmp_path)]) == 2
+    assert "scene pile needs --mu" in capsys.readouterr().err
+    assert cli.main(["run", "--scene", "ring_compression", "--B", "0", "--out",
+                     str(tmp_path)]) == 2
+    assert "ring_compression needs 0 < B" in capsys.readouterr().err
+    assert not (tmp_path / "record.nc").exists()
+
+
+def test_loop_bending_of_a_synthetic_ring():
+    """Height and tilt are not bending; a saddle (m = 2) plus m = 6 ripples are."""
+    n = 120
+    phi = 2 * np.pi * np.arange(n) / n
+    R = 0.04
+    x, y = R * np.cos(phi), R * np.sin(phi)
+    ripple = 0.001 * np.cos(6 * phi)
+    z = 0.05 + 0.1 * x - 0.05 * y + 0.003 * np.cos(2 * phi) + ripple
+    z2 = 0.10 + ripple  # a second, flat loop with the ripple alone
+    xyz = np.vstack([np.column_stack([x, y, z]), np.column_stack([x, y, z2])])
+    lb = measure.loop_bending(xyz, np.repeat([1, 2], n))
+    assert lb["y_tilde"][0] == pytest.approx(0.004, rel=1e-3)  # both modes add at phi = 0
+    assert lb["y_local"][0] == pytest.approx(0.001, rel=1e-3)  # the saddle removed
+    assert lb["mode"].tolist() == [2, 6]
+    assert lb["wavelength"][1] == pytest.approx(2 * np.pi * R / 6, rel=1e-3)
+
+
+def test_loglog_slope_recovers_a_power_law():
+    x = np.array([0.5, 0.5, 1, 1, 2, 2])
+    y = 3 * x**-1.0 * np.array([1.02, 0.98, 1.01, 0.99, 1.02, 0.98])
+    s, e = measure.loglog_slope(x, y)
+    assert s == pytest.approx(-1.0, abs=0.03) and 0 < e < 0.05
+    assert np.isnan(measure.loglog_slope(x[:3], y[:3])[0])  # too few points

@@ -185,6 +185,11 @@ def test_paper_config_plans(tmp_path):
         (lambda c: c["scene"].update(d=0.05), "d = 0.05"),
         (lambda c: c["grid"].update(S_i=[0.1]), "S_i >= h/d"),
         (lambda c: c["fit"].update(gamma=1.5), "gamma"),
+        (lambda c: c["scenes"]["pedestal"].update(mu=[0.2]), "scenes.pedestal.mu"),
+        (lambda c: c["scenes"]["ring_compression"]["scene"].update(ring_load_max=900),
+         "ring_load_max"),
+        (lambda c: c["loop_bending"]["base"].update(d=0.03), "d = 0.03"),
+        (lambda c: c["snapshots"].update(seed=7), "snapshots: no runs"),
     ],
 )
 def test_invalid_config_rejected_before_any_run(tmp_path, edit, needle):

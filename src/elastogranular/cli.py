@@ -165,8 +165,9 @@ def cmd_collect(a) -> int:
         for v in ds["variable"].values:
             x = ds.sel(variable=v)
             print(f"{v}: slope {float(x.slope):.2f} +- {float(x.slope_sigma):.2f} "
-                  f"(of the max: {float(x.slope_of_max):.2f} +- {float(x.slope_of_max_sigma):.2f})"
-                  f", model {float(x.model_slope):g}")
+                  f"(of the max: {float(x.slope_of_max):.2f} +- {float(x.slope_of_max_sigma):.2f}"
+                  f"; without the saddle: {float(x.slope_of_local):.2f} +- "
+                  f"{float(x.slope_of_local_sigma):.2f}), model {float(x.model_slope):g}")
     elif a.study == "ring":
         ds = collect.ring(paths[0], cfg)
         print(f"ring: max |Delta/l sim / elastica - 1| = "

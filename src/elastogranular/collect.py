@@ -171,7 +171,7 @@ def loop_bending(rows: list[dict], paths: list[str | Path], cfg: dict | None = N
 
     n = len(rows)
     recs = [record.read(p) for p in paths]
-    yt, ym, mode, lam, ratio = (np.full(n, np.nan) for _ in range(5))
+    yt, ym, yl, mode, lam, ratio = (np.full(n, np.nan) for _ in range(6))
     prof_phi, prof_dev = [], []
     for k, (ds, path) in enumerate(zip(recs, paths, strict=True)):
         prof_phi.append(np.zeros(0))
@@ -188,6 +188,7 @@ def loop_bending(rows: list[dict], paths: list[str | Path], cfg: dict | None = N
             continue
         yt[k] = float(lb["y_tilde"][off].mean())
         ym[k] = float(lb["y_tilde"][off].max())
+        yl[k] = float(lb["y_local"][off].mean())
         mode[k] = float(np.median(lb["mode"][off]))
         lam[k] = float(np.median(lb["wavelength"][off]))
         j = int(np.flatnonzero(off)[np.argmax(lb["y_tilde"][off])])
@@ -212,6 +213,8 @@ def loop_bending(rows: list[dict], paths: list[str | Path], cfg: dict | None = N
          "y_tilde": ("run", yt, {"units": "m", "long_name":
                                  "mean over loops of each loop's largest out-of-plane deviation"}),
          "y_tilde_max": ("run", ym, {"units": "m", "long_name": "largest deviation of any loop"}),
+         "y_local": ("run", yl, {"units": "m", "long_name": "as y_tilde, modes m <= 2 removed "
+                                 "(bending shorter than half the ring)"}),
          "mode": ("run", mode, {"units": "1", "long_name": "median dominant Fourier mode (>= 2)"}),
          "wavelength": ("run", lam, {"units": "m", "long_name": "median bending wavelength"}),
          "profile_phi": (("run", "bead"), P, {"units": "rad",
@@ -220,15 +223,17 @@ def loop_bending(rows: list[dict], paths: list[str | Path], cfg: dict | None = N
                                               "out-of-plane deviation of the most bent loop"})},
         coords={"run": ("run", [r["run_id"] for r in rows])})
     base = (varied == "base") & standing
-    slopes, sig, slopes_m, sig_m = [], [], [], []
+    slopes, sig, slopes_m, sig_m, slopes_l, sig_l = [], [], [], [], [], []
     for var in MODEL_SLOPES:
         sel = ((varied == var) | (varied == "base")) & standing
         x0 = float(np.nanmean(out[var].values[varied == "base"]))
         res = []
-        for q in ("y_tilde", "y_tilde_max"):
+        for q in ("y_tilde", "y_tilde_max", "y_local"):
             y0 = float(np.nanmean(out[q].values[base])) if base.any() else np.nan
             res.append(measure.loglog_slope(out[var].values[sel] / x0, out[q].values[sel] / y0))
-        (s, e), (sm, em) = res
+        (s, e), (sm, em), (sl, el) = res
+        slopes_l.append(sl)
+        sig_l.append(el)
         slopes.append(s)
         sig.append(e)
         slopes_m.append(sm)
@@ -241,6 +246,9 @@ def loop_bending(rows: list[dict], paths: list[str | Path], cfg: dict | None = N
     out["slope_of_max"] = ("variable", slopes_m, {"units": "1",
                                                   "long_name": "slope of y_tilde_max"})
     out["slope_of_max_sigma"] = ("variable", sig_m, {"units": "1"})
+    out["slope_of_local"] = ("variable", slopes_l, {"units": "1",
+                                                    "long_name": "slope of y_local"})
+    out["slope_of_local_sigma"] = ("variable", sig_l, {"units": "1"})
     out["model_slope"] = ("variable", list(MODEL_SLOPES.values()),
                           {"units": "1", "long_name": "the paper's model: y~ ~ H R^4 d^0 / h"})
     out.attrs["gamma_standing"] = gamma

@@ -132,11 +132,13 @@ def loop_bending(bead_xyz: np.ndarray, loop: np.ndarray) -> dict[str, np.ndarray
     y~ is the largest |z - plane| of its beads (a grain bends a loop locally, so the peak is
     what the model's y~ describes). The deviation, ordered by angle around the ring, is
     Fourier-analysed: the dominant mode m >= 2 (modes 0 and 1 are height and tilt) gives
-    the bending wavelength 2 pi r / m, r the loop's mean radius. Returns arrays per loop
-    (ordered by mean height): z_mean, y_tilde, mode, wavelength, radius, and the profiles
-    (angle, deviation) as lists.
+    the bending wavelength 2 pi r / m, r the loop's mean radius. y_local is the same peak
+    after the modes m <= 2 are removed too (the global saddle), i.e. bending on scales
+    shorter than half the ring. Returns arrays per loop (ordered by mean height): z_mean,
+    y_tilde, y_local, mode, wavelength, radius, and the profiles (angle, deviation) as lists.
     """
-    out = {k: [] for k in ("z_mean", "y_tilde", "mode", "wavelength", "radius", "phi", "dev")}
+    out = {k: [] for k in ("z_mean", "y_tilde", "y_local", "mode", "wavelength", "radius",
+                           "phi", "dev")}
     for k in np.unique(loop):
         p = bead_xyz[loop == k]
         A = np.column_stack([np.ones(len(p)), p[:, 0], p[:, 1]])
@@ -144,11 +146,15 @@ def loop_bending(bead_xyz: np.ndarray, loop: np.ndarray) -> dict[str, np.ndarray
         dev = p[:, 2] - A @ coef
         phi = np.mod(np.arctan2(p[:, 1] - p[:, 1].mean(), p[:, 0] - p[:, 0].mean()), 2 * np.pi)
         o = np.argsort(phi)
-        spec = np.abs(np.fft.rfft(dev[o]))
+        coef_f = np.fft.rfft(dev[o])
+        spec = np.abs(coef_f)
         m = int(np.argmax(spec[2:]) + 2) if len(spec) > 2 else 0
+        coef_f[:3] = 0  # beads are evenly spaced along the ring: modes by index
+        local = np.fft.irfft(coef_f, n=len(o))
         r = float(np.hypot(p[:, 0] - p[:, 0].mean(), p[:, 1] - p[:, 1].mean()).mean())
         out["z_mean"].append(float(p[:, 2].mean()))
         out["y_tilde"].append(float(np.abs(dev).max()))
+        out["y_local"].append(float(np.abs(local).max()))
         out["mode"].append(m)
         out["wavelength"].append(2 * np.pi * r / m if m else np.nan)
         out["radius"].append(r)
