@@ -14,7 +14,7 @@ SMALL = {"R_mold": 0.025, "H_i": 0.06}
 def built(kind, everything=False, **kw):
     p = params.validate({**SMALL, "mu": 0.5, "S_i": 1.5, **kw}, kind)
     sc = scene.build(kind, p)
-    data, script, names = lammps_input.build(sc, timestep.choose(sc)["dt"], everything)
+    data, script, names, _ = lammps_input.build(sc, timestep.choose(sc)["dt"], everything)
     return data, script, names
 
 

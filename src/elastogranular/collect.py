@@ -96,12 +96,8 @@ def ring(path: str | Path, cfg: dict | None = None) -> xr.Dataset:
 def pedestal(rows: list[dict], paths: list[str | Path], cfg: dict | None = None
              ) -> xr.Dataset:
     """Final loop spacings (mean, median) and loop-spacing time series per run."""
-    recs, runs = [], []
-    for r, path in zip(rows, paths, strict=True):
-        ds = record.read(path)
-        recs.append(ds)
-        runs.append(r)
-    n = len(runs)
+    recs = [record.read(p) for _, p in zip(rows, paths, strict=True)]
+    n = len(rows)
     mean = np.full(n, np.nan)
     med, Hr = mean.copy(), mean.copy()
     removed = np.zeros(n)
@@ -131,11 +127,11 @@ def pedestal(rows: list[dict], paths: list[str | Path], cfg: dict | None = None
             m = len(s[0])
             ts[k, :m], sm[k, :m], sd[k, :m] = s
     out = xr.Dataset(
-        {"mu": ("run", [float(r["mu"]) for r in runs], {"units": "1", "long_name": "mu_s"}),
-         "B": ("run", [float(r["B"]) for r in runs], {"units": "J", "long_name": "loop B"}),
-         "S_i": ("run", [float(r["S_i"]) for r in runs], {"units": "d",
+        {"mu": ("run", [float(r["mu"]) for r in rows], {"units": "1", "long_name": "mu_s"}),
+         "B": ("run", [float(r["B"]) for r in rows], {"units": "J", "long_name": "loop B"}),
+         "S_i": ("run", [float(r["S_i"]) for r in rows], {"units": "d",
                                                           "long_name": "initial spacing / d"}),
-         "seed": ("run", [int(r["seed"]) for r in runs], {"units": "1", "long_name": "seed"}),
+         "seed": ("run", [int(r["seed"]) for r in rows], {"units": "1", "long_name": "seed"}),
          "status": ("run", [str(ds.attrs["status"]) for ds in recs], {"long_name": "status"}),
          "spacing_mean_over_d": ("run", mean, {"units": "1", "long_name":
                                                "final mean local loop spacing / d"}),
@@ -148,7 +144,7 @@ def pedestal(rows: list[dict], paths: list[str | Path], cfg: dict | None = None
              "units": "1", "long_name": "mean spacing of adjacent loop centres / d"}),
          "series_median_over_d": (("run", "sample"), sd, {
              "units": "1", "long_name": "median spacing of adjacent loop centres / d"})},
-        coords={"run": ("run", [r["run_id"] for r in runs])})
+        coords={"run": ("run", [r["run_id"] for r in rows])})
     return _provenance(out, recs, cfg)
 
 

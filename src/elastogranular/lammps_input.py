@@ -9,6 +9,8 @@ protocols and effects/ for each effect's commands). Phases are printed as
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 
 from . import effects, scenes
@@ -17,17 +19,15 @@ from .scene import Scene
 GRAIN, BEAD = 1, 2
 
 
-def data_file(sc: Scene, blocks=None) -> str:
+def data_file(sc: Scene, blocks) -> str:
     """The LAMMPS data file for the atom style the scene's effects need (see effects)."""
-    if blocks is None:
-        blocks, _ = scenes.effects_and_phases(sc, 1e-6)
     style, flavour = effects.atom_style(blocks)
     p = sc.params
     d, h = p["d"], p["h"]
     g, lp = sc.grains, sc.loops
     ng, nb = len(g), len(lp.positions)
     L = max(4 * p["R_mold"], 2 * p["H_i"])
-    zlo = -0.5 * h if sc.kind in ("column", "rigid_rings", "pile") else -L
+    zlo = -0.5 * h if scenes.boundary(sc).endswith("fm") else -L  # fixed floor at z = 0
     zhi = g[:, 2].max() + d if ng else L
     bonds = flavour == "hybrid" and len(lp.bonds) > 0
     angles = bonds and len(lp.angles) > 0 and "angle" in style
@@ -65,8 +65,8 @@ def n_types(sc: Scene) -> int:
 
 
 def build(sc: Scene, dt: float, everything: bool = False, data_name: str = "data.lmp"
-          ) -> tuple[str, str, list[str]]:
-    """(data file, input script, effect names) for a scene at timestep dt."""
+          ) -> tuple[str, str, list[str], float]:
+    """(data file, input script, effect names, longest simulated time [s]) at timestep dt."""
     blocks, phases = scenes.effects_and_phases(sc, dt, everything)
     p = sc.params
     skin = 0.1 * (p["d"] if sc.has_grains else p["h"])
@@ -74,20 +74,23 @@ def build(sc: Scene, dt: float, everything: bool = False, data_name: str = "data
                              every=scenes.output_steps(p, dt), n_types=n_types(sc),
                              data_name=data_name,
                              title=f"elastogranular {sc.kind} scene")
-    return data_file(sc, blocks), script, effects.names(blocks)
+    t_total = sum(ph.t_max for ph in phases)
+    return data_file(sc, blocks), script, effects.names(blocks), t_total
 
 
-def input_script(sc: Scene, dt: float, data_name: str = "data.lmp",
-                 everything: bool = False) -> str:
-    return build(sc, dt, everything, data_name)[1]
+def read_dumps(path):
+    """(timestep, columns keyed by name) for each frame of a LAMMPS custom dump."""
+    lines = Path(path).read_text().splitlines()
+    i = 0
+    while i < len(lines):
+        step, n = int(lines[i + 1]), int(lines[i + 3])
+        names = lines[i + 8].split()[2:]
+        rows = [r.split() for r in lines[i + 9:i + 9 + n]]
+        arr = np.array(rows, dtype=float) if rows else np.zeros((0, len(names)))
+        yield step, {k: arr[:, j] for j, k in enumerate(names)}
+        i += 9 + n
 
 
 def read_dump(path) -> dict[str, np.ndarray]:
-    """Columns of a LAMMPS custom dump (single snapshot) as arrays keyed by name."""
-    with open(path) as f:
-        lines = f.read().splitlines()
-    i = next(k for k, s in enumerate(lines) if s.startswith("ITEM: ATOMS"))
-    names = lines[i].split()[2:]
-    rows = [r.split() for r in lines[i + 1:] if r.strip()]
-    arr = np.array(rows, dtype=float) if rows else np.zeros((0, len(names)))
-    return {n: arr[:, k] for k, n in enumerate(names)}
+    """Columns of a single-snapshot LAMMPS custom dump as arrays keyed by name."""
+    return next(read_dumps(path))[1]

@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import __version__, lammps_input, measure, params, record, scene, scenes, timestep
+from . import __version__, lammps_input, measure, params, record, scene, timestep
 from .effects import grains as fx_grains
 from .effects import loops as fx_loops
 
@@ -231,12 +231,10 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
     if work.exists():
         shutil.rmtree(work)
     work.mkdir()
-    data, script, effect_names = lammps_input.build(sc, dt, everything)
+    data, script, effect_names, t_total = lammps_input.build(sc, dt, everything)
     (work / "data.lmp").write_text(data)
     (work / "in.lmp").write_text(script)
     label = params.scene_run_id(scene_kind, p["mu"], p["B"], p["S_i"], p["seed"])
-    _, phases = scenes.effects_and_phases(sc, dt, everything)
-    t_total = sum(ph.t_max for ph in phases)
     progress(f"[{scene_kind} {label}] dt = {dt:.3g} s (limited by {ts['limited_by']}), "
              f"{len(sc.grains)} grains, {len(sc.loops.positions)} loop beads, "
              f"{len(sc.loops.heights)} loops, ranks {ranks}, threads {threads}; effects: "
@@ -297,7 +295,7 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
         if scene_kind == "ring_compression":
             res, arrays = _measure_ring(sc, work)
         else:
-            res, arrays = _measure_grains(sc, work, dt)
+            res, arrays = _measure_grains(sc, work, dt, series)
         scal.update(res)
         for k in record.REQUIRED[scene_kind]:
             if not math.isfinite(scal[k]):
@@ -319,7 +317,8 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
     return record.write(ds, rec_path)
 
 
-def _measure_grains(sc: scene.Scene, work: Path, dt: float) -> tuple[dict, dict]:
+def _measure_grains(sc: scene.Scene, work: Path, dt: float, series: dict
+                    ) -> tuple[dict, dict]:
     p = sc.params
     d, R = p["d"], p["R_mold"]
     ini = lammps_input.read_dump(work / "initial.dump")
@@ -348,7 +347,8 @@ def _measure_grains(sc: scene.Scene, work: Path, dt: float) -> tuple[dict, dict]
         else 0.0,
     }
     # Atoms deliberately removed (grains fallen off a pedestal) are not lost.
-    removed = _last_series_value(work, "grains_removed")
+    gone = series.get("grains_removed", [])
+    removed = int(gone[-1]) if len(gone) else 0
     res["n_removed"] = removed
     res["lost_atoms"] = int(len(ini["id"]) - len(fin["id"]) - removed)
     arrays = {}
@@ -372,11 +372,6 @@ def _measure_grains(sc: scene.Scene, work: Path, dt: float) -> tuple[dict, dict]
     return res, arrays
 
 
-def _last_series_value(work: Path, name: str) -> int:
-    s = _read_series(work / "timeseries.txt")
-    return int(s[name][-1]) if name in s and len(s[name]) else 0
-
-
 def _read_loop_com(path: Path) -> tuple[np.ndarray, np.ndarray]:
     """Loop centre-of-mass heights from fix ave/time mode vector: (steps, (n_t, n_loops)).
 
@@ -394,10 +389,8 @@ def _read_loop_com(path: Path) -> tuple[np.ndarray, np.ndarray]:
             rows.append([float(next(lines).split()[1]) for _ in range(n)])
             t.append(step)
     except (StopIteration, ValueError, IndexError):
-        pass
-    n = len(rows[0]) if rows else 0
-    keep = [i for i, r in enumerate(rows[: len(t)]) if len(r) == n]
-    return np.array([t[i] for i in keep], float), np.array([rows[i] for i in keep])
+        pass  # a block cut short: everything before it is whole
+    return np.array(t, float), np.array(rows)
 
 
 def _measure_ring(sc: scene.Scene, work: Path) -> tuple[dict, dict]:

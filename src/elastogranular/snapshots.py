@@ -16,32 +16,26 @@ from pathlib import Path
 
 import numpy as np
 
-from .lammps_input import BEAD, read_dump
+from .lammps_input import BEAD, read_dump, read_dumps
 
 GRAIN_RGB = (0.80, 0.68, 0.48)
 BEAD_RGB = (0.80, 0.10, 0.10)
 
 
+def _particles(d: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    return {"xyz": np.column_stack([d["x"], d["y"], d["z"]]), "radius": d["radius"],
+            "type": d["type"].astype(int)}
+
+
 def frames(path: str | Path):
-    """(timestep, particles) for each frame of a multi-frame custom dump."""
-    lines = Path(path).read_text().splitlines()
-    i = 0
-    while i < len(lines):
-        step = int(lines[i + 1])
-        n = int(lines[i + 3])
-        names = lines[i + 8].split()[2:]
-        arr = np.array([r.split() for r in lines[i + 9:i + 9 + n]], float).reshape(n, -1)
-        d = {k: arr[:, j] for j, k in enumerate(names)}
-        yield step, {"xyz": np.column_stack([d["x"], d["y"], d["z"]]), "radius": d["radius"],
-                     "type": d["type"].astype(int)}
-        i += 9 + n
+    """(timestep, particles) for each frame of a trajectory dump."""
+    for step, d in read_dumps(path):
+        yield step, _particles(d)
 
 
 def particles(dump: str | Path) -> dict[str, np.ndarray]:
     """Positions, radii and types from a dump (custom, OVITO-readable)."""
-    d = read_dump(dump)
-    return {"xyz": np.column_stack([d["x"], d["y"], d["z"]]), "radius": d["radius"],
-            "type": d["type"].astype(int)}
+    return _particles(read_dump(dump))
 
 
 def render_matplotlib(dump, ax, window: tuple[float, float, float]) -> None:

@@ -52,6 +52,103 @@ def run_param(key):
     return lambda wc: GRID.loc[wc.run, key]
 
 
+# Side studies (scenes.smk): one grid per study, checked like the main grid.
+SCENE_CFG = dict(config.get("scenes", {}))
+for _study in ("loop_bending", "animation"):
+    if config.get(_study):
+        SCENE_CFG[_study] = config[_study]
+# Study -> the scene it runs (loop_bending runs columns of several geometries).
+STUDY_SCENE = {"rigid_rings": "rigid_rings", "pedestal": "pedestal", "pile": "pile",
+               "ring_compression": "ring_compression", "loop_bending": "column",
+               "animation": "column"}
+GEOMETRY_KEYS = ("H_i", "R_mold", "d", "h")
+
+
+def _scene_blocks(name, geometry=None):
+    """Run blocks of a side study: the study's, with the scene's own overrides on top."""
+    c = SCENE_CFG[name]
+    return {"preset": PRESET,
+            "scene": {**config["scene"], **c.get("scene", {}), **(geometry or {})},
+            "numerics": {**config["numerics"], **c.get("numerics", {})}}
+
+
+def _geometry(name, row):
+    """A loop_bending run carries its own geometry; other studies' runs do not."""
+    return {k: float(row[k]) for k in GEOMETRY_KEYS} if name == "loop_bending" else None
+
+
+def _study_rows(name, c) -> list[dict]:
+    """One dict per run: loop_bending moves each of c['vary'] alone from c['base'];
+    the other studies take every combination of their sweep lists."""
+    if name == "loop_bending":
+        cases = [("base", dict(c["base"]))]
+        for var, values in c["vary"].items():
+            cases += [(var, {**c["base"], var: v}) for v in values]
+        return [{"run_id": f"H{g['H_i']:.3f}_R{g['R_mold']:.3f}_d{g['d']:.4f}_h{g['h']:.4f}"
+                           f"_s{int(seed)}", "mu": c["mu"], "B": c["B"], "S_i": c["S_i"],
+                 "seed": int(seed), "varied": varied, **g}
+                for varied, g in cases for seed in c["seeds"]]
+    B = c.get("B", [None])
+    rows = [{"mu": mu, "B": b, "S_i": S, "seed": seed} for mu in c.get("mu", [None])
+            for b in (B if isinstance(B, list) else [B]) for S in c.get("S_i", [None])
+            for seed in c.get("seeds", [None])]
+    for r in rows:
+        r["run_id"] = eg_params.scene_run_id(STUDY_SCENE[name], r["mu"] or 0, r["B"] or 0,
+                                             r["S_i"] or 0, r["seed"] or 0)
+    return rows
+
+
+def _scene_grid(name) -> pd.DataFrame:
+    kind = STUDY_SCENE[name]
+    keys = eg_cli.SCENE_KEYS[kind]
+    df = pd.DataFrame(_study_rows(name, SCENE_CFG[name]))
+    if df["run_id"].duplicated().any():
+        raise WorkflowError(f"{name}: runs collide after rounding the run id")
+    for r in df.to_dict("records"):
+        try:
+            eg_cli.resolve(_scene_blocks(name, _geometry(name, r)), {k: r[k] for k in keys},
+                           scene=kind)
+        except eg_params.ParameterError as exc:
+            raise WorkflowError(f"invalid {name} run {r['run_id']}: {exc}") from None
+    return df.set_index("run_id", drop=False)
+
+
+SCENE_GRIDS = {name: _scene_grid(name) for name in SCENE_CFG}
+if "pedestal" in SCENE_GRIDS:  # its S/S_c needs the main study's S_c at the same mu, B
+    _p = SCENE_GRIDS["pedestal"]
+    for _k, _g in (("mu", "mu"), ("B", "B")):
+        _miss = sorted(set(_p[_k]) - set(float(x) for x in config["grid"][_g]))
+        if _miss:
+            raise WorkflowError(f"scenes.pedestal.{_k} values {_miss} are not in grid.{_g} "
+                                f"(allowed: {config['grid'][_g]})")
+
+
+def run_blocks(name, run):
+    """The blocks one side-study run is made with."""
+    return _scene_blocks(name, _geometry(name, SCENE_GRIDS[name].loc[run]))
+
+
+def scene_records(name):
+    return [f"{RESULTS}/{name}/runs/{PRESET}/{r}/record.nc" for r in SCENE_GRIDS[name].index]
+
+
+def scene_param(key):
+    def f(wc):
+        v = SCENE_GRIDS[wc.scene].loc[wc.run, key]
+        return "" if pd.isna(v) else f"--{key.replace('_', '-')} {v}"
+
+    return f
+
+
+def scene_rows(name, B_value=None):
+    df = SCENE_GRIDS[name].reset_index(drop=True)
+    df = df[[c for c in df.columns if c in ("run_id", "mu", "B", "S_i", "seed", "varied",
+                                            *GEOMETRY_KEYS)]]
+    if B_value is not None:
+        df = df.assign(B=B_value)
+    return json.dumps(df.where(df.notna(), None).to_dict("records"))
+
+
 def record_path(run_id):
     return f"{RESULTS}/runs/{PRESET}/{run_id}/record.nc"
 
@@ -65,6 +162,17 @@ def figure_style(name):
 
 
 FIGURES = ["heights_vs_spacings", "critical_vs_alpha", "sim_vs_theory"]
+
+# Side-study figures: name -> input files (keywords of the figure module's render).
+SCENE_FIGURES = {
+    "ring_compression": ("ring_compression", {"data": f"{RESULTS}/ring_compression.nc"}),
+    "repose_angle": ("pile", {"data": f"{RESULTS}/repose.nc"}),
+    "loop_bending": ("loop_bending", {"data": f"{RESULTS}/loop_bending.nc"}),
+    "pedestal_spacings": ("pedestal", {"data": f"{RESULTS}/pedestal.nc",
+                                       "critical": f"{RESULTS}/critical_spacing.nc"}),
+    "rigid_vs_strings": ("rigid_rings", {"critical": f"{RESULTS}/critical_spacing.nc",
+                                         "rigid": f"{RESULTS}/rigid_rings/critical_spacing.nc"}),
+}
 
 
 def final_outputs():

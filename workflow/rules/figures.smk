@@ -1,23 +1,30 @@
 # Figures: one rule per figure (figure_<name>), one module each in
 # src/elastogranular/figures/; a style edit reruns only that figure.
 
-for _fig in FIGURES:
+# name -> (report category, input files by the figure module's keyword)
+FIGURE_RULES = {f: ("Main study", {"heights": f"{RESULTS}/heights.nc",
+                                   "critical": f"{RESULTS}/critical_spacing.nc"})
+                for f in FIGURES}
+FIGURE_RULES.update({f: ("Side studies", inputs) for f, (study, inputs) in SCENE_FIGURES.items()
+                     if study in SCENE_GRIDS})
+
+for _fig, (_category, _inputs) in FIGURE_RULES.items():
 
     rule:
         name:
             f"figure_{_fig}"
         localrule: True
         input:
-            heights=f"{RESULTS}/heights.nc",
-            critical=f"{RESULTS}/critical_spacing.nc",
+            **_inputs,
         output:
             png=report(f"{RESULTS}/figures/{_fig}.png", caption=f"../report/{_fig}.rst",
-                       category="Main study"),
+                       category=_category),
             pdf=f"{RESULTS}/figures/{_fig}.pdf",
         params:
             figure=_fig,
             style=json.dumps(figure_style(_fig), sort_keys=True),
             prefix=f"{RESULTS}/figures/{_fig}",
+            args=" ".join(f"--{k} {v}" for k, v in _inputs.items()),
         log:
             f"{RESULTS}/logs/figure_{_fig}/figure_{_fig}.log",
         benchmark:
@@ -29,9 +36,8 @@ for _fig in FIGURES:
         message:
             f"render figure {_fig}"
         shell:
-            "elastogranular plot {params.figure} --heights {input.heights} "
-            "--critical {input.critical} --out {params.prefix} --style '{params.style}' "
-            "> {log} 2>&1"
+            "elastogranular plot {params.figure} {params.args} --out {params.prefix} "
+            "--style '{params.style}' > {log} 2>&1"
 
 
 SNAP = config.get("snapshots")

@@ -34,7 +34,6 @@ class Block:
     actions: tuple[tuple[str, str], ...] = ()  # ("before:<phase>" | "after:<phase>", command)
     series: tuple[tuple[str, str], ...] = ()  # (column name, equal-style expression)
     health: tuple[tuple[str, str, float], ...] = ()  # (fix id, variable, upper bound)
-    outputs: tuple[str, ...] = ()  # files the effect writes (besides the time series)
 
 
 @dataclass(frozen=True)

@@ -55,7 +55,7 @@ def snapshots(initial_after: str | None, final_after: str, mol: bool = True) -> 
                      f"write_dump all custom initial.dump {cols} modify sort id"))
     acts.append((f"after:{final_after}", f"write_dump all custom final.dump {cols} vx vy vz "
                  "omegax omegay omegaz modify sort id"))
-    return Block("snapshots", actions=tuple(acts), outputs=("initial.dump", "final.dump"))
+    return Block("snapshots", actions=tuple(acts))
 
 
 def drop(height: float, before: str) -> Block:
@@ -68,4 +68,4 @@ def trajectory(every: int, mol: bool = True) -> Block:
     """Every ``every`` steps a frame of every particle (traj.dump): for animations."""
     cols = "id type mol x y z radius" if mol else "id type x y z radius"
     return Block("trajectory", setup=(f"dump traj all custom {every} traj.dump {cols}",
-                                      "dump_modify traj sort id"), outputs=("traj.dump",))
+                                      "dump_modify traj sort id"))

@@ -28,7 +28,7 @@ def pinch(i0: int, i1: int, forces) -> Block:
         spans=tuple(spans), actions=(("before:load0", "variable D0 equal $(v_Dload)"),
                                      ("before:load0", 'print "$(v_D0:%.15g)" file d0.txt '
                                       "screen no"), *acts),
-        series=(("D_loaded", "v_Dload"),), outputs=("loads.txt", "d0.txt"))
+        series=(("D_loaded", "v_Dload"),))
 
 
 def viscous(gamma: float) -> Block:

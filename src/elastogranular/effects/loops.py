@@ -56,4 +56,4 @@ def tracking(every: int) -> Block:
         "compute lchunk beads chunk/atom molecule",
         "compute lcom beads com/chunk lchunk",
         f"fix lcomout beads ave/time {every} 1 {every} c_lcom[3] mode vector "
-        "file loops.txt"), outputs=("loops.txt",))
+        "file loops.txt"))
