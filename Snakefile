@@ -2,6 +2,7 @@
 #   snakemake --cores 2                                   default study (config/config.yaml)
 #   snakemake --cores 2 --configfile config/paper.yaml    paper-scale study
 #   snakemake --cores 2 ring_compression | pile | pedestal | rigid_rings   side studies
+#   snakemake --cores 2 accuracy_cost                     what accuracy costs in time
 from snakemake.utils import min_version
 
 min_version("9.0")
@@ -18,6 +19,7 @@ include: "workflow/rules/simulate.smk"
 include: "workflow/rules/analyse.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/scenes.smk"
+include: "workflow/rules/accuracy.smk"
 
 
 rule all:

@@ -42,7 +42,8 @@ figures:
   critical_vs_alpha: {}
   sim_vs_theory: {}
 
-scenes:                    # side studies; each is its own target: snakemake --cores 2 <name>
+scenes:                    # side studies; each is its own target: snakemake --cores 2 <name>;
+                           # each may set its own preset: (default: the top-level preset)
   rigid_rings:             # the column with rigid rings (the paper's acrylic rings): 36 runs
     mu: [0.1, 0.3, 0.55]   # sliding friction [1]
     S_i: [1.0, 1.5, 2.0, 2.5, 3.0, 4.0]   # initial ring spacing [d]
@@ -90,3 +91,39 @@ animation:                 # a GIF of one mold lift (target: animation), from a 
   scene: {}
   numerics:
     dump_every: 0.02       # frame cadence [s]
+
+accuracy_cost:             # what accuracy costs in time (target: accuracy_cost); ~1.5 h on 2 cores
+  scene:                   # reduced geometry for every variant and its reference alike [m]:
+    R_mold: 0.025          # same d, h and materials; 5 d tall, 2.2 d in radius (~90 grains),
+    H_i: 0.06              # so a paper-faithful reference costs ~5 core-min, not ~1 h
+  cases:                   # seed 1; S_c ~ 1.1 d at mu 0.3 on this geometry
+    - {mu: 0.3, B: 0.166, S_i: 0.6}     # below S_c (stands)
+    - {mu: 0.3, B: 0.166, S_i: 1.0}     # just below S_c
+    - {mu: 0.3, B: 0.166, S_i: 1.25}    # near S_c
+    - {mu: 0.3, B: 0.166, S_i: 1.5}     # just above S_c
+    - {mu: 0.3, B: 0.166, S_i: 3.0}     # far above S_c (collapses)
+    - {mu: 0.55, B: 0.166, S_i: 1.25}   # high friction, near its S_c
+    - {mu: 0.1, B: 0.166, S_i: 1.0}     # low friction (collapses)
+    - {mu: 0.3, B: 0.0166, S_i: 1.25}   # soft loops [J]
+    - {mu: 0.3, B: 1.66, S_i: 1.25}     # stiff loops [J]
+  critical_line: {mu: 0.3, B: 0.166}    # each variant's S_c from the cases on this line
+  presets: [reference, standard, fast]  # each is a variant
+  reference: reference     # every error is against this preset (paper-faithful numerics)
+  base: standard           # each knob below is moved alone from this preset
+  knobs:                   # numerics key -> values (units in params.NUMERICS); one variant each
+    dt_safety: [0.25, 0.9]              # fraction of the critical step [1]
+    E_g_scale: [0.1, 0.01]              # grain softening [1]
+    bead_spacing: [1.0, 3.0]            # loop bead spacing r0 [h]
+    bead_mass_scale: [1.0, 50.0]        # loop bead mass multiplier [1]
+    bond_stiffness_scale: [1.0, 0.01]   # bond stiffness over Y = E_l pi h/8 [1]
+    lift_speed: [0.02, 0.5, 0.0]        # mold lift speed [m/s]; 0 = instant removal
+    ke_rest: [0.0, 1.0e-5]              # at-rest threshold [J]; 0 = no early stop
+    t_settle_max: [0.5, 3.0]            # longest settle after the lift [s]
+    seeds: [3]                          # seeds (seed means; also the seed-spread noise floor)
+  full_size:               # the ranking check at the paper's geometry (scene defaults)
+    scene: {}
+    cases:
+      - {mu: 0.3, B: 0.166, S_i: 3.0}   # collapses: where the knobs move H_f most
+    variants: all
+  timeout_s: 10800         # wall-time limit per run [s] (a full-size reference takes ~1 h)
+  readme: README.md        # the table is spliced between this file's accuracy-cost-table markers

@@ -159,6 +159,36 @@ def test_side_studies_run_from_config(study):
     assert job_counts(smk(study, "-n", *targets, "--configfile", "study.yaml")) == {}
 
 
+def test_accuracy_cost_study_runs_and_writes_the_readme_table(study):
+    """The CI-sized accuracy-cost study runs for real; its table lands between the
+    README's markers, generated from accuracy_cost.nc."""
+    shutil.copy(ROOT / "README.md", study / "README.md")
+    args = ["accuracy_cost", "--configfile", "study.yaml", "config/accuracy_cost_test.yaml"]
+    smk(study, "--cores", "2", *args)
+    res = study / "results/accuracy_test"
+    ds = xr.open_dataset(res / "accuracy_cost.nc")
+    assert list(ds["variant"].values) == ["standard", "fast", "standard+lift_speed_0.5",
+                                          "standard+ke_rest_0", "standard+seeds_2"]
+    assert (ds["status"].values == "ok").all()
+    assert float(ds["worst_abs_error"].sel(variant="standard")) == 0  # the reference
+    assert float(ds["cost_ratio"].sel(variant="fast")) > 1.5  # fast is cheaper, measured
+    assert float(ds["cost_ratio"].sel(variant="standard+seeds_2")) == pytest.approx(
+        float(ds["core_seconds_total"].sel(variant="standard"))
+        / float(ds["core_seconds_total"].sel(variant="standard+seeds_2")))
+    assert ds["standing"].values.tolist() == [1, 0]  # S_i = d stands, 3 d collapses
+    assert 1.0 < float(ds["S_c_over_d"].sel(variant="standard")) < 3.0
+    # no early stop: more steps on the standing column
+    assert float(ds["steps"].sel(variant="standard+ke_rest_0", case=ds.case[0])) > float(
+        ds["steps"].sel(variant="standard", case=ds.case[0]))
+    assert ds["core_seconds"].attrs["units"] == "s" and "config" in ds.attrs
+    table = (res / "accuracy_cost_table.md").read_text()
+    readme = (study / "README.md").read_text()
+    start = readme.index("<!-- accuracy-cost-table:start")
+    assert table in readme[start:readme.index("<!-- accuracy-cost-table:end")]
+    assert (res / "figures/accuracy_cost.png").stat().st_size > 5000
+    assert job_counts(smk(study, "-n", *args)) == {}
+
+
 def test_report_bundles_figures_with_captions(study):
     smk(study, "--report", "report.html", "--configfile", "study.yaml")
     html = (study / "report.html").read_text(errors="ignore")
@@ -169,6 +199,15 @@ def test_report_bundles_figures_with_captions(study):
 def test_run_logs_show_progress(study):
     log = next((study / "results/test/logs/simulate/standard").glob("*.log")).read_text()
     assert re.search(r"phase settle at simulated \d+\.\d+ s of at most \d+\.\d+ s", log)
+
+
+def test_a_study_picks_its_own_preset(tmp_path):
+    def edit(c):
+        c["scenes"]["pile"]["preset"] = "fast"
+
+    wd = make_workdir(tmp_path, edit)
+    out = smk(wd, "-n", "pile", "--configfile", "study.yaml").stdout
+    assert "results/test/pile/runs/fast/" in out and "pile/runs/standard/" not in out
 
 
 def test_paper_config_plans(tmp_path):
@@ -190,6 +229,10 @@ def test_paper_config_plans(tmp_path):
          "ring_load_max"),
         (lambda c: c["loop_bending"]["base"].update(d=0.03), "d = 0.03"),
         (lambda c: c["snapshots"].update(seed=7), "snapshots: no runs"),
+        (lambda c: c.update(accuracy_cost={"knobs": {"lift_speed": [50.0]}}),
+         "lift_speed = 50.0 is out of range"),
+        (lambda c: c.update(accuracy_cost={"cases": [{"mu": 0.3, "B": 0.166, "S_i": 0.1}]}),
+         "invalid accuracy_cost run"),
     ],
 )
 def test_invalid_config_rejected_before_any_run(tmp_path, edit, needle):

@@ -8,6 +8,8 @@
   elastogranular fit --heights heights.nc --out critical_spacing.nc [--gamma 0.9]
   elastogranular plot {heights_vs_spacings,critical_vs_alpha,sim_vs_theory,...} ...
   elastogranular collect {repose,ring,pedestal} --rows-json ROWS --runs-dir DIR --out FILE
+  elastogranular accuracy collect --config-json CFG --runs-dir DIR --out accuracy_cost.nc
+  elastogranular accuracy table --data accuracy_cost.nc --out TABLE.md [--readme README.md]
   elastogranular schema           (JSON schema of scene/numerics, from params.py)
 
 S_i is in units of the grain diameter d everywhere (CLI, config, records, heights.nc).
@@ -184,6 +186,44 @@ def cmd_collect(a) -> int:
     return 0
 
 
+def _accuracy_read(runs_dir: str):
+    from . import record
+
+    def read(size: str, sim: str, run_id: str) -> dict:
+        ds = record.read(Path(runs_dir) / size / sim / run_id / "record.nc")
+        p = record.params_of(ds)
+        return {"H_f_over_H_i": float(ds["H_f_over_H_i"]), "status": ds.attrs["status"],
+                "core_seconds": float(ds["core_seconds"]), "steps": float(ds["steps"]),
+                "H_i_over_d": p["H_i"] / p["d"],
+                "lammps_version": str(ds.attrs.get("lammps_version", ""))}
+
+    return read
+
+
+def cmd_accuracy(a) -> int:
+    from . import accuracy, gather
+
+    if a.action == "collect":
+        cfg = json.loads(a.config_json)
+        ds = accuracy.score(cfg["study"], _accuracy_read(a.runs_dir), cfg["gamma"])
+        for v in ds["variant"].values:
+            x = ds.sel(variant=v)
+            print(f"{v}: {float(x.cost_ratio):.1f}x cheaper, worst |dH_f/H_i| "
+                  f"{float(x.worst_abs_error):.3f}, S_c/d {float(x.S_c_over_d):.3f} "
+                  f"(shift {100 * float(x.S_c_shift):+.1f} %){' PARETO' if int(x.pareto) else ''}")
+        gather.write_netcdf(ds, a.out)
+        return 0
+    import xarray as xr
+
+    table = accuracy.table_markdown(xr.load_dataset(a.data))
+    if a.readme:
+        path = Path(a.readme)
+        path.write_text(accuracy.splice(path.read_text(), table))
+    Path(a.out).write_text(table)
+    print(table)
+    return 0
+
+
 def cmd_schema(a) -> int:
     out = {"scene": params.json_schema_properties(params.PHYSICS),
            "numerics": params.json_schema_properties(params.NUMERICS)}
@@ -277,6 +317,15 @@ def parser() -> argparse.ArgumentParser:
     co.add_argument("--config-json", help="the study config as JSON (provenance)")
     co.add_argument("--out", required=True)
     co.set_defaults(func=cmd_collect)
+    ac = sub.add_parser("accuracy", help="accuracy-cost study: score its runs, write its table")
+    ac.add_argument("action", choices=("collect", "table"))
+    ac.add_argument("--config-json", help="collect: {study, gamma} as JSON")
+    ac.add_argument("--runs-dir", help="collect: folder of <size>/<variant>/<run>/record.nc")
+    ac.add_argument("--data", help="table: accuracy_cost.nc")
+    ac.add_argument("--readme", help="table: a markdown file whose accuracy-cost-table "
+                    "markers receive the table")
+    ac.add_argument("--out", required=True)
+    ac.set_defaults(func=cmd_accuracy)
     pt = sub.add_parser("params", help="print the parameter table (markdown)")
     pt.set_defaults(func=cmd_params)
     s = sub.add_parser("schema", help="print the JSON schema of scene/numerics keys")

@@ -206,7 +206,12 @@ def run_id(mu: float, B: float, S_i: float, seed: int) -> str:
     Values are rounded to the precision the grid is specified in, so float reprs never
     leak into paths; the workflow looks parameters up by this id, never parses it.
     """
-    return f"mu{mu:.3f}_B{B:.3e}_S{S_i:.3f}_s{int(seed)}"
+    return f"{case_id(mu, B, S_i)}_s{int(seed)}"
+
+
+def case_id(mu: float, B: float, S_i: float) -> str:
+    """A column's physical case without its seed (the accuracy study's cases)."""
+    return f"mu{mu:.3f}_B{B:.3e}_S{S_i:.3f}"
 
 
 def json_schema_properties(table: dict[str, Param]) -> dict[str, Any]:

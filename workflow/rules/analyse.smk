@@ -10,7 +10,7 @@ ANALYSES = {"": (RESULTS, json.dumps(GRID.reset_index(drop=True).to_dict("record
 if "rigid_rings" in SCENE_GRIDS:
     ANALYSES["rigid_rings"] = (
         f"{RESULTS}/rigid_rings", scene_rows("rigid_rings", B_value=float("inf")),
-        scene_records("rigid_rings"), f"{RESULTS}/rigid_rings/runs/{PRESET}",
+        scene_records("rigid_rings"), f"{RESULTS}/rigid_rings/runs/{study_preset('rigid_rings')}",
         json.dumps(_scene_blocks("rigid_rings"), sort_keys=True))
 
 for _study, (_dir, _grid, _records, _runs, _prov) in ANALYSES.items():

@@ -5,6 +5,7 @@ import pandas as pd
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
+from elastogranular import accuracy as eg_accuracy
 from elastogranular import cli as eg_cli
 from elastogranular import params as eg_params
 
@@ -64,10 +65,15 @@ STUDY_SCENE = {"rigid_rings": "rigid_rings", "pedestal": "pedestal", "pile": "pi
 GEOMETRY_KEYS = ("H_i", "R_mold", "d", "h")
 
 
+def study_preset(name):
+    """A side study's numerics preset: its own ``preset:``, else the top-level one."""
+    return SCENE_CFG[name].get("preset", PRESET)
+
+
 def _scene_blocks(name, geometry=None):
     """Run blocks of a side study: the study's, with the scene's own overrides on top."""
     c = SCENE_CFG[name]
-    return {"preset": PRESET,
+    return {"preset": study_preset(name),
             "scene": {**config["scene"], **c.get("scene", {}), **(geometry or {})},
             "numerics": {**config["numerics"], **c.get("numerics", {})}}
 
@@ -123,13 +129,45 @@ if "pedestal" in SCENE_GRIDS:  # its S/S_c needs the main study's S_c at the sam
                                 f"(allowed: {config['grid'][_g]})")
 
 
+# The accuracy-cost study (accuracy.smk): variants x cases, each run checked here too.
+ACCURACY = config.get("accuracy_cost")
+
+
+def _accuracy_runs() -> pd.DataFrame:
+    try:
+        rows = eg_accuracy.plan(ACCURACY, config["scene"])
+    except eg_params.ParameterError as exc:
+        raise WorkflowError(f"invalid accuracy_cost block: {exc}") from None
+    for r in rows:
+        try:
+            eg_cli.resolve(r["blocks"], {k: r[k] for k in ("mu", "B", "S_i", "seed")})
+        except eg_params.ParameterError as exc:
+            raise WorkflowError(f"invalid accuracy_cost run {r['size']}/{r['sim']}/"
+                                f"{r['run_id']}: {exc}") from None
+    df = pd.DataFrame(rows)
+    df.index = df["size"] + "/" + df["sim"] + "/" + df["run_id"]
+    return df
+
+
+ACCURACY_RUNS = _accuracy_runs() if ACCURACY else None
+
+
+def accuracy_records():
+    return [f"{RESULTS}/accuracy_cost/{k}/record.nc" for k in ACCURACY_RUNS.index]
+
+
+def accuracy_param(key):
+    return lambda wc: ACCURACY_RUNS.loc[f"{wc.size}/{wc.sim}/{wc.run}", key]
+
+
 def run_blocks(name, run):
     """The blocks one side-study run is made with."""
     return _scene_blocks(name, _geometry(name, SCENE_GRIDS[name].loc[run]))
 
 
 def scene_records(name):
-    return [f"{RESULTS}/{name}/runs/{PRESET}/{r}/record.nc" for r in SCENE_GRIDS[name].index]
+    return [f"{RESULTS}/{name}/runs/{study_preset(name)}/{r}/record.nc"
+            for r in SCENE_GRIDS[name].index]
 
 
 def scene_param(key):
@@ -170,6 +208,7 @@ SCENE_FIGURES = {
     "loop_bending": ("loop_bending", {"data": f"{RESULTS}/loop_bending.nc"}),
     "pedestal_spacings": ("pedestal", {"data": f"{RESULTS}/pedestal.nc",
                                        "critical": f"{RESULTS}/critical_spacing.nc"}),
+    "accuracy_cost": ("accuracy_cost", {"data": f"{RESULTS}/accuracy_cost.nc"}),
     "rigid_vs_strings": ("rigid_rings", {"critical": f"{RESULTS}/critical_spacing.nc",
                                          "rigid": f"{RESULTS}/rigid_rings/critical_spacing.nc"}),
 }

@@ -57,7 +57,7 @@ for _name, (_study, _out) in COLLECT.items():
         params:
             study=_study,
             rows=scene_rows(_name),
-            runs_dir=f"{RESULTS}/{_name}/runs/{PRESET}",
+            runs_dir=f"{RESULTS}/{_name}/runs/{study_preset(_name)}",
             provenance=json.dumps({**_scene_blocks(_name), "study": SCENE_CFG[_name]},
                                   sort_keys=True),
         log:

@@ -54,7 +54,7 @@ properties:
           exclusiveMinimum: 0
           maximum: 100
         description: initial loop spacings [d]
-      seeds: &id001
+      seeds: &id002
         type: array
         minItems: 1
         uniqueItems: true
@@ -356,6 +356,13 @@ properties:
             type: object
             default: {}
             description: numerics overrides for this scene only (keys of numerics:)
+          preset:
+            type: string
+            enum: &id001
+            - reference
+            - standard
+            - fast
+            description: 'numerics preset for this study only (default: the top-level preset)'
       pedestal:
         type: object
         additionalProperties: false
@@ -409,6 +416,10 @@ properties:
             type: object
             default: {}
             description: numerics overrides for this scene only (keys of numerics:)
+          preset:
+            type: string
+            enum: *id001
+            description: 'numerics preset for this study only (default: the top-level preset)'
       pile:
         type: object
         additionalProperties: false
@@ -442,6 +453,10 @@ properties:
             type: object
             default: {}
             description: numerics overrides for this scene only (keys of numerics:)
+          preset:
+            type: string
+            enum: *id001
+            description: 'numerics preset for this study only (default: the top-level preset)'
       ring_compression:
         type: object
         additionalProperties: false
@@ -462,6 +477,10 @@ properties:
             type: object
             default: {}
             description: numerics overrides for this scene only (keys of numerics:)
+          preset:
+            type: string
+            enum: *id001
+            description: 'numerics preset for this study only (default: the top-level preset)'
   snapshots:
     type: object
     additionalProperties: false
@@ -521,7 +540,7 @@ properties:
         exclusiveMinimum: 0
         maximum: 100
         description: loop spacing [d]
-      seeds: *id001
+      seeds: *id002
       base:
         type: object
         additionalProperties: false
@@ -582,6 +601,10 @@ properties:
         type: object
         default: {}
         description: numerics overrides
+      preset:
+        type: string
+        enum: *id001
+        description: 'numerics preset for this study only (default: the top-level preset)'
   animation:
     type: object
     additionalProperties: false
@@ -635,5 +658,116 @@ properties:
         type: object
         default: {}
         description: numerics overrides for this scene only (keys of numerics:)
+      preset:
+        type: string
+        enum: *id001
+        description: 'numerics preset for this study only (default: the top-level preset)'
+  accuracy_cost:
+    type: object
+    additionalProperties: false
+    required:
+    - cases
+    - presets
+    - reference
+    - base
+    description: 'what accuracy costs in time: variants of the numerics on fixed cases, scored against
+      the reference preset'
+    properties:
+      scene:
+        type: object
+        description: physical overrides of the reduced geometry [SI] (keys of scene)
+      cases:
+        type: array
+        minItems: 1
+        items: &id006
+          type: object
+          additionalProperties: false
+          required:
+          - mu
+          - B
+          - S_i
+          properties:
+            mu: &id003
+              type: number
+              minimum: 0
+              maximum: 2
+              description: sliding friction [1]
+            B: &id004
+              type: number
+              minimum: 0
+              maximum: 100
+              description: bending coefficient [J]
+            S_i:
+              type: number
+              exclusiveMinimum: 0
+              maximum: 100
+              description: initial loop spacing [d]
+        description: the fixed cases (seed 1)
+      critical_line:
+        type: object
+        additionalProperties: false
+        required:
+        - mu
+        - B
+        properties:
+          mu: *id003
+          B: *id004
+        description: the cases at this (mu, B) give each variant's S_c
+      presets:
+        type: array
+        minItems: 1
+        items:
+          type: string
+          enum: &id005
+          - reference
+          - standard
+          - fast
+      reference:
+        type: string
+        enum: *id005
+        description: the preset every error is measured against
+      base:
+        type: string
+        enum: *id005
+        description: knobs are moved alone from this preset
+      knobs:
+        type: object
+        description: numerics key (or seeds) -> values; each value is one variant ([] = none; configs
+          merge key by key)
+        additionalProperties:
+          type: array
+          minItems: 0
+          items:
+            type: number
+      full_size:
+        type:
+        - object
+        - 'null'
+        additionalProperties: false
+        required:
+        - cases
+        description: the ranking check at the study's full geometry (null = none)
+        properties:
+          scene:
+            type: object
+          cases:
+            type: array
+            minItems: 1
+            items: *id006
+          variants:
+            oneOf:
+            - type: string
+              enum:
+              - all
+            - type: array
+              items:
+                type: string
+      timeout_s:
+        type: number
+        exclusiveMinimum: 0
+        description: wall-time limit per run [s]
+      readme:
+        type: string
+        description: markdown file whose accuracy-cost-table markers receive the table ('' = none)
 required:
 - grid
