@@ -12,6 +12,7 @@ accuracy_cost:
     - {mu: 0.3, B: 0.166, S_i: 1.0}  # stands
     - {mu: 0.3, B: 0.166, S_i: 3.0}  # collapses
   critical_line: {mu: 0.3, B: 0.166} # S_c between the two spacings
+  reference_seeds: null              # no extra reference seeds
   presets: [standard, fast]
   reference: standard
   base: standard
@@ -22,7 +23,8 @@ accuracy_cost:
     bead_mass_scale: []
     bond_stiffness_scale: []
     lift_speed: [0.5]                # [m/s]
-    ke_rest: [0.0]                   # [J]: no early stop
+    ke_rest: []
+    settle_early_stop: [false]       # no early stop after the lift
     t_settle_max: []
     seeds: [2]                       # [1]
   full_size: null                    # no full-size check

@@ -107,6 +107,12 @@ accuracy_cost:             # what accuracy costs in time (target: accuracy_cost)
     - {mu: 0.3, B: 0.0166, S_i: 1.25}   # soft loops [J]
     - {mu: 0.3, B: 1.66, S_i: 1.25}     # stiff loops [J]
   critical_line: {mu: 0.3, B: 0.166}    # each variant's S_c from the cases on this line
+  reference_seeds:         # the reference again at another packing on the cases where the
+    cases:                 # cheap variants disagree with it most: its own noise floor
+      - {mu: 0.55, B: 0.166, S_i: 1.25}
+      - {mu: 0.1, B: 0.166, S_i: 1.0}
+      - {mu: 0.3, B: 0.166, S_i: 1.5}
+    seeds: [2]             # [1]
   presets: [reference, standard, fast]  # each is a variant
   reference: reference     # every error is against this preset (paper-faithful numerics)
   base: standard           # each knob below is moved alone from this preset
@@ -117,7 +123,8 @@ accuracy_cost:             # what accuracy costs in time (target: accuracy_cost)
     bead_mass_scale: [1.0, 50.0]        # loop bead mass multiplier [1]
     bond_stiffness_scale: [1.0, 0.01]   # bond stiffness over Y = E_l pi h/8 [1]
     lift_speed: [0.02, 0.5, 0.0]        # mold lift speed [m/s]; 0 = instant removal
-    ke_rest: [0.0, 1.0e-5]              # at-rest threshold [J]; 0 = no early stop
+    ke_rest: [0.0, 1.0e-5]              # at-rest threshold [J] (pour and settle); 0 = never
+    settle_early_stop: [false]          # settle the full t_settle_max: what the early stop saves
     t_settle_max: [0.5, 3.0]            # longest settle after the lift [s]
     seeds: [3]                          # seeds (seed means; also the seed-spread noise floor)
   full_size:               # the ranking check at the paper's geometry (scene defaults)

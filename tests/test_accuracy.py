@@ -13,7 +13,7 @@ CFG = {
     "presets": ["reference", "standard", "fast"],
     "reference": "reference",
     "base": "standard",
-    "knobs": {"lift_speed": [0.02, 0.2], "ke_rest": [0.0], "seeds": [3]},
+    "knobs": {"lift_speed": [0.02, 0.2], "settle_early_stop": [False], "seeds": [3]},
     "scene": {"R_mold": 0.025, "H_i": 0.06},
 }
 
@@ -22,7 +22,7 @@ def test_variants_move_one_knob_and_skip_the_base_value():
     ids = [v["id"] for v in accuracy.variants(CFG)]
     # lift_speed 0.2 is standard's own value: not a separate variant
     assert ids == ["reference", "standard", "fast", "standard+lift_speed_0.02",
-                   "standard+ke_rest_0", "standard+seeds_3"]
+                   "standard+settle_early_stop_0", "standard+seeds_3"]
 
 
 @pytest.mark.parametrize("edit, needle", [
@@ -85,10 +85,10 @@ def _synthetic_read(offsets, cost_factor, steps_factor, standing_S=1.0):
 
 def test_score_recovers_injected_errors_costs_and_early_stop():
     offsets = {"standard": 0.01, "fast": -0.05, "standard+lift_speed_0.02": 0.002,
-               "standard+ke_rest_0": 0.01}
+               "standard+settle_early_stop_0": 0.01}
     cost = {"reference": 100.0, "standard": 2.0, "fast": 0.5,
-            "standard+lift_speed_0.02": 10.0, "standard+ke_rest_0": 3.0}
-    steps = {"reference": 80.0, "standard": 1.0, "standard+ke_rest_0": 2.0}
+            "standard+lift_speed_0.02": 10.0, "standard+settle_early_stop_0": 3.0}
+    steps = {"reference": 80.0, "standard": 1.0, "standard+settle_early_stop_0": 2.0}
     ds = accuracy.score(CFG, _synthetic_read(offsets, cost, steps))
     assert ds.sizes == {"variant": 6, "case": 5}
     assert float(ds.worst_abs_error.sel(variant="reference")) == 0
@@ -100,10 +100,11 @@ def test_score_recovers_injected_errors_costs_and_early_stop():
     # seed means: +0.01 and -0.01 cancel, so the seeds variant carries standard's offset
     assert float(ds.worst_abs_error.sel(variant="standard+seeds_3")) == pytest.approx(0.01)
     assert ds.seed_spread.values == pytest.approx(np.full(5, 0.01))
+    assert float(ds.worst_error_over_spread.sel(variant="fast")) == pytest.approx(5.0)
     pareto = dict(zip(ds.variant.values, ds.pareto.values, strict=True))
     assert pareto["reference"] and pareto["standard"] and pareto["fast"]
     assert pareto["standard+lift_speed_0.02"]  # 0.002 error for 10x standard's cost
-    assert not pareto["standard+ke_rest_0"]    # dearer than standard, no better
+    assert not pareto["standard+settle_early_stop_0"]  # dearer than standard, no better
     # reference S_c: 1.0 + 0.5 * (0.98 - 0.9) / (0.98 - 0.58) = 1.1 on the 0.3 line
     assert float(ds.S_c_over_d.sel(variant="reference")) == pytest.approx(1.1)
     # standard: +0.01 everywhere -> (0.99-0.9)/0.4 -> 1.1125
@@ -135,14 +136,15 @@ def test_full_size_ranking_check():
     offsets = {"standard": 0.01, "fast": -0.05, "standard+lift_speed_0.02": 0.002}
     ds = accuracy.score(cfg, _synthetic_read(offsets, {}, {}))
     assert ds.full_error.dims == ("variant", "full_case")
-    assert np.isnan(ds.full_error.sel(variant="standard+ke_rest_0").values).all()  # not run
+    not_run = ds.full_error.sel(variant="standard+settle_early_stop_0")  # not run full size
+    assert np.isnan(not_run.values).all()
     assert ds.attrs["full_size_rank_correlation"] == pytest.approx(1.0)
 
 
 def test_table_and_splice():
     ds = accuracy.score(CFG, _synthetic_read({"fast": 0.05}, {"fast": 0.01}, {}))
     table = accuracy.table_markdown(ds)
-    assert "| `fast` | 100.0× |" in table and "0.050" in table
+    assert "| `fast` | 100.0× |" in table and "| 0.050 | 5.0 |" in table
     text = "intro\n<!-- accuracy-cost-table:start (generated) -->\nSTALE ROW\n" \
            "<!-- accuracy-cost-table:end -->\nrest\n"
     out = accuracy.splice(text, table)
@@ -150,3 +152,19 @@ def test_table_and_splice():
     assert accuracy.splice(out, table) == out  # idempotent
     with pytest.raises(ValueError, match="markers"):
         accuracy.splice("no markers here", table)
+
+
+def test_reference_at_another_seed_gives_its_own_noise_floor():
+    cfg = {**CFG, "reference_seeds": {"cases": [{"mu": 0.3, "B": 0.166, "S_i": 1.5}],
+                                      "seeds": [2]}}
+    rows = accuracy.plan(cfg)
+    assert {(r["sim"], r["case"], r["seed"]) for r in rows if r["sim"] == "reference"
+            and r["seed"] == 2} == {("reference", "mu0.300_B1.660e-01_S1.500", 2)}
+    ds = accuracy.score(cfg, _synthetic_read({}, {}, {}))
+    diff = ds["reference_seed_difference"]
+    assert float(diff.sel(case="mu0.300_B1.660e-01_S1.500")) == pytest.approx(0.01)
+    assert int(diff.notnull().sum()) == 1
+    bad = {**cfg, "reference_seeds": {"cases": [{"mu": 0.2, "B": 0.166, "S_i": 1.5}],
+                                      "seeds": [2]}}
+    with pytest.raises(params.ParameterError, match="reference_seeds.cases"):
+        accuracy.score(bad, _synthetic_read({}, {}, {}))

@@ -59,6 +59,13 @@ def test_unused_effects_are_left_out():
     assert "wall/gran/region" not in script and "PHASE lift" not in script
     _, script, names = built("column", ke_rest=0.0)
     assert "v_rested" not in script and "settle_stop" not in names
+    assert "v_poured" not in script and "pour_stop" not in names
+    # no early stop after the lift, but the same pour (same packing as with it)
+    _, script, names = built("column", settle_early_stop=False)
+    assert "v_rested" not in script and "settle_stop" not in names
+    assert "v_poured > 0.5" in script and "pour_stop" in names
+    _, script, names = built("column")
+    assert "v_rested > 0.5" in script and "v_poured > 0.5" in script
 
 
 def test_pile_has_no_loops_at_all():

@@ -168,7 +168,7 @@ def test_accuracy_cost_study_runs_and_writes_the_readme_table(study):
     res = study / "results/accuracy_test"
     ds = xr.open_dataset(res / "accuracy_cost.nc")
     assert list(ds["variant"].values) == ["standard", "fast", "standard+lift_speed_0.5",
-                                          "standard+ke_rest_0", "standard+seeds_2"]
+                                          "standard+settle_early_stop_0", "standard+seeds_2"]
     assert (ds["status"].values == "ok").all()
     assert float(ds["worst_abs_error"].sel(variant="standard")) == 0  # the reference
     assert float(ds["cost_ratio"].sel(variant="fast")) > 1.5  # fast is cheaper, measured
@@ -178,8 +178,9 @@ def test_accuracy_cost_study_runs_and_writes_the_readme_table(study):
     assert ds["standing"].values.tolist() == [1, 0]  # S_i = d stands, 3 d collapses
     assert 1.0 < float(ds["S_c_over_d"].sel(variant="standard")) < 3.0
     # no early stop: more steps on the standing column
-    assert float(ds["steps"].sel(variant="standard+ke_rest_0", case=ds.case[0])) > float(
-        ds["steps"].sel(variant="standard", case=ds.case[0]))
+    steps = ds["steps"].isel(case=0)
+    assert float(steps.sel(variant="standard+settle_early_stop_0")) > float(
+        steps.sel(variant="standard"))
     assert ds["core_seconds"].attrs["units"] == "s" and "config" in ds.attrs
     table = (res / "accuracy_cost_table.md").read_text()
     readme = (study / "README.md").read_text()

@@ -122,6 +122,16 @@ def plan(cfg: dict, scene: dict | None = None) -> list[dict]:
                         "blocks": {"preset": v["preset"],
                                    "scene": {**(scene or {}), **extra_scene},
                                    "numerics": dict(v["numerics"])}}
+    # the reference at more seeds on a few cases: its own packing-to-packing spread
+    extra = cfg.get("reference_seeds") or {}
+    for c in cases(extra.get("cases", [])):
+        for seed in extra.get("seeds", []):
+            run = params.run_id(c["mu"], c["B"], c["S_i"], int(seed))
+            rows[("reduced", cfg["reference"], run)] = {
+                "size": "reduced", "sim": cfg["reference"], "run_id": run, "case": c["case"],
+                "mu": c["mu"], "B": c["B"], "S_i": c["S_i"], "seed": int(seed),
+                "blocks": {"preset": cfg["reference"],
+                           "scene": {**(scene or {}), **cfg.get("scene", {})}, "numerics": {}}}
     return list(rows.values())
 
 
@@ -259,6 +269,29 @@ def _score_size(cfg, size, read: Callable[[str, str, str], dict], gamma):
         spread = [np.std(per_seed[(i, j)], ddof=1) for j in range(C)]
         ds["seed_spread"] = ("case", spread, {"units": "1", "long_name":
                              f"std of H_f/H_i over {nmax} seeds of the {cfg['base']} preset"})
+        z = np.abs(err) / np.asarray(spread)[None, :]
+        ds["worst_error_over_spread"] = ("variant", np.array(
+            [np.nanmax(r) if np.isfinite(r).all() else np.nan for r in z]), {"units": "1",
+            "long_name": "largest |H_f/H_i error| / the case's seed spread: errors near 1 "
+                         "cannot be told from a different packing"})
+    extra = cfg.get("reference_seeds") or {}
+    if size == "reduced" and extra.get("seeds"):
+        known = {c["case"] for c in cs}
+        other = np.full(C, np.nan)
+        for c in cases(extra.get("cases", [])):
+            if c["case"] not in known:
+                raise params.ParameterError(f"accuracy_cost.reference_seeds.cases: {c['case']} "
+                                            "is not one of accuracy_cost.cases")
+            j = [x["case"] for x in cs].index(c["case"])
+            r = read(size, cfg["reference"],
+                     params.run_id(c["mu"], c["B"], c["S_i"], int(extra["seeds"][0])))
+            other[j] = r["H_f_over_H_i"] if r["status"] == "ok" else np.nan
+        ds["reference_other_seed"] = ("case", other, {"units": "1", "long_name":
+                                      f"H_f/H_i of the reference at seed {extra['seeds'][0]} "
+                                      "(NaN where not run)"})
+        ds["reference_seed_difference"] = ("case", other - ratio[iref], {"units": "1",
+                                           "long_name": "reference H_f/H_i at that seed minus "
+                                                        "at seed 1: its own noise floor"})
     ds.attrs["H_i_over_d"] = H_i_over_d
     ds.attrs["scene_overrides"] = json.dumps(extra_scene, sort_keys=True)
     ds.attrs["lammps_version"] = ",".join(sorted(str(x) for x in lammps))
@@ -266,9 +299,10 @@ def _score_size(cfg, size, read: Callable[[str, str, str], dict], gamma):
 
 
 def early_stop(ds: xr.Dataset, base: str) -> dict:
-    """Steps saved by the early stop (base preset vs base+ke_rest_0) on standing columns,
-    and the largest relative change of H_f it makes there."""
-    never = variant_id(base, "ke_rest", 0.0)
+    """Steps saved by the early stop after the lift (base preset vs
+    base+settle_early_stop_0, which settles for the full t_settle_max from the same pour)
+    on standing columns, and the largest relative change of H_f it makes there."""
+    never = variant_id(base, "settle_early_stop", False)
     if never not in ds["variant"].values or base not in ds["variant"].values:
         return {}
     stand = ds["standing"].values.astype(bool)
@@ -329,7 +363,10 @@ def table_markdown(ds: xr.Dataset) -> str:
     """The README table: one row per variant, cheapest last."""
     has_full = "full_error" in ds
     order = np.argsort(-ds["core_seconds_total"].values)
-    head = ("| variant | times cheaper | steps | worst abs(dH_f/H_i) | S_c/d (shift) | Pareto |"
+    has_z = "worst_error_over_spread" in ds
+    head = ("| variant | times cheaper | steps | worst abs(dH_f/H_i) |"
+            + (" worst abs(dH_f/H_i) / seed spread |" if has_z else "")
+            + " S_c/d (shift) | Pareto |"
             + (" full size: abs(dH_f/H_i), times cheaper |" if has_full else ""))
     lines = [head, "|" + "---|" * (head.count("|") - 1)]
     for i in order:
@@ -339,18 +376,21 @@ def table_markdown(ds: xr.Dataset) -> str:
             f"{sc:.2f} ({100 * float(v.S_c_shift):+.0f} %)")
         worst = float(v.worst_abs_error)
         row = (f"| `{v.variant.values}` | {float(v.cost_ratio):.1f}× | {int(v.steps_total):,} | "
-               f"{'failed' if not np.isfinite(worst) else f'{worst:.3f}'} | {sc_txt} | "
-               f"{'yes' if int(v.pareto) else ''} |")
+               f"{'failed' if not np.isfinite(worst) else f'{worst:.3f}'} |"
+               + (f" {float(v.worst_error_over_spread):.1f} |" if has_z else "")
+               + f" {sc_txt} | {'yes' if int(v.pareto) else ''} |")
         if has_full:
             fe = np.abs(v.full_error.values)
             row += (" — |" if not np.isfinite(fe).any() else
                     f" {np.nanmax(fe):.3f}, {float(v.full_cost_ratio):.1f}× |")
         lines.append(row)
     notes = [f"Reference: `{ds.attrs['reference']}`; cost is core-seconds over "
-             f"{ds.sizes['case']} cases ({', '.join(map(str, ds['case'].values))}), "
-             f"measured in one workflow run; geometry overrides {ds.attrs['scene_overrides']}."]
+             f"{ds.sizes['case']} cases ({', '.join(map(str, ds['case'].values))}) on one "
+             f"rank, at most one run per core; geometry overrides "
+             f"{ds.attrs['scene_overrides']}."]
     if "early_stop_step_saving_min" in ds.attrs:
-        notes.append(f"Early stop (`{ds.attrs['base']}` vs `+ke_rest_0`) on "
+        notes.append(f"Early stop after the lift (`{ds.attrs['base']}` vs "
+                     f"`+settle_early_stop_0`) on "
                      f"{ds.attrs['early_stop_n_standing']} standing cases: "
                      f"{100 * ds.attrs['early_stop_step_saving_min']:.0f}–"
                      f"{100 * ds.attrs['early_stop_step_saving_mean']:.0f} % (min–mean) of the "
@@ -359,6 +399,11 @@ def table_markdown(ds: xr.Dataset) -> str:
     if "seed_spread" in ds:
         notes.append("Seed spread of H_f/H_i (the noise floor): "
                      + ", ".join(f"{float(s):.3f}" for s in ds["seed_spread"].values) + ".")
+    if "reference_other_seed" in ds:
+        x = ds["reference_seed_difference"].dropna("case")
+        notes.append("The reference itself at another seed moves H_f/H_i by "
+                     + ", ".join(f"{float(v):+.3f} ({c})" for c, v in
+                                 zip(x["case"].values, x.values, strict=True)) + ".")
     if has_full:
         notes.append(f"Full-size rank correlation of the variants' errors: "
                      f"{ds.attrs['full_size_rank_correlation']:.2f}.")

@@ -87,6 +87,10 @@ NUMERICS: dict[str, Param] = {
     "t_settle_max": _p(1.5, 0.01, 60.0, "s", "maximum settling time after the mold is gone"),
     "ke_rest": _p(1e-6, 0.0, 1.0, "J", "mean kinetic energy per grain below which the column "
                   "is at rest (early stop); 0 = never stop early"),
+    "settle_early_stop": _p(True, None, None, "", "end the settle phase once the column is at "
+                            "rest (mean grain KE below ke_rest); false = settle for "
+                            "t_settle_max (the pour's early stop follows ke_rest alone)",
+                            kind=bool),
     "fill_overfill": _p(1.3, 1.0, 3.0, "1", "grains poured / grains needed to reach H_i"),
     "output_every": _p(0.01, 1e-5, 1.0, "s", "time-series cadence (not part of identity)"),
     "dump_every": _p(0.0, 0.0, 1.0, "s", "trajectory dump cadence for animations (traj.dump; "

@@ -14,7 +14,8 @@ Column protocol (phases ``pour``, ``relax``, ``lift``, ``settle``):
 3. relax   loops are released and everything settles briefly inside the mold (R_mold).
 4. lift    the mold (an open cylinder moving at lift_speed) rises until its rim clears
            the column top; lift_speed = 0 removes it at once (no lift phase).
-5. settle  the free column comes to rest (mean grain KE below ke_rest) or t_settle_max.
+5. settle  the free column comes to rest (mean grain KE below ke_rest) or t_settle_max
+           (all of it with settle_early_stop false).
 With drop_height > 0 the settled, filled column is raised and falls onto the floor inside
 the mold before the lift (the impact scene).
 
@@ -70,7 +71,9 @@ def _grain_blocks(sc: Scene, dt: float, everything: bool) -> list:
         b.append(walls.mold_lift(sc, everything))
     b.append(grains.grains(sc, _ke_bound(sc)))
     if p["ke_rest"] > 0 or everything:
-        b += [settle.pour_stop(p["ke_rest"]), settle.settle_stop(p["ke_rest"])]
+        b.append(settle.pour_stop(p["ke_rest"]))
+    if (p["ke_rest"] > 0 and p["settle_early_stop"]) or everything:
+        b.append(settle.settle_stop(p["ke_rest"]))
     b.append(grains.trim(p["H_i"], p["d"]))
     if p["drop_height"] > 0:
         b.append(grains.drop(p["drop_height"], "lift" if lift else "settle"))
@@ -92,11 +95,12 @@ def _grain_blocks(sc: Scene, dt: float, everything: bool) -> list:
 def _grain_phases(sc: Scene) -> list[Phase]:
     p = sc.params
     stop = p["ke_rest"] > 0
+    rest = stop and p["settle_early_stop"]
     ph = [Phase("pour", p["t_pour_max"], "poured" if stop else None),
           Phase("relax", p["t_relax"])]
     if p["lift_speed"] > 0:
         ph.append(Phase("lift", walls.lift_time(p)))
-    ph.append(Phase("settle", p["t_settle_max"], "rested" if stop else None))
+    ph.append(Phase("settle", p["t_settle_max"], "rested" if rest else None))
     return ph
 
 

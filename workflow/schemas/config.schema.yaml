@@ -232,6 +232,10 @@ properties:
           never stop early [J] (default 1e-06)
         minimum: 0.0
         maximum: 1.0
+      settle_early_stop:
+        type: boolean
+        description: end the settle phase once the column is at rest (mean grain KE below ke_rest); false
+          = settle for t_settle_max (the pour's early stop follows ke_rest alone) (default True)
       fill_overfill:
         type: number
         description: grains poured / grains needed to reach H_i [1] (default 1.3)
@@ -738,7 +742,9 @@ properties:
           type: array
           minItems: 0
           items:
-            type: number
+            type:
+            - number
+            - boolean
       full_size:
         type:
         - object
@@ -769,5 +775,20 @@ properties:
       readme:
         type: string
         description: markdown file whose accuracy-cost-table markers receive the table ('' = none)
+      reference_seeds:
+        type:
+        - object
+        - 'null'
+        additionalProperties: false
+        description: 'the reference at more seeds on some of the cases: its own noise floor (null = none)'
+        properties:
+          cases:
+            type: array
+            items: *id006
+          seeds:
+            type: array
+            items:
+              type: integer
+              minimum: 2
 required:
 - grid
