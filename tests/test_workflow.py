@@ -167,8 +167,8 @@ def test_accuracy_cost_study_runs_and_writes_the_readme_table(study):
     smk(study, "--cores", "2", *args)
     res = study / "results/accuracy_test"
     ds = xr.open_dataset(res / "accuracy_cost.nc")
-    assert list(ds["variant"].values) == ["standard", "fast", "standard+lift_speed_0.5",
-                                          "standard+settle_early_stop_0", "standard+seeds_2"]
+    assert sorted(ds["variant"].values) == ["fast", "standard", "standard+lift_speed_0.5",
+                                            "standard+seeds_2", "standard+settle_early_stop_0"]
     assert (ds["status"].values == "ok").all()
     assert float(ds["worst_abs_error"].sel(variant="standard")) == 0  # the reference
     assert float(ds["cost_ratio"].sel(variant="fast")) > 1.5  # fast is cheaper, measured
@@ -181,6 +181,9 @@ def test_accuracy_cost_study_runs_and_writes_the_readme_table(study):
     steps = ds["steps"].isel(case=0)
     assert float(steps.sel(variant="standard+settle_early_stop_0")) > float(
         steps.sel(variant="standard"))
+    # the early stop after the lift, from the same pour: the target on this column
+    assert ds.attrs["early_stop_step_saving_min"] >= 0.3
+    assert ds.attrs["early_stop_max_rel_dH_f"] <= 0.005
     assert ds["core_seconds"].attrs["units"] == "s" and "config" in ds.attrs
     table = (res / "accuracy_cost_table.md").read_text()
     readme = (study / "README.md").read_text()
