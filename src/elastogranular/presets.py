@@ -2,14 +2,16 @@
 
 - reference: paper-faithful (beads of spacing h with their own mass, full bond
   stiffness Y = E_l*pi*h/8, mold lifted at 20 mm/s); dt ~ 8e-7 s, set by the bonds:
-  about an hour per paper-size column on one core.
+  half an hour to an hour per paper-size column on one core.
 - standard (the default): beads at 2h carrying the string's EI, EA/10 and 15x inertia,
   mold at 0.2 m/s; dt ~ 9e-6 s, set by the loop beads: about half a
   core-minute per paper-size column.
 - fast: softened grains (E_g x 0.01), beads at 3h, instant-ish lift, loose rest
   criterion: for exploration and tests; its error against reference is measured, not
   assumed.
-Each preset overrides only numerics keys (params.NUMERICS); physics is untouched.
+Each preset overrides only numerics keys (params.NUMERICS); physics is untouched. What
+each costs and how far it lands from the reference is measured by the accuracy_cost
+study (accuracy.py, workflow/rules/accuracy.smk), not assumed.
 """
 
 from __future__ import annotations
