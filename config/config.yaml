@@ -92,7 +92,7 @@ animation:                 # a GIF of one mold lift (target: animation), from a 
   numerics:
     dump_every: 0.02       # frame cadence [s]
 
-accuracy_cost:             # what accuracy costs in time (target: accuracy_cost); ~1.5 h on 2 cores
+accuracy_cost:             # what accuracy costs in time (target: accuracy_cost); ~2 core-hours
   scene:                   # reduced geometry for every variant and its reference alike [m]:
     R_mold: 0.025          # same d, h and materials; 5 d tall, 2.2 d in radius (~90 grains),
     H_i: 0.06              # so a paper-faithful reference costs ~5 core-min, not ~1 h
