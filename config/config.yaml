@@ -112,7 +112,7 @@ accuracy_cost:             # what accuracy costs in time (target: accuracy_cost)
       - {mu: 0.55, B: 0.166, S_i: 1.25}
       - {mu: 0.1, B: 0.166, S_i: 1.0}
       - {mu: 0.3, B: 0.166, S_i: 1.5}
-    seeds: [2]             # [1]
+    seed: 2                # [1]
   presets: [reference, standard, fast]  # each is a variant
   reference: reference     # every error is against this preset (paper-faithful numerics)
   base: standard           # each knob below is moved alone from this preset

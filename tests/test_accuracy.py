@@ -156,7 +156,7 @@ def test_table_and_splice():
 
 def test_reference_at_another_seed_gives_its_own_noise_floor():
     cfg = {**CFG, "reference_seeds": {"cases": [{"mu": 0.3, "B": 0.166, "S_i": 1.5}],
-                                      "seeds": [2]}}
+                                      "seed": 2}}
     rows = accuracy.plan(cfg)
     assert {(r["sim"], r["case"], r["seed"]) for r in rows if r["sim"] == "reference"
             and r["seed"] == 2} == {("reference", "mu0.300_B1.660e-01_S1.500", 2)}
@@ -165,6 +165,8 @@ def test_reference_at_another_seed_gives_its_own_noise_floor():
     assert float(diff.sel(case="mu0.300_B1.660e-01_S1.500")) == pytest.approx(0.01)
     assert int(diff.notnull().sum()) == 1
     bad = {**cfg, "reference_seeds": {"cases": [{"mu": 0.2, "B": 0.166, "S_i": 1.5}],
-                                      "seeds": [2]}}
+                                      "seed": 2}}
+    with pytest.raises(params.ParameterError, match="reference_seeds.cases"):
+        accuracy.plan(bad)  # before any run, not at scoring
     with pytest.raises(params.ParameterError, match="reference_seeds.cases"):
         accuracy.score(bad, _synthetic_read({}, {}, {}))

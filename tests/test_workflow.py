@@ -235,8 +235,11 @@ def test_paper_config_plans(tmp_path):
         (lambda c: c["snapshots"].update(seed=7), "snapshots: no runs"),
         (lambda c: c.update(accuracy_cost={"knobs": {"lift_speed": [50.0]}}),
          "lift_speed = 50.0 is out of range"),
-        (lambda c: c.update(accuracy_cost={"cases": [{"mu": 0.3, "B": 0.166, "S_i": 0.1}]}),
+        (lambda c: c.update(accuracy_cost={"cases": [{"mu": 0.3, "B": 0.166, "S_i": 0.1}],
+                                           "reference_seeds": None}),
          "invalid accuracy_cost run"),
+        (lambda c: c.update(accuracy_cost={"cases": [{"mu": 0.3, "B": 0.166, "S_i": 1.0}]}),
+         "reference_seeds.cases"),
     ],
 )
 def test_invalid_config_rejected_before_any_run(tmp_path, edit, needle):

@@ -40,8 +40,9 @@ def variants(cfg: dict) -> list[dict]:
     out of its allowed range.
     """
     base = cfg["base"]
-    out = [{"id": variant_id(p), "preset": p, "numerics": {}, "knob": "", "value": np.nan,
-            "n_seeds": 1} for p in cfg["presets"]]
+    # sim: the folder of the variant's runs (a +seeds variant reuses its preset's)
+    out = [{"id": variant_id(p), "sim": p, "preset": p, "numerics": {}, "knob": "",
+            "value": np.nan, "n_seeds": 1} for p in cfg["presets"]]
     for p in [base, cfg["reference"], *cfg["presets"]]:
         presets.numerics(p)  # unknown preset -> ParameterError
     base_num = presets.numerics(base)
@@ -51,9 +52,9 @@ def variants(cfg: dict) -> list[dict]:
                 if int(n) < 2:
                     raise params.ParameterError(f"accuracy_cost.knobs.seeds = {n!r}: allowed "
                                                 "n >= 2 (one seed is the base preset itself)")
-                out.append({"id": variant_id(base, "seeds", int(n)), "preset": base,
-                            "numerics": {}, "knob": "seeds", "value": float(n),
-                            "n_seeds": int(n)})
+                out.append({"id": variant_id(base, "seeds", int(n)), "sim": base,
+                            "preset": base, "numerics": {}, "knob": "seeds",
+                            "value": float(n), "n_seeds": int(n)})
             continue
         if knob not in params.NUMERICS:
             raise params.ParameterError(f"accuracy_cost.knobs.{knob} is not a numerics key; "
@@ -62,9 +63,9 @@ def variants(cfg: dict) -> list[dict]:
             checked = params.validate({knob: v})[knob]
             if checked == base_num[knob]:
                 continue  # the base preset itself
-            out.append({"id": variant_id(base, knob, checked), "preset": base,
-                        "numerics": {knob: checked}, "knob": knob, "value": float(checked),
-                        "n_seeds": 1})
+            vid = variant_id(base, knob, checked)
+            out.append({"id": vid, "sim": vid, "preset": base, "numerics": {knob: checked},
+                        "knob": knob, "value": float(checked), "n_seeds": 1})
     ids = [v["id"] for v in out]
     if len(set(ids)) != len(ids):
         raise params.ParameterError(f"accuracy_cost: duplicate variants in {ids}")
@@ -106,33 +107,41 @@ def plan(cfg: dict, scene: dict | None = None) -> list[dict]:
     ``scene:``); each size adds its own on top.
     """
     rows: dict[tuple, dict] = {}
+
+    def add(size, extra_scene, v, c, seed):
+        run = params.run_id(c["mu"], c["B"], c["S_i"], seed)
+        rows[(size, v["sim"], run)] = {
+            "size": size, "sim": v["sim"], "run_id": run, "case": c["case"], "mu": c["mu"],
+            "B": c["B"], "S_i": c["S_i"], "seed": seed,
+            "blocks": {"preset": v["preset"], "scene": {**(scene or {}), **extra_scene},
+                       "numerics": dict(v["numerics"])}}
+
     for size in SIZES:
         sc = _size_cfg(cfg, size)
         if sc is None:
             continue
         extra_scene, cs, vs = sc
         for v in vs:
-            sim = v["preset"] if v["knob"] == "seeds" else v["id"]
             for c in cs:
                 for seed in range(1, v["n_seeds"] + 1):
-                    run = params.run_id(c["mu"], c["B"], c["S_i"], seed)
-                    rows[(size, sim, run)] = {
-                        "size": size, "sim": sim, "run_id": run, "case": c["case"],
-                        "mu": c["mu"], "B": c["B"], "S_i": c["S_i"], "seed": seed,
-                        "blocks": {"preset": v["preset"],
-                                   "scene": {**(scene or {}), **extra_scene},
-                                   "numerics": dict(v["numerics"])}}
-    # the reference at more seeds on a few cases: its own packing-to-packing spread
-    extra = cfg.get("reference_seeds") or {}
-    for c in cases(extra.get("cases", [])):
-        for seed in extra.get("seeds", []):
-            run = params.run_id(c["mu"], c["B"], c["S_i"], int(seed))
-            rows[("reduced", cfg["reference"], run)] = {
-                "size": "reduced", "sim": cfg["reference"], "run_id": run, "case": c["case"],
-                "mu": c["mu"], "B": c["B"], "S_i": c["S_i"], "seed": int(seed),
-                "blocks": {"preset": cfg["reference"],
-                           "scene": {**(scene or {}), **cfg.get("scene", {})}, "numerics": {}}}
+                    add(size, extra_scene, v, c, seed)
+    # the reference at another seed on a few cases: its own packing-to-packing spread
+    ref = next(v for v in variants(cfg) if v["id"] == cfg["reference"])
+    for c in _reference_seed_cases(cfg):
+        add("reduced", cfg.get("scene", {}), ref, c, int(cfg["reference_seeds"]["seed"]))
     return list(rows.values())
+
+
+def _reference_seed_cases(cfg: dict) -> list[dict]:
+    """The cases of ``reference_seeds``, each checked to be one of the study's cases."""
+    extra = cfg.get("reference_seeds") or {}
+    known = {c["case"] for c in cases(cfg["cases"])}
+    out = cases(extra.get("cases", []))
+    for c in out:
+        if c["case"] not in known:
+            raise params.ParameterError(f"accuracy_cost.reference_seeds.cases: {c['case']} "
+                                        "is not one of accuracy_cost.cases")
+    return out
 
 
 def pareto(cost, error) -> np.ndarray:
@@ -181,11 +190,10 @@ def _score_size(cfg, size, read: Callable[[str, str, str], dict], gamma):
     lammps = set()
     H_i_over_d = np.nan
     for i, v in enumerate(vs):
-        sim = v["preset"] if v["knob"] == "seeds" else v["id"]
         for j, c in enumerate(cs):
             rs, cs_, st_, bad = [], 0.0, 0.0, []
             for seed in range(1, v["n_seeds"] + 1):
-                r = read(size, sim, params.run_id(c["mu"], c["B"], c["S_i"], seed))
+                r = read(size, v["sim"], params.run_id(c["mu"], c["B"], c["S_i"], seed))
                 lammps.add(r["lammps_version"])
                 H_i_over_d = r["H_i_over_d"]
                 cs_ += r["core_seconds"]
@@ -274,20 +282,16 @@ def _score_size(cfg, size, read: Callable[[str, str, str], dict], gamma):
             [np.nanmax(r) if np.isfinite(r).all() else np.nan for r in z]), {"units": "1",
             "long_name": "largest |H_f/H_i error| / the case's seed spread: errors near 1 "
                          "cannot be told from a different packing"})
-    extra = cfg.get("reference_seeds") or {}
-    if size == "reduced" and extra.get("seeds"):
-        known = {c["case"] for c in cs}
+    extra_cases = _reference_seed_cases(cfg) if size == "reduced" else []
+    if extra_cases:
+        seed = int(cfg["reference_seeds"]["seed"])
         other = np.full(C, np.nan)
-        for c in cases(extra.get("cases", [])):
-            if c["case"] not in known:
-                raise params.ParameterError(f"accuracy_cost.reference_seeds.cases: {c['case']} "
-                                            "is not one of accuracy_cost.cases")
-            j = [x["case"] for x in cs].index(c["case"])
-            r = read(size, cfg["reference"],
-                     params.run_id(c["mu"], c["B"], c["S_i"], int(extra["seeds"][0])))
-            other[j] = r["H_f_over_H_i"] if r["status"] == "ok" else np.nan
+        for c in extra_cases:
+            r = read(size, cfg["reference"], params.run_id(c["mu"], c["B"], c["S_i"], seed))
+            other[[x["case"] for x in cs].index(c["case"])] = (
+                r["H_f_over_H_i"] if r["status"] == "ok" else np.nan)
         ds["reference_other_seed"] = ("case", other, {"units": "1", "long_name":
-                                      f"H_f/H_i of the reference at seed {extra['seeds'][0]} "
+                                      f"H_f/H_i of the reference at seed {seed} "
                                       "(NaN where not run)"})
         ds["reference_seed_difference"] = ("case", other - ratio[iref], {"units": "1",
                                            "long_name": "reference H_f/H_i at that seed minus "
@@ -361,9 +365,8 @@ def score(cfg: dict, read: Callable[[str, str, str], dict], gamma: float = 0.9
 
 def table_markdown(ds: xr.Dataset) -> str:
     """The README table: one row per variant, cheapest last."""
-    has_full = "full_error" in ds
+    has_full, has_z = "full_error" in ds, "worst_error_over_spread" in ds
     order = np.argsort(-ds["core_seconds_total"].values)
-    has_z = "worst_error_over_spread" in ds
     head = ("| variant | times cheaper | steps | worst abs(dH_f/H_i) |"
             + (" worst abs(dH_f/H_i) / seed spread |" if has_z else "")
             + " S_c/d (shift) | Pareto |"

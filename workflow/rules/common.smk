@@ -150,6 +150,8 @@ def _accuracy_runs() -> pd.DataFrame:
 
 
 ACCURACY_RUNS = _accuracy_runs() if ACCURACY else None
+# every study with its own target and figures (side studies and accuracy_cost)
+STUDIES = {*SCENE_GRIDS, *(("accuracy_cost",) if ACCURACY else ())}
 
 
 def accuracy_records():

@@ -6,7 +6,7 @@ FIGURE_RULES = {f: ("Main study", {"heights": f"{RESULTS}/heights.nc",
                                    "critical": f"{RESULTS}/critical_spacing.nc"})
                 for f in FIGURES}
 FIGURE_RULES.update({f: ("Side studies", inputs) for f, (study, inputs) in SCENE_FIGURES.items()
-                     if study in SCENE_GRIDS or (study == "accuracy_cost" and ACCURACY)})
+                     if study in STUDIES})
 
 for _fig, (_category, _inputs) in FIGURE_RULES.items():
 

@@ -780,15 +780,18 @@ properties:
         - object
         - 'null'
         additionalProperties: false
-        description: 'the reference at more seeds on some of the cases: its own noise floor (null = none)'
+        description: 'the reference at another seed on some of the cases: its own noise floor (null =
+          none)'
         properties:
           cases:
             type: array
             items: *id006
-          seeds:
-            type: array
-            items:
-              type: integer
-              minimum: 2
+          seed:
+            type: integer
+            minimum: 2
+            description: the reference's second seed [1] (the cases run at seed 1 too)
+        required:
+        - cases
+        - seed
 required:
 - grid

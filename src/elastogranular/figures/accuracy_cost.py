@@ -8,16 +8,14 @@ import numpy as np
 import xarray as xr
 from matplotlib.ticker import NullFormatter
 
-from .. import accuracy
 from . import style as st
 
 FLOOR = 1e-3  # an error of exactly 0 (the reference itself) is drawn at this floor
 
 
-def _panel(ax, s, names, knob, cost_ratio, worst, title, spread=None):
+def _panel(ax, s, names, knob, cost_ratio, worst, front, title, spread=None):
     cost = 1 / cost_ratio
     err = np.maximum(worst, FLOOR)
-    front = accuracy.pareto(cost, worst)
     preset = knob == ""
     ax.scatter(cost[~preset], err[~preset], s=10, c="C0", label="one knob moved", zorder=3)
     ax.scatter(cost[preset], err[preset], s=28, marker="s", c="C3", label="presets", zorder=4)
@@ -47,13 +45,13 @@ def render(out, style, data):
     names, knob = ds["variant"].values, ds["knob"].values
     spread = float(np.nanmax(ds["seed_spread"])) if "seed_spread" in ds else None
     _panel(axes[0], s, names, knob, ds["cost_ratio"].values, ds["worst_abs_error"].values,
-           f"reduced geometry, {ds.sizes['case']} cases", spread)
+           ds["pareto"].values == 1, f"reduced geometry, {ds.sizes['case']} cases", spread)
     axes[0].set_ylabel(r"worst $|\Delta H_f/H_i|$ against the reference")
     if full:
         ok = np.isfinite(ds["full_cost_ratio"].values)
         ferr = np.nanmax(np.abs(ds["full_error"].values), axis=1)
         _panel(axes[1], s, names[ok], knob[ok], ds["full_cost_ratio"].values[ok], ferr[ok],
-               f"full size, {ds.sizes['full_case']} case")
+               ds["full_pareto"].values[ok] == 1, f"full size, {ds.sizes['full_case']} case")
         axes[1].sharey(axes[0])
     axes[0].legend(loc="center left", frameon=False, fontsize=s["font_size"] - 2)
     st.save(fig, out, s)
