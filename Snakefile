@@ -18,11 +18,11 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/analyse.smk"
 include: "workflow/rules/figures.smk"
-include: "workflow/rules/scenes.smk"
 include: "workflow/rules/accuracy.smk"
+include: "workflow/rules/targets.smk"
 
 
 rule all:
-    input:
-        final_outputs(),
     default_target: True
+    input:
+        study_target("main"),

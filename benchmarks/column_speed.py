@@ -18,11 +18,11 @@ from pathlib import Path
 
 import _output  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
 
-from elastogranular import cli, record, runner, scene, timestep
+from elastogranular import config, record, runner, scene, timestep
 
 
 def one(sweep, ranks, workdir, **overrides):
-    p = cli.resolve({"preset": overrides.pop("preset", "standard"), "numerics": overrides},
+    p = config.resolve({"preset": overrides.pop("preset", "standard"), "numerics": overrides},
                     sweep)
     ds = record.read(runner.run_column(p, workdir, ranks=ranks, progress=lambda s: None))
     n_part = float(ds["n_grains"]) + float(ds["n_beads"])
@@ -51,14 +51,14 @@ def main():
     # Reference numerics: a full paper-faithful column costs about an hour, so its cost is
     # projected: its step count for the whole protocol (dt from the reference preset) times
     # its particle count, at the particle-steps/s measured above for the standard column.
-    ref_p = cli.resolve({"preset": "reference"}, {"mu": 0.4, "B": 0.166, "S_i": 1.0, "seed": 1})
+    ref_p = config.resolve({"preset": "reference"}, {"mu": 0.4, "B": 0.166, "S_i": 1.0, "seed": 1})
     ref_dt = timestep.choose(scene.build_column(ref_p))["dt"]
     std1 = rows[0]
     n_ref = std1["particles"] - len(scene.build_column(
-        cli.resolve({}, {"mu": 0.4, "B": 0.166, "S_i": 1.0, "seed": 1})).loops.positions) + len(
+        config.resolve({}, {"mu": 0.4, "B": 0.166, "S_i": 1.0, "seed": 1})).loops.positions) + len(
         scene.build_column(ref_p).loops.positions)
     lift = ref_p["H_i"] + ref_p["d"]  # the mold's travel [m]
-    std_lift = cli.resolve({}, {"mu": 0.4, "B": 0.166, "S_i": 1.0, "seed": 1})["lift_speed"]
+    std_lift = config.resolve({}, {"mu": 0.4, "B": 0.166, "S_i": 1.0, "seed": 1})["lift_speed"]
     t_full = std1["simulated_s"] - lift / std_lift + lift / ref_p["lift_speed"]
     steps = t_full / ref_dt
     wall = n_ref * steps / std1["particle_steps_per_s"]

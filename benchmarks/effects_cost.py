@@ -18,7 +18,7 @@ from pathlib import Path
 
 import _output  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
 
-from elastogranular import cli, record, runner
+from elastogranular import config, record, runner
 
 CASES = {
     "column": ("column", {"mu": 0.3, "B": 0.166, "S_i": 2.0, "seed": 1}),
@@ -28,7 +28,7 @@ CASES = {
 
 
 def one(kind, sweep, everything, work, scene_over):
-    p = cli.resolve({"preset": "standard", "scene": scene_over}, sweep, scene=kind)
+    p = config.resolve({"preset": "standard", "scene": scene_over}, sweep, scene=kind)
     ds = record.read(runner.run_scene(p, work, kind, everything=everything,
                                       progress=lambda s: None, keep_files=False))
     return {"status": ds.attrs["status"], "wall_s": float(ds["wall_time"]),

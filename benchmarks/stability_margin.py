@@ -22,7 +22,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 import _output  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
 from hard_cases import CASES  # noqa: E402
 
-from elastogranular import cli, record, runner, scene, timestep  # noqa: E402
+from elastogranular import config, record, runner, scene, timestep  # noqa: E402
 
 SHORT = {"t_pour_max": 0.25, "t_relax": 0.02, "lift_speed": 0.5, "t_settle_max": 0.25}
 
@@ -40,7 +40,7 @@ def main():
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for name, case in CASES.items():
-            vals = cli.resolve({"numerics": SHORT}, {**case})
+            vals = config.resolve({"numerics": SHORT}, {**case})
             auto = timestep.choose(scene.build_column(vals))
             dt0 = auto["dt_auto"]
             lo, hi = 0.0, math.log(32.0)  # log(dt/dt0): lo known healthy, hi assumed not

@@ -29,4 +29,3 @@ accuracy_cost:
     seeds: [2]                       # [1]
   full_size: null                    # no full-size check
   timeout_s: 600                     # [s]
-  readme: README.md                  # relative to the working directory

@@ -133,4 +133,3 @@ accuracy_cost:             # what accuracy costs in time (target: accuracy_cost)
       - {mu: 0.3, B: 0.166, S_i: 3.0}   # collapses: where the knobs move H_f most
     variants: all
   timeout_s: 10800         # wall-time limit per run [s] (a full-size reference takes ~1 h)
-  readme: README.md        # the table is spliced between this file's accuracy-cost-table markers

@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from elastogranular import cli, params, presets, timestep
+from elastogranular import cli, config, params, presets, timestep
 from elastogranular.scene import build_column
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -43,13 +43,18 @@ def test_run_id_rounds_and_distinguishes():
     assert params.run_id(0.3, 0.166, 1.2, 3) != params.run_id(0.3, 0.166, 1.25, 3)
 
 
-def test_run_id_matches_workflow_wildcard():
+def test_run_folders_match_workflow_wildcard():
     import re
 
+    from elastogranular import study
+
     smk = (ROOT / "workflow/rules/common.smk").read_text()
-    pattern = re.search(r'run=r"([^"]+)"', smk).group(1)
-    for args in [(0.1, 0.01, 0.5, 1), (0.55, 1.5, 2.5, 12), (1.2, 0.0, 10.0, 0)]:
-        assert re.fullmatch(pattern, params.run_id(*args))
+    pattern = re.search(r'path=r"([^"]+)"', smk).group(1)
+    cfg = yaml.safe_load((ROOT / "config/config.yaml").read_text())
+    runs = study.runs_table(study.plan(cfg))
+    assert len(runs) > 300
+    for path in runs:
+        assert re.fullmatch(pattern, path), path
 
 
 def test_workflow_schema_matches_parameter_table():
@@ -62,7 +67,7 @@ def test_workflow_schema_matches_parameter_table():
 
 def test_presets_only_touch_numerics_and_validate():
     for name in presets.PRESETS:
-        p = cli.resolve({"preset": name}, {"mu": 0.3, "B": 0.1, "S_i": 1.0, "seed": 1})
+        p = config.resolve({"preset": name}, {"mu": 0.3, "B": 0.1, "S_i": 1.0, "seed": 1})
         assert set(presets.PRESETS[name]) <= set(params.NUMERICS)
         assert p["lift_speed"] == presets.numerics(name)["lift_speed"]
     with pytest.raises(params.ParameterError, match="preset"):

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from elastogranular import cli, collect, params, probes, ring_theory, runner, timestep
+from elastogranular import collect, config, params, probes, ring_theory, runner, timestep
 from elastogranular.scene import build_column
 
 pytestmark = pytest.mark.lammps
@@ -13,12 +13,12 @@ PAPER_LOOPS = {"bead_spacing": 1.0, "bond_stiffness_scale": 1.0, "bead_mass_scal
 
 def test_restitution_matches_configured_e(tmp_path):
     """coeff_restitution damping gives e for a Hertz impact, at the reference dt."""
-    p = cli.resolve({"preset": "reference"}, {"e_g": 0.35})
+    p = config.resolve({"preset": "reference"}, {"e_g": 0.35})
     dt = timestep.choose(build_column(p))["dt"]
     for v0 in (0.3, 1.5):
         e = probes.restitution(p, v0, dt, tmp_path / f"v{v0}")
         assert e == pytest.approx(0.35, rel=0.03)
-    q = cli.resolve({"preset": "reference"}, {"e_g": 0.8})
+    q = config.resolve({"preset": "reference"}, {"e_g": 0.8})
     assert probes.restitution(q, 1.0, dt, tmp_path / "e08") == pytest.approx(0.8, rel=0.03)
 
 

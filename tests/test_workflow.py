@@ -1,5 +1,6 @@
 """The Snakemake workflow: a tiny real study end to end, rerun scope, config rejection."""
 
+import os
 import re
 import shutil
 import subprocess
@@ -86,9 +87,19 @@ def test_tiny_study_outputs(study):
         for ext in ("png", "pdf"):
             f = res / "figures" / f"{fig}.{ext}"
             assert f.stat().st_size > 5000, f
-    rec = res / "runs/standard"
-    assert len(list(rec.glob("*/record.nc"))) == 8
-    assert (res / "logs/simulate/standard").is_dir() and (res / "benchmarks/gather").is_dir()
+    recs = sorted((res / "runs/standard").glob("*/record.nc"))
+    assert len(recs) == 8
+    assert (res / "logs/simulate/runs/standard").is_dir() and (res / "benchmarks/gather").is_dir()
+    # the record holds what figures need (no figure reads a run's working files)
+    r = xr.open_dataset(recs[0])
+    assert r["final_position"].dims == ("particle", "xyz")
+    assert int((r["particle_type"] == 1).sum()) >= int(r["n_grains"]) - int(r["lost_atoms"])
+    assert "snakemake" in r.attrs["package_versions"] and r.attrs["preset"] == "standard"
+    # scene overrides (test.yaml's R_mold, H_i) give the runs their own folders
+    assert all(p.parent.name == r2.attrs["run_id"] and len(p.parent.name.split("_")) == 5
+               for p in recs[:1] for r2 in [r])
+    listing = (res / "records/main.txt").read_text().split()
+    assert sorted(listing) == sorted(str(p.relative_to(study)) for p in recs)
 
 
 def test_nothing_to_do_after_a_complete_run(study):
@@ -101,8 +112,9 @@ def test_rerun_scope_new_mu(study):
         jobs = job_counts(smk(study, "-n", "--configfile", "study.yaml"))
     finally:
         edit_config(study, lambda c: c["grid"]["mu"].remove(0.3))
-    assert jobs == {"simulate": 8, "gather": 1, "fit": 1, "figure_heights_vs_spacings": 1,
-                    "figure_critical_vs_alpha": 1, "figure_sim_vs_theory": 1}
+    assert jobs == {"simulate": 8, "record_list": 1, "gather": 1, "fit": 1,
+                    "figure_heights_vs_spacings": 1, "figure_critical_vs_alpha": 1,
+                    "figure_sim_vs_theory": 1}
 
 
 def test_rerun_scope_figure_style(study):
@@ -159,9 +171,23 @@ def test_side_studies_run_from_config(study):
     assert job_counts(smk(study, "-n", *targets, "--configfile", "study.yaml")) == {}
 
 
+def test_rerun_scope_figure_module_edit(study):
+    """A figure module is an input of its rule: editing it reruns that figure alone."""
+    import elastogranular.figures as figs
+
+    module = Path(figs.__file__).parent / "sim_vs_theory.py"
+    st = module.stat()
+    os.utime(module, (st.st_atime, st.st_mtime + 1e5))  # as if edited now
+    try:
+        jobs = job_counts(smk(study, "-n", "--configfile", "study.yaml"))
+    finally:
+        os.utime(module, (st.st_atime, st.st_mtime))
+    assert jobs == {"figure_sim_vs_theory": 1}
+
+
 def test_accuracy_cost_study_runs_and_writes_the_readme_table(study):
-    """The CI-sized accuracy-cost study runs for real; its table lands between the
-    README's markers, generated from accuracy_cost.nc."""
+    """The CI-sized accuracy-cost study runs for real; its table, generated from
+    accuracy_cost.nc, lands between the README's markers by the splice step."""
     shutil.copy(ROOT / "README.md", study / "README.md")
     args = ["accuracy_cost", "--configfile", "study.yaml", "config/accuracy_cost_test.yaml"]
     smk(study, "--cores", "2", *args)
@@ -186,6 +212,9 @@ def test_accuracy_cost_study_runs_and_writes_the_readme_table(study):
     assert ds.attrs["early_stop_max_rel_dH_f"] <= 0.005
     assert ds["core_seconds"].attrs["units"] == "s" and "config" in ds.attrs
     table = (res / "accuracy_cost_table.md").read_text()
+    subprocess.run([sys.executable, "-m", "elastogranular.cli", "splice", "--table",
+                    str(res / "accuracy_cost_table.md"), "--readme", "README.md"],
+                   cwd=study, check=True, capture_output=True)
     readme = (study / "README.md").read_text()
     start = readme.index("<!-- accuracy-cost-table:start")
     assert table in readme[start:readme.index("<!-- accuracy-cost-table:end")]
@@ -201,7 +230,7 @@ def test_report_bundles_figures_with_captions(study):
 
 
 def test_run_logs_show_progress(study):
-    log = next((study / "results/test/logs/simulate/standard").glob("*.log")).read_text()
+    log = next((study / "results/test/logs/simulate/runs/standard").glob("*.log")).read_text()
     assert re.search(r"phase settle at simulated \d+\.\d+ s of at most \d+\.\d+ s", log)
 
 
@@ -248,3 +277,46 @@ def test_invalid_config_rejected_before_any_run(tmp_path, edit, needle):
     assert proc.returncode != 0
     assert needle in proc.stdout + proc.stderr
     assert not (wd / "results").exists()
+
+
+def test_large_grid_commands_stay_far_below_the_argument_limit(tmp_path):
+    """A 5000-run grid plans, and no shell command grows with the number of runs (Linux
+    caps one argument, and so a whole bash -c command, at 128 KiB)."""
+    def edit(c):
+        c["grid"].update(mu=[round(0.05 * k, 2) for k in range(1, 11)],
+                         B=[0.0166, 0.166, 1.66, 16.6, 50.0],
+                         S_i=[1.0 + 0.1 * k for k in range(20)], seeds=list(range(1, 6)))
+        c["snapshots"]["mu"] = 0.05
+
+    wd = make_workdir(tmp_path, edit)
+    proc = smk(wd, "-n", "-p", "--configfile", "study.yaml")
+    assert job_counts(proc)["simulate"] == 5000
+    lines = (proc.stdout + proc.stderr).splitlines()
+    cmds = [ln.split("Shell command: ", 1)[1].strip() for ln in lines if "Shell command: " in ln]
+    cmds = [c for c in cmds if c and c != "None"]  # record_list runs Python, no shell
+    assert {c.split()[1] for c in cmds} >= {"run", "gather", "fit", "plot"}
+    assert len(cmds) >= 5000
+    longest = max(len(c.encode()) for c in cmds)
+    assert longest < 16 * 1024, longest
+
+
+def test_studies_with_different_overrides_keep_their_own_runs(tmp_path):
+    """Two configs that differ only in scene: H_i write disjoint run folders, and the
+    first needs no rerun after the second has run."""
+    def small(c, H_i):
+        c["grid"].update(S_i=[2.0], seeds=[1])
+        c["scene"]["H_i"] = H_i
+        c["snapshots"] = None
+
+    wd = make_workdir(tmp_path, lambda c: small(c, 0.06))
+    other = yaml.safe_load((wd / "study.yaml").read_text())
+    other["scene"]["H_i"] = 0.05
+    (wd / "other.yaml").write_text(yaml.safe_dump(other))
+    target = "results/test/heights.nc"
+    smk(wd, "--cores", "2", target, "--configfile", "study.yaml")
+    first = {p.parent.name for p in (wd / "results/test/runs/standard").glob("*/record.nc")}
+    smk(wd, "--cores", "2", target, "--configfile", "other.yaml")
+    both = {p.parent.name for p in (wd / "results/test/runs/standard").glob("*/record.nc")}
+    assert len(first) == 1 and len(both) == 2 and first < both
+    jobs = job_counts(smk(wd, "-n", target, "--configfile", "study.yaml"))
+    assert "simulate" not in jobs and jobs  # only the gather side reruns

@@ -23,7 +23,7 @@ from collections.abc import Callable
 import numpy as np
 import xarray as xr
 
-from . import __version__, params, presets
+from . import __version__, params, presets, provenance
 
 SIZES = ("reduced", "full_size")
 
@@ -357,6 +357,7 @@ def score(cfg: dict, read: Callable[[str, str, str], dict], gamma: float = 0.9
                                      np.abs(ds["full_error"].sel(full_case=fc).values)))
         ds.attrs["full_size_rank_correlation"] = float(np.nanmean(rho)) if rho else np.nan
         ds.attrs["full_size_scene_overrides"] = full.attrs["scene_overrides"]
+    ds.attrs.update({k: v for k, v in provenance.attrs().items() if k != "lammps_version"})
     ds.attrs.update({"reference": cfg["reference"], "base": cfg["base"], "gamma": gamma,
                      "package_version": __version__,
                      "config": json.dumps(cfg, sort_keys=True, default=str)})

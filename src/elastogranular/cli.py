@@ -4,12 +4,13 @@
   elastogranular run --scene pile --mu 0.3 --seed 1 --out DIR
   elastogranular run --scene ring_compression --B 0.166 --out DIR
   elastogranular theory --mu 0.3 --B 0.166
-  elastogranular gather --grid grid.csv --runs-dir results/runs/standard --out heights.nc
+  elastogranular gather --records LIST --out heights.nc    (LIST: record paths, one a line)
   elastogranular fit --heights heights.nc --out critical_spacing.nc [--gamma 0.9]
   elastogranular plot {heights_vs_spacings,critical_vs_alpha,sim_vs_theory,...} ...
-  elastogranular collect {repose,ring,pedestal} --rows-json ROWS --runs-dir DIR --out FILE
-  elastogranular accuracy collect --config-json CFG --runs-dir DIR --out accuracy_cost.nc
-  elastogranular accuracy table --data accuracy_cost.nc --out TABLE.md [--readme README.md]
+  elastogranular collect {repose,ring,pedestal,loop_bending} --records LIST --out FILE
+  elastogranular accuracy collect --config-json CFG --records LIST --out accuracy_cost.nc
+  elastogranular accuracy table --data accuracy_cost.nc --out TABLE.md
+  elastogranular splice --table results/accuracy_cost_table.md --readme README.md
   elastogranular schema           (JSON schema of scene/numerics, from params.py)
 
 S_i is in units of the grain diameter d everywhere (CLI, config, records, heights.nc).
@@ -23,69 +24,30 @@ import signal
 import sys
 from pathlib import Path
 
-import yaml
-
-from . import params, presets
+from . import config, params, presets
 
 
 def _sigterm(signum, frame):  # turn SIGTERM (e.g. from snakemake) into a clean interrupt
     raise KeyboardInterrupt
 
 
-def load_run_config(path: str | None) -> dict:
-    """A YAML file with optional blocks preset:, scene: and numerics: (the workflow's)."""
-    if not path:
-        return {}
-    cfg = yaml.safe_load(Path(path).read_text()) or {}
-    allowed = {"preset", "scene", "numerics"}
-    extra = set(cfg) - allowed - {"grid", "run", "fit", "figures", "study"}
-    if extra:
-        raise params.ParameterError(f"unknown top-level key(s) {sorted(extra)} in {path}; "
-                                    f"allowed: {sorted(allowed)}")
-    return cfg
-
-
-# The sweep keys each scene depends on (the others are fixed at their defaults).
-SCENE_KEYS = {
-    "column": ("mu", "B", "S_i", "seed"),
-    "pedestal": ("mu", "B", "S_i", "seed"),
-    "rigid_rings": ("mu", "S_i", "seed"),
-    "pile": ("mu", "seed"),
-    "ring_compression": ("B",),
-}
-
-
-def resolve(cfg: dict, sweep: dict, sets: list[str] | None = None, scene: str = "column"
-            ) -> dict:
-    """Parameter dict for one run: preset numerics + numerics and scene overrides + sweep."""
-    num = presets.numerics(cfg.get("preset", "standard"), cfg.get("numerics") or {})
-    vals = {**num, **(cfg.get("scene") or {})}
-    for s in sets or []:
-        if "=" not in s:
-            raise params.ParameterError(f"--set expects key=value, got {s!r}")
-        k, v = s.split("=", 1)
-        vals[k] = yaml.safe_load(v)
-    vals.update({k: v for k, v in sweep.items() if v is not None})
-    return params.validate(vals, scene)
-
-
 def cmd_run(a) -> int:
     from . import record, runner
 
-    cfg = load_run_config(a.config)
+    cfg = config.load_run_config(a.config)
     if a.preset:
         cfg["preset"] = a.preset
     if a.config_json:
         extra = json.loads(a.config_json)
         cfg.update({k: v for k, v in extra.items() if v is not None})
     sweep = {"mu": a.mu, "B": a.B, "S_i": a.S_i, "seed": a.seed}
-    missing = [k for k in SCENE_KEYS[a.scene] if sweep[k] is None]
+    missing = [k for k in config.SCENE_KEYS[a.scene] if sweep[k] is None]
     if missing:
         flags = ", ".join("--" + k.replace("_", "-") for k in missing)
         raise params.ParameterError(f"scene {a.scene} needs {flags}")
-    p = resolve(cfg, sweep, a.set, a.scene)
+    p = config.resolve(cfg, sweep, a.set, a.scene)
     path = runner.run_scene(p, a.out, scene_kind=a.scene, ranks=a.ranks, threads=a.threads,
-                            timeout=a.timeout)
+                            timeout=a.timeout, preset=cfg.get("preset", "standard"))
     ds = record.read(path)
     status = ds.attrs["status"]
     print(json.dumps({"record": str(path), "scene": a.scene, "status": status,
@@ -104,18 +66,16 @@ def cmd_theory(a) -> int:
     return 0
 
 
-def cmd_gather(a) -> int:
-    import pandas as pd
+def read_listing(path: str) -> list[Path]:
+    """Record paths from a listing file (one per line; the workflow's record lists)."""
+    return [Path(x) for x in Path(path).read_text().split("\n") if x.strip()]
 
+
+def cmd_gather(a) -> int:
     from . import gather
 
-    if a.grid_json:
-        grid = json.loads(a.grid_json)
-    else:
-        grid = pd.read_csv(a.grid).to_dict("records")
-    paths = [Path(a.runs_dir) / g["run_id"] / "record.nc" for g in grid]
     cfg = json.loads(a.config_json) if a.config_json else {}
-    ds = gather.gather(grid, paths, cfg)
+    ds = gather.gather(read_listing(a.records), cfg)
     gather.write_netcdf(ds, a.out)
     print(f"gathered {ds.attrs['n_runs_ok']}/{ds.attrs['n_runs']} ok runs into {a.out}")
     return 0
@@ -152,18 +112,17 @@ def cmd_plot(a) -> int:
 def cmd_collect(a) -> int:
     from . import collect, gather
 
-    rows = json.loads(a.rows_json)
-    paths = [Path(a.runs_dir) / r["run_id"] / "record.nc" for r in rows]
+    paths = read_listing(a.records)
     cfg = json.loads(a.config_json) if a.config_json else {}
     if a.study == "repose":
-        ds = collect.repose(rows, paths, cfg)
+        ds = collect.repose(paths, cfg)
         for mu in ds["mu"].values:
             x = ds.sel(mu=mu)
             print(f"mu={mu:.3f}: repose angle {float(x.repose_angle_mean):.1f} deg "
                   f"(seeds {', '.join(f'{v:.1f}' for v in x.repose_angle.values)}), "
                   f"arctan mu = {float(x.arctan_mu):.1f} deg")
     elif a.study == "loop_bending":
-        ds = collect.loop_bending(rows, paths, cfg)
+        ds = collect.loop_bending(paths, cfg)
         for v in ds["variable"].values:
             x = ds.sel(variable=v)
             print(f"{v}: slope {float(x.slope):.2f} +- {float(x.slope_sigma):.2f} "
@@ -176,7 +135,7 @@ def cmd_collect(a) -> int:
               f"{100 * ds.attrs['max_abs_relative_error']:.2f} % over F l^2/EI "
               f"{float(ds.F_l2_over_EI.min()):.3g}..{float(ds.F_l2_over_EI.max()):.3g}")
     else:
-        ds = collect.pedestal(rows, paths, cfg)
+        ds = collect.pedestal(paths, cfg)
         for k in range(ds.sizes["run"]):
             x = ds.isel(run=k)
             print(f"{str(x.run.values)}: final spacing mean {float(x.spacing_mean_over_d):.3f} d,"
@@ -186,11 +145,25 @@ def cmd_collect(a) -> int:
     return 0
 
 
-def _accuracy_read(runs_dir: str):
-    from . import record
+def _accuracy_read(cfg: dict, records: list[Path]):
+    """read(size, sim, key) for accuracy.score: the planned run's record among ``records``."""
+    from . import record, study
 
-    def read(size: str, sim: str, run_id: str) -> dict:
-        ds = record.read(Path(runs_dir) / size / sim / run_id / "record.nc")
+    runs = study.plan_study({**cfg["config"], "accuracy_cost": cfg["study"]}, "accuracy_cost")
+    by_suffix = {r["path"] + "/record.nc": r for r in runs}
+    found = {}
+    for path in records:
+        hit = [k for k in by_suffix if path.as_posix().endswith(k)]
+        if hit:
+            found[max(hit, key=len)] = path
+    missing = sorted(set(by_suffix) - set(found))
+    if missing:
+        raise params.ParameterError(f"accuracy collect: {len(missing)} planned runs are not "
+                                    f"in the record list, e.g. {missing[0]}")
+    where = {(r["size"], r["sim"], r["key"]): found[k] for k, r in by_suffix.items()}
+
+    def read(size: str, sim: str, key: str) -> dict:
+        ds = record.read(where[(size, sim, key)])
         p = record.params_of(ds)
         return {"H_f_over_H_i": float(ds["H_f_over_H_i"]), "status": ds.attrs["status"],
                 "core_seconds": float(ds["core_seconds"]), "steps": float(ds["steps"]),
@@ -205,7 +178,8 @@ def cmd_accuracy(a) -> int:
 
     if a.action == "collect":
         cfg = json.loads(a.config_json)
-        ds = accuracy.score(cfg["study"], _accuracy_read(a.runs_dir), cfg["gamma"])
+        ds = accuracy.score(cfg["study"], _accuracy_read(cfg, read_listing(a.records)),
+                            cfg["gamma"])
         for v in ds["variant"].values:
             x = ds.sel(variant=v)
             print(f"{v}: {float(x.cost_ratio):.1f}x cheaper, worst |dH_f/H_i| "
@@ -216,11 +190,18 @@ def cmd_accuracy(a) -> int:
     import xarray as xr
 
     table = accuracy.table_markdown(xr.load_dataset(a.data))
-    if a.readme:
-        path = Path(a.readme)
-        path.write_text(accuracy.splice(path.read_text(), table))
     Path(a.out).write_text(table)
     print(table)
+    return 0
+
+
+def cmd_splice(a) -> int:
+    """Put a generated table between a markdown file's markers (a step the user runs)."""
+    from . import accuracy
+
+    path = Path(a.readme)
+    path.write_text(accuracy.splice(path.read_text(), Path(a.table).read_text(), a.mark))
+    print(f"spliced {a.table} into {a.readme} between its {a.mark} markers")
     return 0
 
 
@@ -284,10 +265,8 @@ def parser() -> argparse.ArgumentParser:
         t.add_argument(f"--{k}", type=float, help=hlp)
     t.set_defaults(func=cmd_theory)
     g = sub.add_parser("gather", help="run records -> heights.nc")
-    gg = g.add_mutually_exclusive_group(required=True)
-    gg.add_argument("--grid", help="CSV with run_id, mu, B, S_i, seed")
-    gg.add_argument("--grid-json", help="the same rows as a JSON list (workflow use)")
-    g.add_argument("--runs-dir", required=True)
+    g.add_argument("--records", required=True,
+                   help="a file listing the run records, one path per line")
     g.add_argument("--config-json", help="the study config as JSON (provenance)")
     g.add_argument("--out", required=True)
     g.set_defaults(func=cmd_gather)
@@ -312,20 +291,24 @@ def parser() -> argparse.ArgumentParser:
     pl.set_defaults(func=cmd_plot)
     co = sub.add_parser("collect", help="side-study records -> one netCDF")
     co.add_argument("study", choices=("repose", "ring", "pedestal", "loop_bending"))
-    co.add_argument("--rows-json", required=True, help="runs as a JSON list (run_id, mu, ...)")
-    co.add_argument("--runs-dir", required=True)
+    co.add_argument("--records", required=True,
+                    help="a file listing the run records, one path per line")
     co.add_argument("--config-json", help="the study config as JSON (provenance)")
     co.add_argument("--out", required=True)
     co.set_defaults(func=cmd_collect)
     ac = sub.add_parser("accuracy", help="accuracy-cost study: score its runs, write its table")
     ac.add_argument("action", choices=("collect", "table"))
-    ac.add_argument("--config-json", help="collect: {study, gamma} as JSON")
-    ac.add_argument("--runs-dir", help="collect: folder of <size>/<variant>/<run>/record.nc")
+    ac.add_argument("--config-json", help="collect: {config, study, gamma} as JSON")
+    ac.add_argument("--records", help="collect: a file listing the run records")
     ac.add_argument("--data", help="table: accuracy_cost.nc")
-    ac.add_argument("--readme", help="table: a markdown file whose accuracy-cost-table "
-                    "markers receive the table")
     ac.add_argument("--out", required=True)
     ac.set_defaults(func=cmd_accuracy)
+    sp = sub.add_parser("splice", help="put a generated table between a markdown file's "
+                        "markers (README.md's accuracy-cost-table)")
+    sp.add_argument("--table", required=True, help="e.g. results/accuracy_cost_table.md")
+    sp.add_argument("--readme", default="README.md")
+    sp.add_argument("--mark", default="accuracy-cost-table")
+    sp.set_defaults(func=cmd_splice)
     pt = sub.add_parser("params", help="print the parameter table (markdown)")
     pt.set_defaults(func=cmd_params)
     s = sub.add_parser("schema", help="print the JSON schema of scene/numerics keys")

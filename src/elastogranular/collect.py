@@ -12,11 +12,26 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from . import __version__, record, ring_theory, theory
+from . import __version__, provenance, record, ring_theory, theory
+
+
+def _rows(recs: list[xr.Dataset]) -> list[dict]:
+    """Each record's run id and sweep values, from its own parameters."""
+    out = []
+    for ds in recs:
+        p = record.params_of(ds)
+        out.append({"run_id": str(ds.attrs.get("run_id", "")), "mu": float(p["mu"]),
+                    "B": float(p["B"]), "S_i": float(p["S_i"]), "seed": int(p["seed"]),
+                    **{k: float(p[k]) for k in GEOMETRY}})
+    return out
+
+
+GEOMETRY = ("H_i", "R_mold", "d", "h")
 
 
 def _provenance(ds: xr.Dataset, recs: list[xr.Dataset], cfg: dict | None) -> xr.Dataset:
     ds.attrs["package_version"] = __version__
+    ds.attrs.update(provenance.attrs())
     ds.attrs["lammps_version"] = ",".join(sorted({str(r.attrs.get("lammps_version", ""))
                                                   for r in recs}))
     ds.attrs["config"] = json.dumps(cfg or {}, sort_keys=True, default=str)
@@ -30,8 +45,9 @@ def _provenance(ds: xr.Dataset, recs: list[xr.Dataset], cfg: dict | None) -> xr.
     return ds
 
 
-def repose(rows: list[dict], paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
+def repose(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
     """Angle of repose per (mu, seed), with arctan(mu) (what the theory assumes)."""
+    rows = _rows([record.read(p) for p in paths])
     mus = np.unique([float(r["mu"]) for r in rows])
     seeds = np.unique([int(r["seed"]) for r in rows])
     alpha = np.full((len(mus), len(seeds)), np.nan)
@@ -93,10 +109,10 @@ def ring(path: str | Path, cfg: dict | None = None) -> xr.Dataset:
     return _provenance(out, [ds], cfg)
 
 
-def pedestal(rows: list[dict], paths: list[str | Path], cfg: dict | None = None
-             ) -> xr.Dataset:
+def pedestal(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
     """Final loop spacings (mean, median) and loop-spacing time series per run."""
-    recs = [record.read(p) for _, p in zip(rows, paths, strict=True)]
+    recs = [record.read(p) for p in paths]
+    rows = _rows(recs)
     n = len(rows)
     mean = np.full(n, np.nan)
     med, Hr = mean.copy(), mean.copy()
@@ -151,34 +167,46 @@ def pedestal(rows: list[dict], paths: list[str | Path], cfg: dict | None = None
 MODEL_SLOPES = {"H_i": 1.0, "R_mold": 4.0, "d": 0.0, "h": -1.0}
 
 
-def loop_bending(rows: list[dict], paths: list[str | Path], cfg: dict | None = None,
+def varied_variable(row: dict, base: dict) -> str:
+    """Which geometry variable a loop_bending run moves from the study's base ('base' if
+    none); more than one is an error (the study moves one at a time)."""
+    moved = [k for k in GEOMETRY if k in base and not np.isclose(row[k], float(base[k]))]
+    if len(moved) > 1:
+        raise ValueError(f"run {row['run_id']} moves {moved} from the base: one at a time")
+    return moved[0] if moved else "base"
+
+
+def loop_bending(paths: list[str | Path], cfg: dict | None = None,
                  gamma: float = 0.8) -> xr.Dataset:
     """Loop bending amplitude y~ vs H, R, d, h (one varied at a time) and log-log slopes.
 
-    Per run, from the final dump: y~ of each loop (measure.loop_bending) off the floor
-    (loops whose mean height is above d/2; the lowest loop rests on the floor), its mean over
-    those loops (y_tilde, the fitted quantity: less noisy than one loop's peak) and its
-    maximum (y_tilde_max). Only standing columns (H_f/H_i >= gamma; dense loops settle to
-    0.89-0.98, a collapsed column ends near 0.5) enter the fits; each
-    slope is fitted to the base runs and the runs varying that variable, normalised by the
-    base value and the base runs' mean y~.
+    Per run, from the final particles its record holds: y~ of each loop
+    (measure.loop_bending) off the floor (loops whose mean height is above d/2; the lowest
+    loop rests on the floor), its mean over those loops (y_tilde, the fitted quantity: less
+    noisy than one loop's peak) and its maximum (y_tilde_max). Only standing columns
+    (H_f/H_i >= gamma; dense loops settle to 0.89-0.98, a collapsed column ends near 0.5)
+    enter the fits; each slope is fitted to the base runs and the runs varying that
+    variable, normalised by the base value and the base runs' mean y~.
     """
-    from . import lammps_input, measure
+    from . import measure
 
-    n = len(rows)
     recs = [record.read(p) for p in paths]
+    rows = _rows(recs)
+    base = (cfg or {}).get("block", {}).get("base", {})
+    for r in rows:
+        r["varied"] = varied_variable(r, base)
+    n = len(rows)
     yt, ym, yl, mode, lam, ratio = (np.full(n, np.nan) for _ in range(6))
     prof_phi, prof_dev = [], []
-    for k, (ds, path) in enumerate(zip(recs, paths, strict=True)):
+    for k, ds in enumerate(recs):
         prof_phi.append(np.zeros(0))
         prof_dev.append(np.zeros(0))
         if ds.attrs["status"] != "ok":
             continue
         ratio[k] = float(ds["H_f_over_H_i"])
-        dump = lammps_input.read_dump(Path(path).parent / "lammps" / "final.dump")
-        b = dump["type"] == lammps_input.BEAD
-        xyz = np.column_stack([dump["x"], dump["y"], dump["z"]])[b]
-        lb = measure.loop_bending(xyz, dump["mol"][b])
+        b = ds["particle_type"].values == measure.BEAD
+        lb = measure.loop_bending(ds["final_position"].values[b],
+                                  ds["particle_loop"].values[b])
         off = lb["z_mean"] > float(rows[k]["d"]) / 2
         if not off.any():
             continue

@@ -1,7 +1,8 @@
 """Assemble run records into one dataset with dims (mu, B, S_i, seed); fit S_c per (mu, B).
 
-A missing or failed run is NaN in every variable with its status kept ('missing' or the
-record's 'failed: ...'), never a crash. Provenance travels as attributes.
+Each record's coordinates come from its own parameters. A grid point without a record is
+NaN with status 'not run'; a failed run is NaN with its record's 'failed: ...' status,
+never a crash. Provenance travels as attributes.
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from . import __version__, fit, record, theory
+from . import __version__, fit, provenance, record, theory
 
 # Per-run scalars carried into heights.nc (units and long names from the run record).
 VARS = {k: record.SCALARS[k] for k in (
@@ -27,24 +28,37 @@ def config_hash(cfg: dict) -> str:
     return hashlib.sha256(json.dumps(cfg, sort_keys=True, default=str).encode()).hexdigest()[:16]
 
 
-def gather(grid: list[dict], record_paths: list[str | Path], cfg: dict | None = None
-           ) -> xr.Dataset:
-    """grid: one dict per run with mu, B, S_i, seed (aligned with record_paths)."""
-    coords = {k: np.unique([float(g[k]) for g in grid]) for k in ("mu", "B", "S_i")}
-    coords["seed"] = np.unique([int(g["seed"]) for g in grid])
-    shape = tuple(len(coords[k]) for k in ("mu", "B", "S_i", "seed"))
+def coordinates(ds: xr.Dataset) -> dict:
+    """A record's place in heights.nc, from its own parameters: (mu, B, S_i, seed).
+
+    A rigid ring does not bend: its columns are gathered at B = infinity (the theory then
+    gets beta_he = 0)."""
+    p = record.params_of(ds)
+    B = np.inf if ds.attrs.get("scene") == "rigid_rings" else float(p["B"])
+    return {"mu": float(p["mu"]), "B": B, "S_i": float(p["S_i"]), "seed": int(p["seed"])}
+
+
+def gather(record_paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
+    """Records -> one dataset with dims (mu, B, S_i, seed), coordinates from each record.
+
+    Grid points with no record are NaN with status 'not run'; a failed run keeps its
+    record's 'failed: ...' status and NaN values. Two records of the same point are an
+    error (they would hide one another)."""
+    recs = [record.read(Path(path)) for path in record_paths]
+    at = [coordinates(ds) for ds in recs]
+    dims = ("mu", "B", "S_i", "seed")
+    coords = {k: np.unique([c[k] for c in at]) for k in dims}
+    shape = tuple(len(coords[k]) for k in dims)
     data = {k: np.full(shape, np.nan) for k in VARS}
-    status = np.full(shape, "not in grid", dtype=object)
+    status = np.full(shape, "not run", dtype=object)
+    run_ids = np.full(shape, "", dtype=object)
     geometry: dict = {}
     lammps_versions: set = set()
-    for g, path in zip(grid, record_paths, strict=True):
-        idx = tuple(int(np.searchsorted(coords[k], float(g[k]) if k != "seed" else int(g[k])))
-                    for k in ("mu", "B", "S_i", "seed"))
-        path = Path(path)
-        if not path.exists():
-            status[idx] = "missing"
-            continue
-        ds = record.read(path)
+    for ds, c, path in zip(recs, at, record_paths, strict=True):
+        idx = tuple(int(np.searchsorted(coords[k], c[k])) for k in dims)
+        if run_ids[idx]:
+            raise ValueError(f"two records at {c}: {run_ids[idx]} and {path}")
+        run_ids[idx] = str(ds.attrs.get("run_id", Path(path).parent.name))
         status[idx] = ds.attrs.get("status", "unknown")
         lammps_versions.add(str(ds.attrs.get("lammps_version", "")))
         for k in VARS:
@@ -53,7 +67,6 @@ def gather(grid: list[dict], record_paths: list[str | Path], cfg: dict | None = 
         if not geometry:
             p = record.params_of(ds)
             geometry = {k: float(p[k]) for k in GEOMETRY if k in p}
-    dims = ("mu", "B", "S_i", "seed")
     out = xr.Dataset(
         {k: (dims, v, {"units": VARS[k][0], "long_name": VARS[k][1]}) for k, v in data.items()},
         coords={
@@ -65,16 +78,18 @@ def gather(grid: list[dict], record_paths: list[str | Path], cfg: dict | None = 
         },
     )
     out["status"] = (dims, status.astype(str), {"long_name": "run status"})
+    out["run_id"] = (dims, run_ids.astype(str), {"long_name": "run id ('' where not run)"})
     if "d" in geometry:
         out = out.assign_coords(S_i_m=("S_i", coords["S_i"] * geometry["d"],
                                        {"units": "m", "long_name": "initial loop spacing"}))
     out.attrs.update({f"geometry_{k}": v for k, v in geometry.items()})
     out.attrs["package_version"] = __version__
+    out.attrs.update(provenance.attrs())
     out.attrs["lammps_version"] = ",".join(sorted(v for v in lammps_versions if v))
     out.attrs["config_hash"] = config_hash(cfg or {})
     out.attrs["config"] = json.dumps(cfg or {}, sort_keys=True, default=str)
     out.attrs["n_runs_ok"] = int((status == "ok").sum())
-    out.attrs["n_runs"] = len(grid)
+    out.attrs["n_runs"] = len(recs)
     return out
 
 
@@ -149,6 +164,7 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
     ds.attrs["gamma"] = gamma
     for k in ("package_version", "lammps_version", "config_hash"):
         ds.attrs[k] = heights.attrs.get(k, "")
+    ds.attrs.update({k: v for k, v in provenance.attrs().items() if k != "lammps_version"})
     return ds
 
 

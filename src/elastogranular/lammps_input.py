@@ -9,14 +9,8 @@ protocols and effects/ for each effect's commands). Phases are printed as
 
 from __future__ import annotations
 
-from pathlib import Path
-
-import numpy as np
-
 from . import effects, scenes
-from .scene import Scene
-
-GRAIN, BEAD = 1, 2
+from .scene import BEAD, GRAIN, Scene
 
 
 def data_file(sc: Scene, blocks) -> str:
@@ -76,21 +70,3 @@ def build(sc: Scene, dt: float, everything: bool = False, data_name: str = "data
                              title=f"elastogranular {sc.kind} scene")
     t_total = sum(ph.t_max for ph in phases)
     return data_file(sc, blocks), script, effects.names(blocks), t_total
-
-
-def read_dumps(path):
-    """(timestep, columns keyed by name) for each frame of a LAMMPS custom dump."""
-    lines = Path(path).read_text().splitlines()
-    i = 0
-    while i < len(lines):
-        step, n = int(lines[i + 1]), int(lines[i + 3])
-        names = lines[i + 8].split()[2:]
-        rows = [r.split() for r in lines[i + 9:i + 9 + n]]
-        arr = np.array(rows, dtype=float) if rows else np.zeros((0, len(names)))
-        yield step, {k: arr[:, j] for j, k in enumerate(names)}
-        i += 9 + n
-
-
-def read_dump(path) -> dict[str, np.ndarray]:
-    """Columns of a single-snapshot LAMMPS custom dump as arrays keyed by name."""
-    return next(read_dumps(path))[1]

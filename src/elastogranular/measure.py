@@ -10,8 +10,12 @@ definition gives H_i after the fill is trimmed and has settled inside the mold.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from scipy.spatial import cKDTree
+
+from .scene import BEAD, GRAIN  # noqa: F401  (BEAD: for readers of particle types)
 
 
 def footprint_mask(xyz: np.ndarray, R: float) -> np.ndarray:
@@ -173,3 +177,69 @@ def loglog_slope(x: np.ndarray, y: np.ndarray) -> tuple[float, float]:
         return np.nan, np.nan
     (s, _), cov = np.polyfit(np.log(x[ok]), np.log(y[ok]), 1, cov=True)
     return float(s), float(np.sqrt(cov[0, 0]))
+
+
+def grain_scene(kind: str, p: dict, grain_mass: float, rigid_rings: bool, initial: dict,
+                final: dict, removed: int = 0, loop_com: tuple | None = None
+                ) -> tuple[dict, dict]:
+    """What a run of a grain scene measured: (scalars, arrays for the record).
+
+    ``initial`` and ``final`` are particle sets (lammps_output.particles plus, for the
+    final state, velocities ``v`` and angular velocities ``omega``, (n, 3) each);
+    ``removed``: grains deliberately deleted (fallen off a pedestal), not lost;
+    ``loop_com``: (steps, heights (n_t, n_loops)) of the loops' centres of mass.
+    """
+    d, R = p["d"], p["R_mold"]
+    gi = initial["type"] == GRAIN
+    gf = final["type"] == GRAIN
+    bead = final["type"] == BEAD
+    H_i = column_height(initial["xyz"][gi], d, R)
+    H_f = column_height(final["xyz"][gf], d, R)
+    v, om = final["v"][gf], final["omega"]
+    # translation + rotation (solid sphere: I = m d^2 / 10)
+    ke = 0.5 * grain_mass * (v**2).sum(1) + 0.5 * 0.1 * grain_mass * d**2 * (om[gf] ** 2).sum(1)
+    grains_f = final["xyz"][gf]
+    res = {
+        "H_i": H_i,
+        "H_f": H_f,
+        "H_f_over_H_i": H_f / H_i if H_i > 0 else np.nan,
+        "n_grains": int(gi.sum()),
+        "n_remaining": int(footprint_mask(grains_f, R).sum()),
+        "max_overlap_over_d": max_overlap(grains_f, np.full(len(grains_f), d / 2)) / d,
+        "final_ke_per_grain": float(ke.mean()) if len(ke) else 0.0,
+        "max_bead_omega": float(np.abs(om[bead]).max()) if bead.any() and not rigid_rings
+        else 0.0,
+        "n_removed": int(removed),
+        "lost_atoms": int(len(initial["type"]) - len(final["type"]) - removed),
+    }
+    arrays = {}
+    if bead.any():
+        arrays["loop_height_final"] = ("loop", loop_heights(final["xyz"][bead],
+                                                            final["mol"][bead]))
+    if kind == "pile":
+        rep = repose_angle(grains_f, d)
+        res.update({"repose_angle": math.degrees(rep["alpha"]),
+                    "repose_angle_sigma": math.degrees(rep["alpha_sigma"]),
+                    "heap_apex": rep["apex"], "repose_bins": rep["n_bins"]})
+        r, s = surface_profile(grains_f, d)
+        arrays["surface_height"] = ("r", s, r)
+    if kind == "pedestal":
+        sp = loop_spacings(final["xyz"][bead], final["mol"][bead])
+        res.update({"spacing_mean": float(sp.mean()) if len(sp) else np.nan,
+                    "spacing_median": float(np.median(sp)) if len(sp) else np.nan,
+                    "n_spacings": len(sp)})
+        if loop_com is not None and len(loop_com[0]):
+            t, z = loop_com
+            arrays["loop_com_z"] = (("loop_time", "loop"), z, t)
+    return res, arrays
+
+
+def ring(p: dict, ring_radius: float, loads: dict) -> tuple[dict, dict]:
+    """Ring compression: loaded-diameter shortening per load level and the ring's constants.
+
+    ``loads``: lammps_output.read_loads (F, D per level, bead KE, unloaded D0)."""
+    D0 = loads["D0"]
+    res = {"ring_radius": ring_radius, "circumference": 2 * math.pi * ring_radius,
+           "EI": p["B"] * p["h"], "D0": D0, "final_ke_ring": float(loads["ke"][-1]),
+           "max_Delta": float((D0 - loads["D"]).max())}
+    return res, {"F": ("load", loads["F"]), "Delta": ("load", D0 - loads["D"])}

@@ -193,22 +193,12 @@ def _check_cross(v: dict[str, Any], scene: str = "column") -> None:
         raise ParameterError(f"H_i = {v['H_i']:g} m is too short: allowed H_i >= 2 d = {2 * d:g} m")
 
 
-def scene_run_id(scene: str, mu: float, B: float, S_i: float, seed: int) -> str:
-    """A run's id within its scene: only the sweep keys the scene depends on."""
-    if scene == "pile":
-        return f"mu{mu:.3f}_s{int(seed)}"
-    if scene == "ring_compression":
-        return f"B{B:.3e}"
-    if scene == "rigid_rings":
-        return f"mu{mu:.3f}_S{S_i:.3f}_s{int(seed)}"
-    return run_id(mu, B, S_i, seed)
-
-
 def run_id(mu: float, B: float, S_i: float, seed: int) -> str:
-    """The one place a run's identity becomes a string (paths, wildcards, records).
+    """A column's sweep values as a string (the readable part of study.run_id, which is
+    the one place a run's identity becomes a string; accuracy-study lookup keys).
 
     Values are rounded to the precision the grid is specified in, so float reprs never
-    leak into paths; the workflow looks parameters up by this id, never parses it.
+    leak into paths; the workflow looks parameters up by run folder, never parses it.
     """
     return f"{case_id(mu, B, S_i)}_s{int(seed)}"
 

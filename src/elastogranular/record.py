@@ -6,6 +6,9 @@ Layout of ``record.nc``:
 - time series along ``time`` (column top H_top, grains on the footprint, mean grain
   kinetic energy, largest bond strain);
 - final loop heights along ``loop``;
+- the final particles along ``particle`` (positions, radii, types, loop ids), and, when
+  the run dumped a trajectory, its frames along ``frame``: figures and side studies read
+  these, never the run's working files;
 - attributes: every parameter (``param_<name>``), numerics and provenance (LAMMPS
   version, dt and what limited it, steps, simulated time, ranks, package version/commit),
   health, and ``status`` ("ok" or "failed: <why>").
@@ -68,10 +71,18 @@ ARRAYS = {
     "loop_com_z": ("m", "loop centre-of-mass height"),
     "F": ("N", "applied point force (each of the two opposite loads)"),
     "Delta": ("m", "shortening of the loaded diameter"),
+    "final_position": ("m", "position of every particle at the end (x, y, z)"),
+    "particle_radius": ("m", "particle radius"),
+    "particle_type": ("1", "particle type: 1 grain, 2 loop bead"),
+    "particle_loop": ("1", "loop of a bead (1, 2, ...; 0 for grains)"),
+    "traj_position": ("m", "particle positions per trajectory frame (NaN past its count)"),
+    "traj_radius": ("m", "particle radii per trajectory frame"),
+    "traj_type": ("1", "particle types per trajectory frame (0 past its count)"),
 }
 COORDS = {
     "r": ("m", "radial distance from the mold axis (bin centre)"),
     "loop_time": ("s", "simulated time of the loop heights"),
+    "frame": ("s", "simulated time of the trajectory frame"),
 }
 # What a scene's run must measure (finite) to count as ok.
 REQUIRED = {

@@ -1,4 +1,8 @@
-"""Run one column in LAMMPS and write its run record. The only module that starts processes.
+"""Run one scene in LAMMPS and write its run record. The only module that starts processes.
+
+The runner writes the scene's input (lammps_input), launches LAMMPS (streaming progress,
+enforcing the timeout), hands what LAMMPS wrote to lammps_output and measure, and writes
+the record (record.py). It parses and measures nothing itself.
 
 LAMMPS comes from the PyPI wheel (``lammps[mpi]``); its binary links mpich's
 ``libmpi.so.12``, which the ``mpich`` wheel installs outside the loader's path, so the
@@ -22,9 +26,8 @@ from pathlib import Path
 
 import numpy as np
 
-from . import __version__, lammps_input, measure, params, record, scene, timestep
-from .effects import grains as fx_grains
-from .effects import loops as fx_loops
+from . import __version__, lammps_input, measure, params, provenance, record, scene, study, timestep
+from . import lammps_output as out_
 
 
 class RunFailed(RuntimeError):
@@ -77,42 +80,6 @@ def lammps_module(*cmdargs: str):
     return lammps.lammps(cmdargs=list(cmdargs) or ["-screen", "none", "-log", "none", "-nocite"])
 
 
-def lammps_version() -> str:
-    try:
-        return metadata.version("lammps")
-    except metadata.PackageNotFoundError:
-        return "unknown"
-
-
-def git_commit() -> str:
-    here = Path(__file__).resolve().parent
-    try:
-        out = subprocess.run(["git", "-C", str(here), "rev-parse", "--short", "HEAD"],
-                             capture_output=True, text=True, timeout=5)
-        return out.stdout.strip() if out.returncode == 0 else ""
-    except (OSError, subprocess.SubprocessError):
-        return ""
-
-
-def _read_series(path: Path) -> dict[str, np.ndarray]:
-    """The time series a scene's effects print (columns named by the file's title line)."""
-    if not path.exists():
-        return {"time": np.zeros(0)}
-    lines = path.read_text().splitlines()
-    names = lines[0].lstrip("#").split() if lines else ["time"]
-    rows = []
-    for line in lines[1:]:
-        parts = line.split()
-        if len(parts) != len(names):
-            continue
-        try:
-            rows.append([float(x) for x in parts])
-        except ValueError:
-            continue
-    arr = np.array(rows) if rows else np.zeros((0, len(names)))
-    return {n: arr[:, i] for i, n in enumerate(names)}
-
-
 def _execute(cmd, env, cwd: Path, log: Path, progress: Callable[[str], None], t_total: float,
              timeout: float | None, label: str, starts: dict | None = None
              ) -> tuple[int, str, float]:
@@ -138,11 +105,11 @@ def _execute(cmd, env, cwd: Path, log: Path, progress: Callable[[str], None], t_
                             starts[phase] = t_sim_last
                         progress(f"[{label}] phase {phase} at simulated {t_sim_last:.3f} s of "
                                  f"at most {t_total:.3f} s, wall {time.perf_counter() - t0:.0f} s")
-                    elif s.startswith("ERROR") or "ERROR on proc" in s:
+                    elif out_.is_error(s):
                         err = s
                     else:
                         now = time.perf_counter()
-                        t_sim = _thermo_time(s)
+                        t_sim = out_.thermo_time(s)
                         t_sim_last = t_sim if t_sim is not None else t_sim_last
                         if t_sim is not None and now - last_report > 5:
                             last_report = now
@@ -156,41 +123,6 @@ def _execute(cmd, env, cwd: Path, log: Path, progress: Callable[[str], None], t_
                 _kill(proc)
                 raise
     return rc, err, time.perf_counter() - t0
-
-
-HEALTH = {
-    "health_nan": "NaN in energies, bond lengths or column height",
-    "health_ke": "mean grain kinetic energy above the largest starting potential energy",
-    "health_strain": f"loop bond strain above {fx_loops.STRAIN_BOUND:g}",
-    "health_overlap": f"grain overlap above {fx_grains.OVERLAP_BOUND:g} d",
-}
-
-
-BLOWUP = ("Too many neighbor bins", "Out of range atoms", "missing on proc", "Lost atoms",
-          "Non-numeric", "nan")
-
-
-def _explain(err: str, dt: float) -> str:
-    """Prefix LAMMPS's halt message with what the breached health check means."""
-    m = re.search(r"fix-id (health_\w+) met on step (\d+) with value (\S+)", err)
-    if not m:
-        if any(x in err for x in BLOWUP):
-            return f"numerical blow-up between health checks (atoms flew apart): {err}"
-        return err
-    step = int(m.group(2))
-    return (f"health check {m.group(1)} ({HEALTH.get(m.group(1), '')}) breached at step "
-            f"{step} (t = {step * dt:.4g} s), value {m.group(3)}")
-
-
-def _thermo_time(line: str) -> float | None:
-    """Simulated time from a thermo line (step time atoms cpu), else None."""
-    tok = line.split()
-    if len(tok) != 4 or not tok[0].isdigit():
-        return None
-    try:
-        return float(tok[1])
-    except ValueError:
-        return None
 
 
 def _kill(proc: subprocess.Popen) -> None:
@@ -210,12 +142,14 @@ def run_column(values: dict, out_dir: str | os.PathLike, **kw) -> Path:
 def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "column",
               ranks: int = 1, threads: int = 1, timeout: float | None = None,
               progress: Callable[[str], None] | None = None, keep_files: bool = True,
-              everything: bool = False) -> Path:
+              everything: bool = False, preset: str = "standard") -> Path:
     """Validate, build, simulate, measure; write ``out_dir/record.nc``. Returns its path.
 
     Parameter or timestep errors raise before LAMMPS starts. A LAMMPS failure writes a
     record with status 'failed: ...' and NaN results; an interrupt or timeout writes none.
-    ``everything`` switches every effect on (the all-on baseline; benchmarks only).
+    ``everything`` switches every effect on (the all-on baseline; benchmarks only);
+    ``preset`` names the numerics preset ``values`` were resolved with (the run id's hash
+    is relative to it, study.run_id).
     """
     progress = progress or (lambda s: print(s, file=sys.stderr, flush=True))
     p = params.validate(values, scene_kind)
@@ -234,7 +168,7 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
     data, script, effect_names, t_total = lammps_input.build(sc, dt, everything)
     (work / "data.lmp").write_text(data)
     (work / "in.lmp").write_text(script)
-    label = params.scene_run_id(scene_kind, p["mu"], p["B"], p["S_i"], p["seed"])
+    label = study.run_id(scene_kind, p, preset)
     progress(f"[{scene_kind} {label}] dt = {dt:.3g} s (limited by {ts['limited_by']}), "
              f"{len(sc.grains)} grains, {len(sc.loops.positions)} loop beads, "
              f"{len(sc.loops.heights)} loops, ranks {ranks}, threads {threads}; effects: "
@@ -248,16 +182,15 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
     rc, err, wall = _execute(cmd, env, work, out / "lammps.log", progress, t_total, timeout,
                              f"{scene_kind} {label}", starts)
     log_text = (out / "lammps.log").read_text()
-    steps = sum(int(m) for m in re.findall(r"Loop time of \S+ on \d+ procs for (\d+) steps",
-                                           log_text))
-    series = _read_series(work / "timeseries.txt")
+    steps = out_.log_steps(log_text)
+    series = out_.read_series(work / "timeseries.txt")
     attrs = {
         "run_id": label,
         "scene": scene_kind,
+        "preset": preset,
         "package_version": __version__,
-        "git_commit": git_commit(),
-        "lammps_version": lammps_version(),
-        "lammps_date": (re.search(r"LAMMPS \(([^)]*)\)", log_text) or [None, ""])[1],
+        **provenance.attrs(),
+        "lammps_date": out_.log_date(log_text),
         "ranks": ranks,
         "threads": threads,
         "dt_auto": ts["dt_auto"],
@@ -291,11 +224,8 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
     arrays: dict = {}
     try:
         if rc != 0 or not (work / "final.dump").exists():
-            raise RunFailed(_explain(err, dt) or f"LAMMPS exited with code {rc}")
-        if scene_kind == "ring_compression":
-            res, arrays = _measure_ring(sc, work)
-        else:
-            res, arrays = _measure_grains(sc, work, dt, series)
+            raise RunFailed(out_.explain(err, dt) or f"LAMMPS exited with code {rc}")
+        res, arrays = _measure(sc, work, dt, series)
         scal.update(res)
         for k in record.REQUIRED[scene_kind]:
             if not math.isfinite(scal[k]):
@@ -317,93 +247,32 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
     return record.write(ds, rec_path)
 
 
-def _measure_grains(sc: scene.Scene, work: Path, dt: float, series: dict
-                    ) -> tuple[dict, dict]:
-    p = sc.params
-    d, R = p["d"], p["R_mold"]
-    ini = lammps_input.read_dump(work / "initial.dump")
-    fin = lammps_input.read_dump(work / "final.dump")
-    gi = ini["type"] == lammps_input.GRAIN
-    gf = fin["type"] == lammps_input.GRAIN
-    xyz_i = np.column_stack([ini["x"], ini["y"], ini["z"]])
-    xyz_f = np.column_stack([fin["x"], fin["y"], fin["z"]])
-    H_i = measure.column_height(xyz_i[gi], d, R)
-    H_f = measure.column_height(xyz_f[gf], d, R)
-    bead = fin["type"] == lammps_input.BEAD
-    v = np.column_stack([fin["vx"], fin["vy"], fin["vz"]])[gf]
-    m = sc.grain_mass
-    om = np.column_stack([fin["omegax"], fin["omegay"], fin["omegaz"]])
-    ke = 0.5 * m * (v**2).sum(1) + 0.5 * 0.1 * m * d**2 * (om[gf] ** 2).sum(1)
-    grains_f = xyz_f[gf]
-    res = {
-        "H_i": H_i,
-        "H_f": H_f,
-        "H_f_over_H_i": H_f / H_i if H_i > 0 else np.nan,
-        "n_grains": int(gi.sum()),
-        "n_remaining": int(measure.footprint_mask(grains_f, R).sum()),
-        "max_overlap_over_d": measure.max_overlap(grains_f, np.full(len(grains_f), d / 2)) / d,
-        "final_ke_per_grain": float(ke.mean()) if len(ke) else 0.0,
-        "max_bead_omega": float(np.abs(om[bead]).max()) if bead.any() and not sc.rigid_rings
-        else 0.0,
-    }
-    # Atoms deliberately removed (grains fallen off a pedestal) are not lost.
+def _measure(sc: scene.Scene, work: Path, dt: float, series: dict) -> tuple[dict, dict]:
+    """Read what LAMMPS wrote and measure it: (scalars, arrays) for the record, including
+    the final particles (and the trajectory, if one was dumped) so that figures and side
+    studies read the record, never the run's working files."""
+    fin_cols = out_.read_dump(work / "final.dump")
+    fin = out_.particles(fin_cols)
+    arrays = {"final_position": (("particle", "xyz"), fin["xyz"]),
+              "particle_radius": ("particle", fin["radius"]),
+              "particle_type": ("particle", fin["type"]),
+              "particle_loop": ("particle", fin["mol"])}
+    if (work / "traj.dump").exists():
+        t, tr = out_.read_trajectory(work / "traj.dump", dt)
+        arrays.update({f"traj_{k}": (dims, v, t) for k, (dims, v) in tr.items()})
+    if sc.kind == "ring_compression":
+        res, more = measure.ring(sc.params, sc.loops.ring_radius,
+                                 out_.read_loads(work / "loads.txt", work / "d0.txt"))
+        return res, {**arrays, **more}
+    fin["v"] = np.column_stack([fin_cols["vx"], fin_cols["vy"], fin_cols["vz"]])
+    fin["omega"] = np.column_stack([fin_cols["omegax"], fin_cols["omegay"], fin_cols["omegaz"]])
     gone = series.get("grains_removed", [])
-    removed = int(gone[-1]) if len(gone) else 0
-    res["n_removed"] = removed
-    res["lost_atoms"] = int(len(ini["id"]) - len(fin["id"]) - removed)
-    arrays = {}
-    if bead.any():
-        arrays["loop_height_final"] = ("loop", measure.loop_heights(xyz_f[bead], fin["mol"][bead]))
-    if sc.kind == "pile":
-        rep = measure.repose_angle(grains_f, d)
-        res.update({"repose_angle": np.degrees(rep["alpha"]),
-                    "repose_angle_sigma": np.degrees(rep["alpha_sigma"]),
-                    "heap_apex": rep["apex"], "repose_bins": rep["n_bins"]})
-        r, s = measure.surface_profile(grains_f, d)
-        arrays["surface_height"] = ("r", s, r)
-    if sc.kind == "pedestal":
-        sp = measure.loop_spacings(xyz_f[bead], fin["mol"][bead])
-        res.update({"spacing_mean": float(sp.mean()) if len(sp) else np.nan,
-                    "spacing_median": float(np.median(sp)) if len(sp) else np.nan,
-                    "n_spacings": len(sp)})
-        t, z = _read_loop_com(work / "loops.txt")
-        if len(t):
-            arrays["loop_com_z"] = (("loop_time", "loop"), z, t * dt)
-    return res, arrays
-
-
-def _read_loop_com(path: Path) -> tuple[np.ndarray, np.ndarray]:
-    """Loop centre-of-mass heights from fix ave/time mode vector: (steps, (n_t, n_loops)).
-
-    The file holds blocks of a "<step> <rows>" line followed by "<row> <value>" lines; a
-    block cut short by the end of the run is dropped.
-    """
-    if not path.exists():
-        return np.zeros(0), np.zeros((0, 0))
-    lines = iter([ln for ln in path.read_text().splitlines()
-                  if ln.strip() and not ln.startswith("#")])
-    t, rows = [], []
-    try:
-        for head in lines:
-            step, n = (int(x) for x in head.split())
-            rows.append([float(next(lines).split()[1]) for _ in range(n)])
-            t.append(step)
-    except (StopIteration, ValueError, IndexError):
-        pass  # a block cut short: everything before it is whole
-    return np.array(t, float), np.array(rows)
-
-
-def _measure_ring(sc: scene.Scene, work: Path) -> tuple[dict, dict]:
-    """Loaded-diameter shortening per load level (loads.txt) and the ring's constants."""
-    p = sc.params
-    D0 = float((work / "d0.txt").read_text().split()[0])
-    rows = np.array([[float(x) for x in ln.split()] for ln in
-                     (work / "loads.txt").read_text().splitlines() if ln.strip()])
-    F, D = rows[:, 1], rows[:, 2]
-    R = sc.loops.ring_radius
-    res = {"ring_radius": R, "circumference": 2 * math.pi * R, "EI": p["B"] * p["h"],
-           "D0": D0, "final_ke_ring": float(rows[-1, 3]), "max_Delta": float((D0 - D).max())}
-    return res, {"F": ("load", F), "Delta": ("load", D0 - D)}
+    t, z = out_.read_loop_com(work / "loops.txt")
+    res, more = measure.grain_scene(
+        sc.kind, sc.params, sc.grain_mass, sc.rigid_rings,
+        out_.particles(out_.read_dump(work / "initial.dump")), fin,
+        removed=int(gone[-1]) if len(gone) else 0, loop_com=(t * dt, z))
+    return res, {**arrays, **more}
 
 
 def run_script(script: str, workdir: str | os.PathLike, files: dict[str, str] | None = None,

@@ -28,6 +28,8 @@ import numpy as np
 
 from .params import SCENES
 
+GRAIN, BEAD = 1, 2  # LAMMPS atom types of grains and loop beads
+
 
 @dataclass(frozen=True)
 class Loops:

@@ -1,4 +1,4 @@
-"""Images of final columns from LAMMPS dumps, headless (the paper's Fig. 1a).
+"""Images of final columns from the particles run records hold, headless (Fig. 1a).
 
 Two renderers:
 - ``ovito``: OVITO's Python module (``pip install -e '.[render]'``), ray-traced spheres
@@ -15,36 +15,52 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import xarray as xr
 
-from .lammps_input import BEAD, read_dump, read_dumps
+from .scene import BEAD
 
 GRAIN_RGB = (0.80, 0.68, 0.48)
 BEAD_RGB = (0.80, 0.10, 0.10)
 
 
-def _particles(d: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-    return {"xyz": np.column_stack([d["x"], d["y"], d["z"]]), "radius": d["radius"],
-            "type": d["type"].astype(int)}
+def particles(rec: xr.Dataset) -> dict[str, np.ndarray]:
+    """Final positions, radii and types of a run, from its record."""
+    return {"xyz": rec["final_position"].values, "radius": rec["particle_radius"].values,
+            "type": rec["particle_type"].values.astype(int)}
 
 
-def frames(path: str | Path):
-    """(timestep, particles) for each frame of a trajectory dump."""
-    for step, d in read_dumps(path):
-        yield step, _particles(d)
+def frames(rec: xr.Dataset):
+    """(simulated time, particles) for each trajectory frame a record holds."""
+    if "traj_position" not in rec:
+        raise ValueError("the record holds no trajectory: run it with numerics dump_every > 0")
+    for k, t in enumerate(rec["frame"].values):
+        typ = rec["traj_type"].values[k].astype(int)
+        on = typ > 0
+        yield float(t), {"xyz": rec["traj_position"].values[k][on],
+                         "radius": rec["traj_radius"].values[k][on], "type": typ[on]}
 
 
-def particles(dump: str | Path) -> dict[str, np.ndarray]:
-    """Positions, radii and types from a dump (custom, OVITO-readable)."""
-    return _particles(read_dump(dump))
+def write_dump(part: dict[str, np.ndarray], path: str | Path) -> Path:
+    """A LAMMPS custom dump of one particle set (what OVITO imports)."""
+    xyz, n = part["xyz"], len(part["type"])
+    lo, hi = xyz.min(axis=0) - 1e-3, xyz.max(axis=0) + 1e-3
+    lines = ["ITEM: TIMESTEP", "0", "ITEM: NUMBER OF ATOMS", str(n),
+             "ITEM: BOX BOUNDS mm mm mm",
+             *(f"{a:.9g} {b:.9g}" for a, b in zip(lo, hi, strict=True)),
+             "ITEM: ATOMS id type x y z radius"]
+    lines += [f"{i + 1} {t} {x:.9g} {y:.9g} {z:.9g} {r:.9g}" for i, (t, (x, y, z), r) in
+              enumerate(zip(part["type"], xyz, part["radius"], strict=True))]
+    Path(path).write_text("\n".join(lines) + "\n")
+    return Path(path)
 
 
 def render_matplotlib(dump, ax, window: tuple[float, float, float]) -> None:
     """Draw one column on ``ax`` in a front view; window = (half width, z_min, z_max).
-    ``dump`` is a dump file or a particles() dict."""
+    ``dump`` is a particles() dict."""
     from matplotlib.collections import PatchCollection
     from matplotlib.patches import Circle
 
-    p = dump if isinstance(dump, dict) else particles(dump)
+    p = dump
     xyz, r, t = p["xyz"], p["radius"], p["type"]
     order = np.argsort(-xyz[:, 1])  # camera at -y: far (large y) first
     y = xyz[:, 1]
@@ -63,9 +79,9 @@ def render_matplotlib(dump, ax, window: tuple[float, float, float]) -> None:
     ax.axis("off")
 
 
-def render_ovito(dump: str | Path, png: str | Path, window: tuple[float, float, float],
+def render_ovito(dump: dict[str, np.ndarray], png: str | Path, window: tuple[float, float, float],
                  size: tuple[int, int]) -> None:
-    """Ray-traced front view of one column (OVITO, Tachyon renderer), written to ``png``."""
+    """Ray-traced front view of one particle set (OVITO, Tachyon renderer) into ``png``."""
     from ovito.io import import_file
     from ovito.vis import TachyonRenderer, Viewport
 
@@ -74,7 +90,7 @@ def render_ovito(dump: str | Path, png: str | Path, window: tuple[float, float, 
             ptype.color = BEAD_RGB if ptype.id == BEAD else GRAIN_RGB
         data.cell_.vis.enabled = False
 
-    pipe = import_file(str(dump))
+    pipe = import_file(str(write_dump(dump, Path(png).with_suffix(".dump"))))
     pipe.modifiers.append(colour)
     pipe.add_to_scene()
     w, z0, z1 = window

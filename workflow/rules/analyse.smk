@@ -1,69 +1,89 @@
-# Cheap stage: gather records into heights.nc, fit S_c and compare with the theory.
+# Cheap stage: each study's records (read from its record list) into one dataset. The
+# main and rigid-ring studies are gathered into heights.nc and fitted (rules gather, fit,
+# gather_rigid_rings, fit_rigid_rings); the other side studies are collected.
 
+for _study in STUDIES:
+    _kind = eg_study.STUDIES[_study].collect
+    if _kind not in ("gather", "repose", "ring", "pedestal", "loop_bending"):
+        continue
+    _sfx = "" if _study == "main" else f"_{_study}"
+    _out = result_files(eg_study.STUDIES[_study].outputs)
+    if _kind == "gather":
 
-# study -> (results folder, grid rows as JSON, records, runs folder, provenance). The
-# rigid-ring columns are gathered at B = infinity: a rigid ring does not bend, so the
-# theory gets beta_he = 0.
-ANALYSES = {"": (RESULTS, json.dumps(GRID.reset_index(drop=True).to_dict("records")),
-                 all_records(), f"{RESULTS}/runs/{PRESET}",
-                 json.dumps({"grid": config["grid"], **RUN_BLOCKS}, sort_keys=True))}
-if "rigid_rings" in SCENE_GRIDS:
-    ANALYSES["rigid_rings"] = (
-        f"{RESULTS}/rigid_rings", scene_rows("rigid_rings", B_value=float("inf")),
-        scene_records("rigid_rings"), f"{RESULTS}/rigid_rings/runs/{study_preset('rigid_rings')}",
-        json.dumps(_scene_blocks("rigid_rings"), sort_keys=True))
+        rule:
+            name:
+                f"gather{_sfx}"
+            input:
+                listing(_study),
+            output:
+                _out[0],
+            log:
+                f"{RESULTS}/logs/gather{_sfx}/gather{_sfx}.log",
+            benchmark:
+                f"{RESULTS}/benchmarks/gather{_sfx}/gather{_sfx}.tsv"
+            localrule: True
+            threads: 1
+            resources:
+                mem_mb=1000,
+                runtime=10,
+            params:
+                provenance=provenance(_study),
+            message:
+                f"gather the {_study} study's records into {{output}}"
+            shell:
+                "elastogranular gather --records {input} "
+                "--config-json '{params.provenance}' --out {output} > {log} 2>&1"
 
-for _study, (_dir, _grid, _records, _runs, _prov) in ANALYSES.items():
-    _sfx = f"_{_study}" if _study else ""
+        rule:
+            name:
+                f"fit{_sfx}"
+            input:
+                _out[0],
+            output:
+                _out[1],
+            log:
+                f"{RESULTS}/logs/fit{_sfx}/fit{_sfx}.log",
+            benchmark:
+                f"{RESULTS}/benchmarks/fit{_sfx}/fit{_sfx}.tsv"
+            localrule: True
+            threads: 1
+            resources:
+                mem_mb=1000,
+                runtime=10,
+            params:
+                gamma=config["fit"]["gamma"],
+                min_points=config["fit"]["min_points"],
+                n_boot=config["fit"]["n_boot"],
+            message:
+                "fit S_c of {input} (Appendix A, gamma = {params.gamma}) and the theory"
+            shell:
+                "elastogranular fit --heights {input} --out {output} "
+                "--gamma {params.gamma} --min-points {params.min_points} "
+                "--n-boot {params.n_boot} > {log} 2>&1"
 
-    rule:
-        name:
-            f"gather{_sfx}"
-        localrule: True
-        input:
-            _records,
-        output:
-            f"{_dir}/heights.nc",
-        params:
-            grid=_grid,
-            runs_dir=_runs,
-            provenance=_prov,
-        log:
-            f"{RESULTS}/logs/gather{_sfx}/gather{_sfx}.log",
-        benchmark:
-            f"{RESULTS}/benchmarks/gather{_sfx}/gather{_sfx}.tsv"
-        threads: 1
-        resources:
-            mem_mb=1000,
-            runtime=10,
-        message:
-            "gather {params.runs_dir} into heights.nc"
-        shell:
-            "elastogranular gather --grid-json '{params.grid}' --runs-dir {params.runs_dir} "
-            "--config-json '{params.provenance}' --out {output} > {log} 2>&1"
+    else:
 
-    rule:
-        name:
-            f"fit{_sfx}"
-        localrule: True
-        input:
-            f"{_dir}/heights.nc",
-        output:
-            f"{_dir}/critical_spacing.nc",
-        params:
-            gamma=config["fit"]["gamma"],
-            min_points=config["fit"]["min_points"],
-            n_boot=config["fit"]["n_boot"],
-        log:
-            f"{RESULTS}/logs/fit{_sfx}/fit{_sfx}.log",
-        benchmark:
-            f"{RESULTS}/benchmarks/fit{_sfx}/fit{_sfx}.tsv"
-        threads: 1
-        resources:
-            mem_mb=1000,
-            runtime=10,
-        message:
-            "fit S_c of {input} (Appendix A, gamma = {params.gamma}) and evaluate the theory"
-        shell:
-            "elastogranular fit --heights {input} --out {output} --gamma {params.gamma} "
-            "--min-points {params.min_points} --n-boot {params.n_boot} > {log} 2>&1"
+        rule:
+            name:
+                f"collect{_sfx}"
+            input:
+                listing(_study),
+            output:
+                _out[0],
+            log:
+                f"{RESULTS}/logs/collect{_sfx}/collect{_sfx}.log",
+            benchmark:
+                f"{RESULTS}/benchmarks/collect{_sfx}/collect{_sfx}.tsv"
+            localrule: True
+            threads: 1
+            resources:
+                mem_mb=1000,
+                runtime=10,
+            params:
+                kind=_kind,
+                provenance=provenance(_study),
+            message:
+                f"collect the {_study} study's records into {{output}}"
+            shell:
+                "elastogranular collect {params.kind} --records {input} "
+                "--config-json '{params.provenance}' --out {output} > {log} 2>&1"

@@ -1,38 +1,53 @@
 # Figures: one rule per figure (figure_<name>), one module each in
-# src/elastogranular/figures/; a style edit reruns only that figure.
+# src/elastogranular/figures/. The module and the shared style are inputs, so editing a
+# figure's module reruns that figure alone; a style edit in the config reruns only it.
 
-# name -> (report category, input files by the figure module's keyword)
-FIGURE_RULES = {f: ("Main study", {"heights": f"{RESULTS}/heights.nc",
-                                   "critical": f"{RESULTS}/critical_spacing.nc"})
-                for f in FIGURES}
-FIGURE_RULES.update({f: ("Side studies", inputs) for f, (study, inputs) in SCENE_FIGURES.items()
-                     if study in STUDIES})
+# figure -> (report category, input files by the figure module's keyword)
+FIGURE_RULES = {}
+for _fig in FIGURES:
+    if _fig in ("column_snapshots", "lift_animation"):
+        continue
+    _inputs = eg_study.figure_inputs(_fig, PLAN)
+    if _inputs:
+        FIGURE_RULES[_fig] = (
+            (
+                "Main study"
+                if _fig in eg_study.STUDIES["main"].figures
+                else "Side studies"
+            ),
+            {k: f"{RESULTS}/{v}" for k, v in _inputs.items()},
+        )
 
 for _fig, (_category, _inputs) in FIGURE_RULES.items():
 
     rule:
         name:
             f"figure_{_fig}"
-        localrule: True
         input:
             **_inputs,
+            code=FIGURE_CODE / f"{_fig}.py",
+            style_code=FIGURE_CODE / "style.py",
         output:
-            png=report(f"{RESULTS}/figures/{_fig}.png", caption=f"../report/{_fig}.rst",
-                       category=_category),
+            png=report(
+                f"{RESULTS}/figures/{_fig}.png",
+                caption=f"../report/{_fig}.rst",
+                category=_category,
+            ),
             pdf=f"{RESULTS}/figures/{_fig}.pdf",
-        params:
-            figure=_fig,
-            style=json.dumps(figure_style(_fig), sort_keys=True),
-            prefix=f"{RESULTS}/figures/{_fig}",
-            args=" ".join(f"--{k} {v}" for k, v in _inputs.items()),
         log:
             f"{RESULTS}/logs/figure_{_fig}/figure_{_fig}.log",
         benchmark:
             f"{RESULTS}/benchmarks/figure_{_fig}/figure_{_fig}.tsv"
+        localrule: True
         threads: 1
         resources:
             mem_mb=1000,
             runtime=10,
+        params:
+            figure=_fig,
+            style=json.dumps(figure_style(_fig), sort_keys=True),
+            args=" ".join(f"--{k} {v}" for k, v in _inputs.items()),
+            prefix=lambda wc, output: output.png[: -len(".png")],
         message:
             f"render figure {_fig}"
         shell:
@@ -40,43 +55,57 @@ for _fig, (_category, _inputs) in FIGURE_RULES.items():
             "--style '{params.style}' > {log} 2>&1"
 
 
-SNAP = config.get("snapshots")
-if SNAP:
+# Figures drawn from run records (the final particles they store).
+RECORD_FIGURES = {}
+if "column_snapshots" in FIGURES:
+    try:
+        _snap = eg_study.snapshot_runs(config, PLAN["main"])
+    except eg_params.ParameterError as exc:
+        raise WorkflowError(str(exc)) from None
+    RECORD_FIGURES["column_snapshots"] = (
+        [f"{RESULTS}/{r['path']}/record.nc" for r in _snap],
+        "Main study",
+        f"--renderer {config['snapshots']['renderer']}",
+    )
+if "lift_animation" in FIGURES:
+    RECORD_FIGURES["lift_animation"] = (records("animation")[:1], "Side studies", "")
 
-    def snapshot_records():
-        g = GRID[(GRID.mu == float(SNAP["mu"])) & (GRID.B == float(SNAP["B"]))
-                 & (GRID.seed == int(SNAP["seed"]))]
-        if g.empty:
-            raise WorkflowError(f"snapshots: no runs with mu = {SNAP['mu']}, B = {SNAP['B']}, "
-                                f"seed = {SNAP['seed']} in the grid (allowed: grid.mu "
-                                f"{config['grid']['mu']}, grid.B {config['grid']['B']}, "
-                                f"grid.seeds {config['grid']['seeds']})")
-        return [record_path(r) for r in g.index]
+for _fig, (_records, _category, _extra) in RECORD_FIGURES.items():
+    _files = result_files(eg_study.figure_files(_fig))
 
-    rule figure_column_snapshots:
-        localrule: True
+    rule:
+        name:
+            f"figure_{_fig}"
         input:
-            snapshot_records(),
+            records=_records,
+            code=FIGURE_CODE / f"{_fig}.py",
+            style_code=FIGURE_CODE / "style.py",
         output:
-            png=report(f"{RESULTS}/figures/column_snapshots.png",
-                       caption="../report/column_snapshots.rst", category="Main study"),
-            pdf=f"{RESULTS}/figures/column_snapshots.pdf",
-        params:
-            style=json.dumps(figure_style("column_snapshots"), sort_keys=True),
-            prefix=f"{RESULTS}/figures/column_snapshots",
-            records=lambda wc, input: ",".join(input),
-            renderer=SNAP["renderer"],
+            [
+                (
+                    report(f, caption=f"../report/{_fig}.rst", category=_category)
+                    if f.endswith((".png", ".gif"))
+                    else f
+                )
+                for f in _files
+            ],
         log:
-            f"{RESULTS}/logs/figure_column_snapshots/figure_column_snapshots.log",
+            f"{RESULTS}/logs/figure_{_fig}/figure_{_fig}.log",
         benchmark:
-            f"{RESULTS}/benchmarks/figure_column_snapshots/figure_column_snapshots.tsv"
+            f"{RESULTS}/benchmarks/figure_{_fig}/figure_{_fig}.tsv"
+        localrule: True
         threads: 1
         resources:
             mem_mb=2000,
             runtime=10,
+        params:
+            figure=_fig,
+            style=json.dumps(figure_style(_fig), sort_keys=True),
+            records=lambda wc, input: ",".join(input.records),
+            extra=_extra,
+            prefix=lambda wc, output: output[0].rsplit(".", 1)[0],
         message:
-            "render the final columns across S_i (mu = {SNAP[mu]}, seed {SNAP[seed]})"
+            f"render figure {_fig} from its run records"
         shell:
-            "elastogranular plot column_snapshots --records {params.records} "
-            "--renderer {params.renderer} --out {params.prefix} --style '{params.style}' "
-            "> {log} 2>&1"
+            "elastogranular plot {params.figure} --records {params.records} {params.extra} "
+            "--out {params.prefix} --style '{params.style}' > {log} 2>&1"

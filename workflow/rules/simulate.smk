@@ -1,30 +1,52 @@
-# Expensive stage: one LAMMPS column per (mu, B, S_i, seed). Depends on no analysis code.
+# Expensive stage: one LAMMPS run per planned run folder, for every study (main grid,
+# side studies, accuracy variants). Depends on no analysis code.
 
 
 rule simulate:
     output:
-        record=f"{RESULTS}/runs/{{preset}}/{{run}}/record.nc",
-    params:
-        mu=run_param("mu"),
-        B=run_param("B"),
-        S_i=run_param("S_i"),
-        seed=run_param("seed"),
-        blocks=json.dumps(RUN_BLOCKS, sort_keys=True),
-        ranks=config["run"]["ranks"],
-        timeout=config["run"]["timeout_s"],
+        record=f"{RESULTS}/{{path}}/record.nc",
     log:
-        f"{RESULTS}/logs/simulate/{{preset}}/{{run}}.log",
+        f"{RESULTS}/logs/simulate/{{path}}.log",
     benchmark:
-        f"{RESULTS}/benchmarks/simulate/{{preset}}/{{run}}.tsv"
-    threads: config["run"]["ranks"]
+        f"{RESULTS}/benchmarks/simulate/{{path}}.tsv"
+    threads: lambda wc: RUNS[wc.path]["ranks"]
     resources:
         mem_mb=1500,
-        runtime=config["run"]["timeout_s"] // 60 + 1,
-        tasks=config["run"]["ranks"],  # MPI ranks: SLURM --ntasks
+        runtime=lambda wc: int(RUNS[wc.path]["timeout_s"]) // 60 + 1,
+        tasks=lambda wc: RUNS[wc.path]["ranks"],  # MPI ranks: SLURM --ntasks
         cpus_per_task=1,
+    params:
+        scene=run_field("scene"),
+        sweep=lambda wc: eg_study.cli_args(RUNS[wc.path]),
+        blocks=lambda wc: json.dumps(RUNS[wc.path]["blocks"], sort_keys=True),
+        ranks=run_field("ranks"),
+        timeout=run_field("timeout_s"),
+        out=lambda wc, output: str(Path(output.record).parent),
     message:
-        "simulate column {wildcards.run} ({wildcards.preset} numerics)"
+        "simulate {wildcards.path}"
     shell:
-        "elastogranular run --mu {params.mu} --B {params.B} --S-i {params.S_i} "
-        "--seed {params.seed} --config-json '{params.blocks}' --ranks {params.ranks} "
-        "--timeout {params.timeout} --out $(dirname {output.record}) > {log} 2>&1"
+        "elastogranular run --scene {params.scene} {params.sweep} "
+        "--config-json '{params.blocks}' --ranks {params.ranks} "
+        "--timeout {params.timeout} --out {params.out} > {log} 2>&1"
+
+
+# A study's record paths as a file: gather and collect read it, so no command line
+# grows with the number of runs.
+rule record_list:
+    input:
+        lambda wc: records(wc.study),
+    output:
+        f"{RESULTS}/records/{{study}}.txt",
+    log:
+        f"{RESULTS}/logs/record_list/{{study}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/record_list/{{study}}.tsv"
+    localrule: True
+    threads: 1
+    resources:
+        mem_mb=200,
+        runtime=5,
+    message:
+        "list the {wildcards.study} study's run records"
+    run:
+        write_listing(input, output[0], log[0])

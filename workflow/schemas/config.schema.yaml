@@ -772,9 +772,6 @@ properties:
         type: number
         exclusiveMinimum: 0
         description: wall-time limit per run [s]
-      readme:
-        type: string
-        description: markdown file whose accuracy-cost-table markers receive the table ('' = none)
       reference_seeds:
         type:
         - object

@@ -1,4 +1,7 @@
-"""Physical effects, one module each; ``compose`` is the only place LAMMPS input is written.
+"""Physical effects, one module each; ``compose`` writes every scene's LAMMPS input.
+
+All LAMMPS text lives in this package: the scenes' scripts come from ``compose``, and the
+physics probes' one- and two-grain scripts from ``probes`` (with the same contact model).
 
 An effect is a ``Block``: what it needs of the atom style, the style/coefficient lines it
 owns, commands defined once (groups, computes, persistent fixes), fixes held only during

@@ -1,7 +1,7 @@
 """Final columns across S_i, standing to collapsed, loops drawn apart from grains (Fig. 1a).
 
-Rendered headless from each run's final dump (snapshots.py): OVITO when available
-(renderer 'auto' or 'ovito'), else discs in a front view with matplotlib.
+Rendered headless from the final particles each run's record holds (snapshots.py): OVITO
+when available (renderer 'auto' or 'ovito'), else discs in a front view with matplotlib.
 """
 
 from __future__ import annotations
@@ -21,11 +21,10 @@ def render(out, style, records, renderer="auto"):
     recs = [record.read(p) for p in paths]
     order = np.argsort([float(r.attrs["param_S_i"]) for r in recs])
     recs = [recs[i] for i in order]
-    paths = [paths[i] for i in order]
-    dumps = [p.parent / "lammps" / "final.dump" for p in paths]
+    dumps = [snapshots.particles(r) for r in recs]
     R = float(recs[0].attrs["param_R_mold"])
     z1 = 1.05 * max(float(r["H_i"]) for r in recs)
-    reach = max(np.abs(snapshots.particles(d)["xyz"][:, :2]).max() for d in dumps)
+    reach = max(np.abs(d["xyz"][:, :2]).max() for d in dumps)
     window = (min(max(1.3 * R, reach), 2.5 * R), -0.02 * z1, z1)
     use_ovito = renderer == "ovito" or (renderer == "auto" and snapshots.ovito_available())
     import matplotlib.pyplot as plt

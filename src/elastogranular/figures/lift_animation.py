@@ -1,6 +1,6 @@
 """An animation of one mold lift (GIF): the column from the filled mold to rest.
 
-Frames come from the run's trajectory dump (numerics dump_every > 0), drawn with the
+Frames come from the trajectory the run's record holds (numerics dump_every > 0), drawn with the
 matplotlib disc renderer of snapshots.py; the mold's rim is drawn while it rises.
 """
 
@@ -21,21 +21,18 @@ def render(out, style, records, renderer="matplotlib"):
     s = st.setup(style)
     path = Path(records.split(",")[0] if isinstance(records, str) else records[0])
     rec = record.read(path)
-    traj = path.parent / "lammps" / "traj.dump"
-    dt = float(rec["dt"])
     p = {k[len("param_"):]: v for k, v in rec.attrs.items() if k.startswith("param_")}
     R, H = float(p["R_mold"]), float(rec["H_i"])
     starts = json.loads(rec.attrs["phase_start_times"])
     t_relax_end = float(starts.get("lift", np.nan))
     # from the trimmed, filled mold (relax) to the end: the pour is not part of the lift
-    frames = [f for f in snapshots.frames(traj) if f[0] * dt >= starts.get("relax", 0.0)]
+    frames = [f for f in snapshots.frames(rec) if f[0] >= starts.get("relax", 0.0)]
     fig, ax = plt.subplots(figsize=(s["width_in"], s["width_in"] * 0.75), constrained_layout=True)
     window = (2.5 * R, -0.02 * H, 1.1 * H)
 
     def draw(k):
         ax.clear()
-        step, part = frames[k]
-        t = step * dt
+        t, part = frames[k]
         snapshots.render_matplotlib(part, ax, window)
         ax.set_title(f"$\\mu$ = {float(p['mu']):g}, $S_i$ = {float(p['S_i']):g} d:  "
                      f"t = {t:.2f} s", fontsize=s["font_size"])

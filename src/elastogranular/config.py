@@ -1,0 +1,56 @@
+"""Run configuration: the blocks a run is made from, resolved into one checked parameter set.
+
+A run is made from ``preset:`` (numerics preset), ``scene:`` (physical overrides) and
+``numerics:`` (numerics overrides) plus its sweep values (mu, B, S_i, seed). ``resolve``
+turns them into a complete parameter dict validated against params.py; the workflow, the
+CLI and the benchmarks all go through it.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import yaml
+
+from . import params, presets
+
+# The sweep keys each scene depends on (the others are fixed at their defaults).
+SCENE_KEYS = {
+    "column": ("mu", "B", "S_i", "seed"),
+    "pedestal": ("mu", "B", "S_i", "seed"),
+    "rigid_rings": ("mu", "S_i", "seed"),
+    "pile": ("mu", "seed"),
+    "ring_compression": ("B",),
+}
+
+RUN_BLOCKS = ("preset", "scene", "numerics")
+# The workflow config's other blocks: a run takes only RUN_BLOCKS from such a file.
+WORKFLOW_BLOCKS = ("results_dir", "grid", "run", "fit", "snapshots", "figures", "scenes",
+                   "loop_bending", "animation", "accuracy_cost", "study")
+
+
+def load_run_config(path: str | None) -> dict:
+    """The blocks preset:, scene: and numerics: of a YAML file (a workflow config, e.g.
+    config/config.yaml, or a file of just those blocks); its other blocks are ignored."""
+    if not path:
+        return {}
+    cfg = yaml.safe_load(Path(path).read_text()) or {}
+    extra = set(cfg) - set(RUN_BLOCKS) - set(WORKFLOW_BLOCKS)
+    if extra:
+        raise params.ParameterError(f"unknown top-level key(s) {sorted(extra)} in {path}; "
+                                    f"allowed: {sorted(RUN_BLOCKS + WORKFLOW_BLOCKS)}")
+    return {k: cfg[k] for k in RUN_BLOCKS if k in cfg}
+
+
+def resolve(cfg: dict, sweep: dict, sets: list[str] | None = None, scene: str = "column"
+            ) -> dict:
+    """Parameter dict for one run: preset numerics + numerics and scene overrides + sweep."""
+    num = presets.numerics(cfg.get("preset", "standard"), cfg.get("numerics") or {})
+    vals = {**num, **(cfg.get("scene") or {})}
+    for s in sets or []:
+        if "=" not in s:
+            raise params.ParameterError(f"--set expects key=value, got {s!r}")
+        k, v = s.split("=", 1)
+        vals[k] = yaml.safe_load(v)
+    vals.update({k: v for k, v in sweep.items() if v is not None})
+    return params.validate(vals, scene)

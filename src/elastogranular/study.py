@@ -1,0 +1,293 @@
+"""The study plan: what a workflow config asks to run, as pure functions of the config.
+
+Everything that turns a config into runs lives here: the run id (``run_id``, the one
+place a run's identity becomes a string), each study's runs with their folders, sweep
+values and blocks (``plan``), the studies and what each writes (``STUDIES``), and the
+checks that refuse a bad config before any run starts. The workflow's common.smk only
+looks things up in what ``plan`` returns; nothing here touches files.
+
+A run's folder is ``<study prefix>runs/<preset>/<run id>`` (the accuracy study:
+``accuracy_cost/<size>/<variant>/<run id>``). The run id is the scene's sweep values
+(readable) and, when any other physical or numerical value differs from the paper's
+defaults and the preset's numerics, a short hash of those values: two studies with
+different overrides never share or overwrite a run, and the default study's ids stay
+readable. Output cadence (``output_every``, ``dump_every``) is not part of a run's identity.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from dataclasses import dataclass, field
+
+from . import accuracy, config, params, presets
+
+CADENCE = ("output_every", "dump_every")
+GEOMETRY_KEYS = ("H_i", "R_mold", "d", "h")
+
+
+def _readable(scene: str, mu: float, B: float, S_i: float, seed: int) -> str:
+    if scene == "pile":
+        return f"mu{mu:.3f}_s{int(seed)}"
+    if scene == "ring_compression":
+        return f"B{B:.3e}"
+    if scene == "rigid_rings":
+        return f"mu{mu:.3f}_S{S_i:.3f}_s{int(seed)}"
+    return params.run_id(mu, B, S_i, seed)
+
+
+def overrides(p: dict, scene: str = "column", preset: str = "standard") -> dict:
+    """The values of a resolved run that differ from the defaults of its preset, except its
+    scene's sweep keys (in the readable id) and output cadence (not identity)."""
+    base = {**params.defaults(), **presets.numerics(preset)}
+    skip = set(config.SCENE_KEYS[scene]) | set(CADENCE)
+    return {k: p[k] for k in sorted(p) if k not in skip and p[k] != base.get(k)}
+
+
+def identity_hash(values: dict) -> str:
+    """Eight hex digits of the SHA-256 of the values (sorted keys, exact reprs)."""
+    text = json.dumps(values, sort_keys=True, default=repr)
+    return hashlib.sha256(text.encode()).hexdigest()[:8]
+
+
+def run_id(scene: str, p: dict, preset: str = "standard") -> str:
+    """The id of a run with resolved parameters ``p`` (params.validate) under ``preset``."""
+    rid = _readable(scene, p["mu"], p["B"], p["S_i"], p["seed"])
+    extra = overrides(p, scene, preset)
+    return f"{rid}_{identity_hash(extra)}" if extra else rid
+
+
+@dataclass(frozen=True)
+class Study:
+    scene: str  # the scene its runs simulate
+    collect: str  # how its records become a dataset: gather (+ fit), repose, ring, ...
+    outputs: tuple[str, ...]  # files it writes under the results folder
+    figures: tuple[str, ...] = ()  # figure modules (src/elastogranular/figures/)
+    prefix: str = field(default="")  # its runs' folder below the results folder
+
+
+# Every study: its scene, its outputs and its figures. "main" is the config's grid:.
+STUDIES: dict[str, Study] = {
+    "main": Study("column", "gather", ("heights.nc", "critical_spacing.nc"),
+                  ("heights_vs_spacings", "critical_vs_alpha", "sim_vs_theory",
+                   "column_snapshots")),
+    "rigid_rings": Study("rigid_rings", "gather", ("rigid_rings/heights.nc",
+                                                    "rigid_rings/critical_spacing.nc"),
+                         ("rigid_vs_strings",), "rigid_rings/"),
+    "pedestal": Study("pedestal", "pedestal", ("pedestal.nc",), ("pedestal_spacings",),
+                      "pedestal/"),
+    "pile": Study("pile", "repose", ("repose.nc",), ("repose_angle",), "pile/"),
+    "ring_compression": Study("ring_compression", "ring", ("ring_compression.nc",),
+                              ("ring_compression",), "ring_compression/"),
+    "loop_bending": Study("column", "loop_bending", ("loop_bending.nc",), ("loop_bending",),
+                          "loop_bending/"),
+    "animation": Study("column", "", (), ("lift_animation",), "animation/"),
+    "accuracy_cost": Study("column", "accuracy", ("accuracy_cost.nc", "accuracy_cost_table.md"),
+                           ("accuracy_cost",), "accuracy_cost/"),
+}
+SIDE_BLOCKS = ("rigid_rings", "pedestal", "pile", "ring_compression")  # under scenes:
+TOP_BLOCKS = ("loop_bending", "animation", "accuracy_cost")  # top-level blocks
+
+# Figure -> input files (keyword of the figure module's render -> file below results/).
+# column_snapshots and lift_animation take run records instead (figure_records).
+FIGURE_INPUTS: dict[str, dict[str, str]] = {
+    "heights_vs_spacings": {"heights": "heights.nc", "critical": "critical_spacing.nc"},
+    "critical_vs_alpha": {"heights": "heights.nc", "critical": "critical_spacing.nc"},
+    "sim_vs_theory": {"heights": "heights.nc", "critical": "critical_spacing.nc"},
+    "ring_compression": {"data": "ring_compression.nc"},
+    "repose_angle": {"data": "repose.nc"},
+    "loop_bending": {"data": "loop_bending.nc"},
+    "pedestal_spacings": {"data": "pedestal.nc", "critical": "critical_spacing.nc"},
+    "accuracy_cost": {"data": "accuracy_cost.nc"},
+    "rigid_vs_strings": {"critical": "critical_spacing.nc",
+                         "rigid": "rigid_rings/critical_spacing.nc"},
+}
+FIGURE_FORMATS = {"lift_animation": ("gif",)}  # others: png and pdf
+
+
+def figure_files(name: str) -> list[str]:
+    return [f"figures/{name}.{e}" for e in FIGURE_FORMATS.get(name, ("png", "pdf"))]
+
+
+def study_blocks(cfg: dict) -> dict[str, dict]:
+    """Study name -> its config block, for every study the config switches on."""
+    out = {"main": {"grid": cfg["grid"]}}
+    for name in SIDE_BLOCKS:
+        if (cfg.get("scenes") or {}).get(name):
+            out[name] = cfg["scenes"][name]
+    for name in TOP_BLOCKS:
+        if cfg.get(name):
+            out[name] = cfg[name]
+    return out
+
+
+def _as_list(x) -> list:
+    return x if isinstance(x, list) else [x]
+
+
+def _sweep_rows(block: dict, keys: tuple[str, ...]) -> list[dict]:
+    """Every combination of a block's sweep lists (mu, B, S_i, seeds) the scene uses."""
+    names = {"mu": "mu", "B": "B", "S_i": "S_i", "seed": "seeds"}
+    rows = [{}]
+    for k in keys:
+        vals = block.get(names[k])
+        if vals is None:
+            raise params.ParameterError(f"{names[k]} is missing (the scene sweeps {list(keys)})")
+        rows = [{**r, k: (int(v) if k == "seed" else float(v))} for r in rows
+                for v in _as_list(vals)]
+    return rows
+
+
+def _blocks(cfg: dict, block: dict, geometry: dict | None = None) -> dict:
+    """A side study's run blocks: the config's, with the study's own overrides on top."""
+    return {"preset": block.get("preset", cfg["preset"]),
+            "scene": {**cfg.get("scene", {}), **block.get("scene", {}), **(geometry or {})},
+            "numerics": {**cfg.get("numerics", {}), **block.get("numerics", {})}}
+
+
+def _loop_bending_cases(block: dict) -> list[tuple[str, dict]]:
+    """(varied, geometry): the base, then each of vary's variables moved alone."""
+    cases = [("base", dict(block["base"]))]
+    for var, values in (block.get("vary") or {}).items():
+        cases += [(var, {**block["base"], var: v}) for v in values]
+    return cases
+
+
+def _run(cfg: dict, study: str, scene: str, sweep: dict, blocks: dict, folder: str,
+         **extra) -> dict:
+    """One planned run, checked: its resolved parameters must pass params.validate."""
+    try:
+        p = config.resolve(blocks, sweep, scene=scene)
+    except params.ParameterError as exc:
+        where = "grid" if study == "main" else study
+        raise params.ParameterError(f"invalid {where} run {sweep}: {exc}") from None
+    rid = run_id(scene, p, blocks["preset"])
+    return {"path": f"{folder}/{rid}", "run_id": rid, "study": study, "scene": scene,
+            "preset": blocks["preset"], **{k: sweep.get(k) for k in params.SWEEP_KEYS},
+            "blocks": blocks, "ranks": int(cfg["run"]["ranks"]),
+            "timeout_s": float(cfg["run"]["timeout_s"]), **extra}
+
+
+def plan_study(cfg: dict, name: str) -> list[dict]:
+    """The runs of one study (see plan)."""
+    block = study_blocks(cfg)[name]
+    s = STUDIES[name]
+    keys = config.SCENE_KEYS[s.scene]
+    if name == "main":
+        blocks = {"preset": cfg["preset"], "scene": cfg.get("scene", {}),
+                  "numerics": cfg.get("numerics", {})}
+        return [_run(cfg, name, s.scene, r, blocks, f"runs/{blocks['preset']}")
+                for r in _sweep_rows({**block["grid"]}, keys)]
+    if name == "accuracy_cost":
+        return _plan_accuracy(cfg, block)
+    if name == "loop_bending":
+        rows = []
+        for varied, geo in _loop_bending_cases(block):
+            b = _blocks(cfg, block, {k: float(v) for k, v in geo.items()})
+            for seed in block["seeds"]:
+                sweep = {"mu": float(block["mu"]), "B": float(block["B"]),
+                         "S_i": float(block["S_i"]), "seed": int(seed)}
+                rows.append(_run(cfg, name, s.scene, sweep, b,
+                                 f"{s.prefix}runs/{b['preset']}", varied=varied))
+        return rows
+    b = _blocks(cfg, block)
+    try:
+        sweeps = _sweep_rows(block, keys)
+    except params.ParameterError as exc:
+        raise params.ParameterError(f"{name}: {exc}") from None
+    return [_run(cfg, name, s.scene, r, b, f"{s.prefix}runs/{b['preset']}") for r in sweeps]
+
+
+def _plan_accuracy(cfg: dict, block: dict) -> list[dict]:
+    rows = []
+    for r in accuracy.plan(block, cfg.get("scene", {})):
+        sweep = {k: r[k] for k in params.SWEEP_KEYS}
+        run = _run({**cfg, "run": {"ranks": 1, "timeout_s": block.get(
+            "timeout_s", cfg["run"]["timeout_s"])}}, "accuracy_cost", "column", sweep,
+            r["blocks"], f"accuracy_cost/{r['size']}/{r['sim']}",
+            size=r["size"], sim=r["sim"], key=r["run_id"], case=r["case"])
+        rows.append(run)
+    return rows
+
+
+def plan(cfg: dict) -> dict[str, list[dict]]:
+    """Study name -> its runs, for every study the config switches on.
+
+    A run is a dict: ``path`` (its folder below the results folder, the key every rule
+    looks it up by), ``run_id``, ``study``, ``scene``, ``preset``, the sweep values (None
+    where the scene does not sweep a key), ``blocks`` (preset/scene/numerics it is made
+    with), ``ranks`` and ``timeout_s``; loop_bending runs add ``varied``, accuracy runs
+    ``size``, ``sim``, ``key`` and ``case``. Raises ParameterError, naming the study and the
+    key, for any bad value, before any run starts.
+    """
+    out = {name: plan_study(cfg, name) for name in study_blocks(cfg)}
+    for name, runs in out.items():
+        paths = [r["path"] for r in runs]
+        if len(set(paths)) != len(paths):
+            dup = sorted({p for p in paths if paths.count(p) > 1})
+            raise params.ParameterError(f"{name}: runs collide after rounding the run id "
+                                        f"(mu, S_i: 3 decimals; B: 4 significant digits): {dup}")
+    _check_pedestal(cfg, out)
+    return out
+
+
+def _check_pedestal(cfg: dict, runs: dict) -> None:
+    """The pedestal figure normalises by the main study's S_c at the same mu and B."""
+    if "pedestal" not in runs:
+        return
+    for k, g in (("mu", "mu"), ("B", "B")):
+        have = {float(x) for x in cfg["grid"][g]}
+        miss = sorted({r[k] for r in runs["pedestal"]} - have)
+        if miss:
+            raise params.ParameterError(f"scenes.pedestal.{k} values {miss} are not in "
+                                        f"grid.{g} (allowed: {cfg['grid'][g]})")
+
+
+def runs_table(studies: dict[str, list[dict]]) -> dict[str, dict]:
+    """Run folder -> run, over every study (what the one simulate rule looks up)."""
+    return {r["path"]: r for runs in studies.values() for r in runs}
+
+
+def cli_args(run: dict) -> str:
+    """The sweep arguments of ``elastogranular run`` for one run (only the scene's keys)."""
+    flags = {"mu": "--mu", "B": "--B", "S_i": "--S-i", "seed": "--seed"}
+    return " ".join(f"{flags[k]} {run[k]!r}" for k in config.SCENE_KEYS[run["scene"]])
+
+
+def snapshot_runs(cfg: dict, main: list[dict]) -> list[dict]:
+    """The main-study runs of the snapshots figure: one (mu, B, seed), every S_i."""
+    snap = cfg["snapshots"]
+    sel = [r for r in main if math.isclose(r["mu"], float(snap["mu"]))
+           and math.isclose(r["B"], float(snap["B"])) and r["seed"] == int(snap["seed"])]
+    if not sel:
+        raise params.ParameterError(
+            f"snapshots: no runs with mu = {snap['mu']}, B = {snap['B']}, seed = "
+            f"{snap['seed']} in the grid (allowed: grid.mu {cfg['grid']['mu']}, grid.B "
+            f"{cfg['grid']['B']}, grid.seeds {cfg['grid']['seeds']})")
+    return sel
+
+
+def study_figures(cfg: dict, studies: dict) -> list[str]:
+    """Figures the config asks for (the snapshots figure only with a snapshots: block)."""
+    out = []
+    for name in studies:
+        for f in STUDIES[name].figures:
+            if f == "column_snapshots" and not cfg.get("snapshots"):
+                continue
+            out.append(f)
+    return out
+
+
+def figure_inputs(name: str, studies: dict) -> dict[str, str]:
+    """A figure's input files below the results folder, or {} if its studies are off."""
+    need = FIGURE_INPUTS[name]
+    have = {o for s in studies for o in STUDIES[s].outputs}
+    return need if set(need.values()) <= have else {}
+
+
+def targets(cfg: dict, studies: dict, name: str) -> list[str]:
+    """What a study's target builds: its outputs and its figures (below results/)."""
+    s = STUDIES[name]
+    figs = [f for f in s.figures if f != "column_snapshots" or cfg.get("snapshots")]
+    return list(s.outputs) + [x for f in figs for x in figure_files(f)]

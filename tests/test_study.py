@@ -1,0 +1,169 @@
+"""The study planner: config in, runs out (folders, sweep values, blocks), checked early."""
+
+import copy
+from pathlib import Path
+
+import pytest
+import yaml
+
+from elastogranular import config, params, study
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def merged(*names, edit=None):
+    """config.yaml with each named file deep-merged over it (as snakemake --configfile)."""
+    def merge(a, b):
+        for k, v in b.items():
+            a[k] = merge(a.get(k, {}), v) if isinstance(v, dict) and isinstance(
+                a.get(k), dict) else v
+        return a
+
+    cfg = yaml.safe_load((ROOT / "config/config.yaml").read_text())
+    for n in names:
+        cfg = merge(cfg, yaml.safe_load((ROOT / "config" / n).read_text()))
+    if edit:
+        edit(cfg)
+    return cfg
+
+
+def test_default_run_ids_are_readable_and_overrides_add_a_hash():
+    p = config.resolve({}, {"mu": 0.3, "B": 0.166, "S_i": 1.5, "seed": 2})
+    assert study.run_id("column", p) == "mu0.300_B1.660e-01_S1.500_s2"
+    q = config.resolve({"scene": {"H_i": 0.05}}, {"mu": 0.3, "B": 0.166, "S_i": 1.5, "seed": 2})
+    rid = study.run_id("column", q)
+    assert rid.startswith("mu0.300_B1.660e-01_S1.500_s2_") and len(rid.split("_")[-1]) == 8
+    r = config.resolve({"scene": {"H_i": 0.06}}, {"mu": 0.3, "B": 0.166, "S_i": 1.5, "seed": 2})
+    assert study.run_id("column", r) != rid  # another value, another hash
+    same = config.resolve({"scene": {"H_i": 0.16}}, {"mu": 0.3, "B": 0.166, "S_i": 1.5,
+                                                      "seed": 2})
+    assert study.run_id("column", same) == study.run_id("column", p)  # the default itself
+    cad = config.resolve({"numerics": {"output_every": 0.05, "dump_every": 0.02}},
+                         {"mu": 0.3, "B": 0.166, "S_i": 1.5, "seed": 2})
+    assert study.run_id("column", cad) == study.run_id("column", p)  # cadence: no identity
+    ref = config.resolve({"preset": "reference"}, {"mu": 0.3, "B": 0.166, "S_i": 1.5,
+                                                    "seed": 2})
+    assert study.run_id("column", ref, "reference") == study.run_id("column", p)
+    assert study.run_id("column", ref, "standard") != study.run_id("column", p)
+
+
+def test_scene_ids_hold_only_the_keys_a_scene_sweeps():
+    pile = config.resolve({}, {"mu": 0.3, "seed": 1}, scene="pile")
+    assert study.run_id("pile", pile) == "mu0.300_s1"
+    ring = config.resolve({}, {"B": 0.166}, scene="ring_compression")
+    assert study.run_id("ring_compression", ring) == "B1.660e-01"
+
+
+def test_default_study_plan():
+    cfg = merged()
+    runs = study.plan(cfg)
+    main = runs["main"]
+    assert len(main) == 3 * 1 * 6 * 3
+    assert main[0]["path"] == "runs/standard/mu0.100_B1.660e-01_S0.500_s1"
+    assert {r["scene"] for r in main} == {"column"} and main[0]["ranks"] == 1
+    assert set(runs) == {"main", "rigid_rings", "pedestal", "pile", "ring_compression",
+                         "loop_bending", "animation", "accuracy_cost"}
+    assert all(r["path"].startswith("pile/runs/standard/") for r in runs["pile"])
+    assert len(runs["rigid_rings"]) == 36 and runs["rigid_rings"][0]["B"] is None
+    assert len(runs["ring_compression"]) == 1
+    table = study.runs_table(runs)
+    assert len(table) == sum(len(v) for v in runs.values())  # no folder shared by two studies
+
+
+def test_loop_bending_runs_carry_their_geometry_and_what_they_vary():
+    runs = study.plan_study(merged(), "loop_bending")
+    assert len(runs) == 9 * 2
+    base = [r for r in runs if r["varied"] == "base"]
+    assert len(base) == 2 and base[0]["run_id"] == "mu0.300_B1.660e-01_S0.600_s1"
+    h = [r for r in runs if r["varied"] == "h"]
+    assert {r["blocks"]["scene"]["h"] for r in h} == {0.001, 0.0025}
+    assert len({r["path"] for r in runs}) == len(runs)
+
+
+def test_accuracy_runs_reuse_the_base_preset_for_seeds():
+    runs = study.plan_study(merged(), "accuracy_cost")
+    sims = {r["sim"] for r in runs}
+    assert "standard+seeds_3" not in sims and "standard" in sims
+    std = [r for r in runs if r["sim"] == "standard" and r["size"] == "reduced"]
+    assert {r["seed"] for r in std} == {1, 2, 3}
+    assert all(r["ranks"] == 1 and r["timeout_s"] == 10800 for r in runs)
+    assert all(r["path"].startswith(f"accuracy_cost/{r['size']}/{r['sim']}/") for r in runs)
+
+
+def test_configs_that_differ_in_one_override_share_no_run():
+    a = study.plan(merged("test.yaml"))
+    b = study.plan(merged("test.yaml", edit=lambda c: c["scene"].update(H_i=0.05)))
+    pa = {r["path"] for r in a["main"]}
+    pb = {r["path"] for r in b["main"]}
+    assert len(pa) == len(pb) == 8 and not pa & pb
+
+
+@pytest.mark.parametrize("edit, needle", [
+    (lambda c: c["grid"].update(mu=[3.0]), "invalid grid run"),
+    (lambda c: c["grid"].update(S_i=[20.0]), "S_i = 20 d leaves no loop below H_i"),
+    (lambda c: c["scenes"]["pile"].update(mu=[-1]), "invalid pile run"),
+    (lambda c: c["scenes"]["pedestal"].update(mu=[0.2]), "scenes.pedestal.mu values [0.2]"),
+    (lambda c: c["scenes"]["rigid_rings"].pop("S_i"), "rigid_rings: S_i is missing"),
+    (lambda c: c["grid"].update(S_i=[1.0, 1.0001]), "runs collide"),
+    (lambda c: c["loop_bending"]["vary"].update(h=[0.02]), "invalid loop_bending run"),
+])
+def test_bad_values_are_refused_with_the_study_named(edit, needle):
+    cfg = merged()
+    edit(cfg)
+    with pytest.raises(params.ParameterError, match=None) as exc:
+        study.plan(cfg)
+    assert needle in str(exc.value)
+
+
+def test_snapshot_runs_and_cli_arguments():
+    cfg = merged()
+    main = study.plan(cfg)["main"]
+    snap = study.snapshot_runs(cfg, main)
+    assert [r["S_i"] for r in snap] == [0.5, 1.0, 1.5, 2.0, 3.0, 4.0]
+    assert study.cli_args(snap[0]) == "--mu 0.3 --B 0.166 --S-i 0.5 --seed 1"
+    pile = study.plan_study(cfg, "pile")[0]
+    assert study.cli_args(pile) == "--mu 0.1 --seed 1"
+    bad = copy.deepcopy(cfg)
+    bad["snapshots"]["seed"] = 9
+    with pytest.raises(params.ParameterError, match="snapshots: no runs"):
+        study.snapshot_runs(bad, main)
+
+
+def test_targets_and_figures_follow_the_studies_table():
+    cfg = merged("test.yaml")
+    runs = study.plan(cfg)
+    assert study.targets(cfg, runs, "animation") == ["figures/lift_animation.gif"]
+    assert "rigid_rings/critical_spacing.nc" in study.targets(cfg, runs, "rigid_rings")
+    assert study.figure_inputs("rigid_vs_strings", runs) == {
+        "critical": "critical_spacing.nc", "rigid": "rigid_rings/critical_spacing.nc"}
+    assert study.figure_inputs("rigid_vs_strings", {"main": []}) == {}
+    figs = study.study_figures(cfg, runs)
+    assert "column_snapshots" in figs and "lift_animation" in figs
+    for name, s in study.STUDIES.items():
+        for f in s.figures:
+            assert f in study.FIGURE_INPUTS or f in ("column_snapshots", "lift_animation"), name
+
+
+def test_a_large_grid_plans_quickly_and_uniquely():
+    cfg = merged(edit=lambda c: c["grid"].update(
+        mu=[round(0.05 * k, 2) for k in range(1, 11)], B=[0.0166, 0.166, 1.66, 16.6, 50.0],
+        S_i=[0.5 + 0.25 * k for k in range(20)], seeds=list(range(1, 6))))
+    for k in ("scenes", "loop_bending", "animation", "accuracy_cost"):
+        cfg.pop(k)
+    main = study.plan(cfg)["main"]
+    assert len(main) == 10 * 5 * 20 * 5 == 5000
+    assert len({r["path"] for r in main}) == 5000
+
+
+def test_a_run_takes_only_its_blocks_from_a_workflow_config():
+    blocks = config.load_run_config(str(ROOT / "config/config.yaml"))
+    assert set(blocks) == {"preset", "scene", "numerics"}
+    p = config.resolve(blocks, {"mu": 0.4, "B": 0.166, "S_i": 1.2, "seed": 1})
+    assert p["H_i"] == 0.16 and p["lift_speed"] == 0.2
+
+
+def test_an_unknown_top_level_key_is_refused(tmp_path):
+    f = tmp_path / "c.yaml"
+    f.write_text("preset: standard\nscenee: {}\n")
+    with pytest.raises(params.ParameterError, match="unknown top-level key"):
+        config.load_run_config(str(f))
