@@ -176,11 +176,12 @@ def test_rerun_scope_figure_module_edit(study):
     import elastogranular.figures as figs
 
     module = Path(figs.__file__).parent / "sim_vs_theory.py"
-    st = module.stat()
-    os.utime(module, (st.st_atime, st.st_mtime + 1e5))  # as if edited now
+    text, st = module.read_text(), module.stat()
+    module.write_text(text + "# an edit\n")  # Snakemake reruns on changed content
     try:
         jobs = job_counts(smk(study, "-n", "--configfile", "study.yaml"))
     finally:
+        module.write_text(text)
         os.utime(module, (st.st_atime, st.st_mtime))
     assert jobs == {"figure_sim_vs_theory": 1}
 
@@ -306,7 +307,6 @@ def test_studies_with_different_overrides_keep_their_own_runs(tmp_path):
     def small(c, H_i):
         c["grid"].update(S_i=[2.0], seeds=[1])
         c["scene"]["H_i"] = H_i
-        c["snapshots"] = None
 
     wd = make_workdir(tmp_path, lambda c: small(c, 0.06))
     other = yaml.safe_load((wd / "study.yaml").read_text())

@@ -149,7 +149,7 @@ def _accuracy_read(cfg: dict, records: list[Path]):
     """read(size, sim, key) for accuracy.score: the planned run's record among ``records``."""
     from . import record, study
 
-    runs = study.plan_study({**cfg["config"], "accuracy_cost": cfg["study"]}, "accuracy_cost")
+    runs = study.plan_accuracy(cfg["config"], cfg["study"])
     by_suffix = {r["path"] + "/record.nc": r for r in runs}
     found = {}
     for path in records:

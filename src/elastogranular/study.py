@@ -180,7 +180,7 @@ def plan_study(cfg: dict, name: str) -> list[dict]:
         return [_run(cfg, name, s.scene, r, blocks, f"runs/{blocks['preset']}")
                 for r in _sweep_rows({**block["grid"]}, keys)]
     if name == "accuracy_cost":
-        return _plan_accuracy(cfg, block)
+        return plan_accuracy(cfg, block)
     if name == "loop_bending":
         rows = []
         for varied, geo in _loop_bending_cases(block):
@@ -199,7 +199,9 @@ def plan_study(cfg: dict, name: str) -> list[dict]:
     return [_run(cfg, name, s.scene, r, b, f"{s.prefix}runs/{b['preset']}") for r in sweeps]
 
 
-def _plan_accuracy(cfg: dict, block: dict) -> list[dict]:
+def plan_accuracy(cfg: dict, block: dict) -> list[dict]:
+    """The accuracy study's runs (accuracy.plan), with folders; ``cfg`` needs only
+    preset, scene, numerics and run."""
     rows = []
     for r in accuracy.plan(block, cfg.get("scene", {})):
         sweep = {k: r[k] for k in params.SWEEP_KEYS}
