@@ -12,7 +12,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from . import __version__, provenance, record, ring_theory, theory
+from . import __version__, provenance, record, ring_theory, study, theory
+from .scene import BEAD
 
 
 def _rows(recs: list[xr.Dataset]) -> list[dict]:
@@ -26,7 +27,7 @@ def _rows(recs: list[xr.Dataset]) -> list[dict]:
     return out
 
 
-GEOMETRY = ("H_i", "R_mold", "d", "h")
+GEOMETRY = study.GEOMETRY_KEYS
 
 
 def _provenance(ds: xr.Dataset, recs: list[xr.Dataset], cfg: dict | None) -> xr.Dataset:
@@ -47,17 +48,15 @@ def _provenance(ds: xr.Dataset, recs: list[xr.Dataset], cfg: dict | None) -> xr.
 
 def repose(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
     """Angle of repose per (mu, seed), with arctan(mu) (what the theory assumes)."""
-    rows = _rows([record.read(p) for p in paths])
+    recs = [record.read(p) for p in paths]  # each record read once
+    rows = _rows(recs)
     mus = np.unique([float(r["mu"]) for r in rows])
     seeds = np.unique([int(r["seed"]) for r in rows])
     alpha = np.full((len(mus), len(seeds)), np.nan)
     sigma, apex = alpha.copy(), alpha.copy()
     status = np.full(alpha.shape, "missing", dtype=object)
-    recs = []
-    for r, path in zip(rows, paths, strict=True):
+    for r, ds in zip(rows, recs, strict=True):
         i, j = np.searchsorted(mus, float(r["mu"])), np.searchsorted(seeds, int(r["seed"]))
-        ds = record.read(path)
-        recs.append(ds)
         status[i, j] = ds.attrs["status"]
         if ds.attrs["status"] == "ok":
             alpha[i, j] = float(ds["repose_angle"])
@@ -204,7 +203,7 @@ def loop_bending(paths: list[str | Path], cfg: dict | None = None,
         if ds.attrs["status"] != "ok":
             continue
         ratio[k] = float(ds["H_f_over_H_i"])
-        b = ds["particle_type"].values == measure.BEAD
+        b = ds["particle_type"].values == BEAD
         lb = measure.loop_bending(ds["final_position"].values[b],
                                   ds["particle_loop"].values[b])
         off = lb["z_mean"] > float(rows[k]["d"]) / 2

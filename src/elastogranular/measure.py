@@ -15,7 +15,7 @@ import math
 import numpy as np
 from scipy.spatial import cKDTree
 
-from .scene import BEAD, GRAIN  # noqa: F401  (BEAD: for readers of particle types)
+from .scene import BEAD, GRAIN
 
 
 def footprint_mask(xyz: np.ndarray, R: float) -> np.ndarray:
