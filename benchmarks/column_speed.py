@@ -26,7 +26,10 @@ def one(sweep, ranks, workdir, **overrides):
                     sweep)
     ds = record.read(runner.run_column(p, workdir, ranks=ranks, progress=lambda s: None))
     n_part = float(ds["n_grains"]) + float(ds["n_beads"])
-    wall, steps = float(ds["wall_time"]), float(ds["steps"])
+    # One column's whole protocol: its own pour (run first, shared_pour) and the lift.
+    pour_s, pour_n = (float(ds["pour_wall_time"]), float(ds["pour_steps"])) if (
+        ds.attrs.get("pour_protocol") == "own") else (0.0, 0.0)
+    wall, steps = float(ds["wall_time"]) + pour_s, float(ds["steps"]) + pour_n
     return {"S_i_d": sweep["S_i"], "ranks": ranks, "preset": p.get("_preset", ""),
             "status": ds.attrs["status"], "wall_s": wall, "core_s": wall * ranks,
             "steps": steps, "dt": float(ds["dt"]), "particles": n_part,

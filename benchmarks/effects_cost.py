@@ -28,7 +28,10 @@ CASES = {
 
 
 def one(kind, sweep, everything, work, scene_over):
-    p = config.resolve({"preset": "standard", "scene": scene_over}, sweep, scene=kind)
+    # Inline pours on both sides: the all-on baseline pours in its own run, so the
+    # only-needed run must too, or the comparison would leave its pour out.
+    p = config.resolve({"preset": "standard", "scene": scene_over,
+                        "numerics": {"shared_pour": False}}, sweep, scene=kind)
     ds = record.read(runner.run_scene(p, work, kind, everything=everything,
                                       progress=lambda s: None, keep_files=False))
     return {"status": ds.attrs["status"], "wall_s": float(ds["wall_time"]),

@@ -1,5 +1,5 @@
-# Default study: a real, small sweep (54 columns) sized to finish in under 20 minutes on
-# 2 cores. Units: SI, except S_i in units of the grain diameter d. Every key is checked
+# Default study: a real, small sweep (54 columns on 9 shared pours, then bisection of each
+# seed's standing/collapsed bracket) sized for one session on 2 cores. Units: SI, except S_i in units of the grain diameter d. Every key is checked
 # against workflow/schemas/config.schema.yaml (ranges and defaults live there and in
 # src/elastogranular/params.py).
 
@@ -10,11 +10,18 @@ grid:                      # every combination is one LAMMPS run
   mu: [0.1, 0.3, 0.55]     # grain sliding friction mu_s [1]; rolling mu_r = mu_s
   B: [0.166]               # loop bending coefficient [J] (E_l*pi*h^3/64 for E_l = 1 GPa)
   S_i: [0.5, 1.0, 1.5, 2.0, 3.0, 4.0]   # initial loop spacing [d]: both sides of S_c
+                           # (the start grid when refine: is on)
   seeds: [1, 2, 3]         # packing seeds [1]
+
+refine:                    # per (mu, B, seed): bisect the bracket where the column switches
+                           # from standing (H_f >= gamma H_i) to collapsed; false = fixed grid
+  tolerance: 0.1           # stop once the bracket is at most this wide [d]
+  max_rounds: 4            # bisection rounds after the start grid [1]
 
 scene: {}                  # physical overrides of the paper defaults [SI], e.g. H_i: 0.16 (m)
 
-numerics: {}               # overrides of the preset, e.g. lift_speed: 0.1 (m/s)
+numerics: {}               # overrides of the preset, e.g. lift_speed: 0.1 (m/s);
+                           # shared_pour: false pours around the loops in every run
 
 run:
   ranks: 1                 # MPI ranks per run [1]; runs already fill the cores in parallel
@@ -23,7 +30,8 @@ run:
 fit:
   gamma: 0.9               # S_c is where the fit reaches H_f = gamma*H_i [1] (paper: 0.9)
   min_points: 3            # collapsed points (H_f < gamma H_i) needed for a fit [1]
-  n_boot: 400              # seed-bootstrap resamples for the S_c interval [1]
+  n_boot: 400              # seed-bootstrap resamples for the S_c intervals [1]
+  level: 0.9               # confidence level of the S_c intervals [1]
 
 snapshots:                 # final columns across S_i (the paper's Fig. 1a), from the grid's runs
   mu: 0.3                  # which runs: this mu [1], B [J] and seed, every S_i

@@ -17,6 +17,10 @@ scene:
 numerics:
   t_settle_max: 1.0        # maximum settling time [s]
 
+refine:                    # bisect each seed's standing/collapsed bracket
+  tolerance: 0.15          # [d] stop once narrower
+  max_rounds: 2            # [1] rounds after the grid
+
 run:
   ranks: 1                 # MPI ranks per run [1]
   timeout_s: 600           # wall-time limit per run [s]

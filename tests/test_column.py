@@ -81,3 +81,26 @@ def test_cli_run_prints_result_and_progress(tmp_path):
     assert '"status": "ok"' in proc.stdout
     assert "phase lift" in proc.stderr and "dt =" in proc.stderr
     assert (out / "record.nc").exists() and not (out / "record.nc.partial").exists()
+
+
+def test_a_pour_from_other_grains_is_refused_and_a_failed_pour_fails_the_run(tmp_path, small):
+    from elastogranular import params
+
+    pour = runner.run_scene({**small, "mu": 0.5, "seed": 1}, tmp_path / "pour", "pour",
+                            progress=lambda s: None)
+    # Same pour, another spacing and loop knob: accepted (the run's record names it).
+    ok = run(tmp_path, "from_pour", **small, mu=0.5, S_i=2.0, seed=1, bead_mass_scale=1.0)
+    assert ok.attrs["pour_protocol"] == "own"  # run() pours itself: same packing hash
+    assert ok.attrs["packing_sha256"] == runner.packing_hash(
+        record.read(pour)["final_position"].values)
+    with pytest.raises(params.ParameterError, match=r"other values of \['mu'\]"):
+        runner.run_column({**small, "mu": 0.3, "S_i": 2.0, "seed": 1}, tmp_path / "x",
+                          pour=pour, progress=lambda s: None)
+    bad = record.read(pour)
+    bad.attrs["status"] = "failed: health check health_ke breached"
+    record.write(bad, tmp_path / "bad" / "record.nc")
+    ds = record.read(runner.run_column({**small, "mu": 0.5, "S_i": 2.0, "seed": 1},
+                                       tmp_path / "y", pour=tmp_path / "bad" / "record.nc",
+                                       progress=lambda s: None))
+    assert ds.attrs["status"].startswith("failed: its pour") and "health_ke" in ds.attrs["status"]
+    assert np.isnan(float(ds["H_f_over_H_i"]))

@@ -62,9 +62,69 @@ def test_gather_takes_coordinates_from_the_records(tmp_path):
     assert crit["S_c_over_d"].dims == ("mu", "B")
     assert crit.attrs["theory_d"] == 0.0115 and crit.attrs["gamma"] == 0.9
     assert "package_versions" in crit.attrs
-    inside = crit["S_c_in_sampled_range"].values
     S = crit["S_c_over_d"].values
-    assert ((inside == 1) == ((S >= 1.0) & (S <= 2.0))).all()
+    bounded = crit["S_c_bound"].values != ""
+    # Appendix A is a value inside the sampled spacings, or NaN with a bound at their edge.
+    assert (np.isnan(S) | ((S >= 1.0) & (S <= 2.0))).all()
+    assert np.isin(crit["S_c_bound_over_d"].values[bounded], [1.0, 2.0]).all()
+    assert ds["round"].sel(mu=0.4, B=0.1, S_i=2.0, seed=2) == -1
+    assert ds["round"].sel(mu=0.4, B=0.1, S_i=1.0, seed=2) == 0
+
+
+def synthetic_heights(S_c_seeds, spacings, collapsed=lambda N: 0.04 * N, H_d=13.9):
+    """heights.nc-like data: seed k stands (0.95) below S_c_seeds[k], else follows
+    ``collapsed`` (H_f/H_i vs N_S); NaN where a seed has no run at a spacing."""
+    S = np.array(sorted({x for sp in spacings for x in sp}))
+    ratio = np.full((1, 1, len(S), len(S_c_seeds)), np.nan)
+    for k, (sc, sp) in enumerate(zip(S_c_seeds, spacings, strict=True)):
+        for x in sp:
+            i = int(np.searchsorted(S, x))
+            ratio[0, 0, i, k] = 0.95 if x < sc else min(collapsed(H_d / x), 0.85)
+    N = np.broadcast_to((H_d / S)[None, None, :, None], ratio.shape)
+    dims = ("mu", "B", "S_i", "seed")
+    ds = xr.Dataset({"H_f_over_H_i": (dims, ratio), "N_S": (dims, np.where(np.isnan(ratio),
+                                                                           np.nan, N)),
+                     "H_i": (dims, np.where(np.isnan(ratio), np.nan, 0.16))},
+                    coords={"mu": [0.3], "B": [0.166], "S_i": S,
+                            "seed": np.arange(1, len(S_c_seeds) + 1)})
+    ds.attrs.update({"geometry_d": 0.16 / H_d, "geometry_H_i": 0.16, "geometry_R_mold": 0.04,
+                     "geometry_h": 0.0015, "geometry_rho_g": 2500.0, "geometry_g": 9.81})
+    return ds
+
+
+def test_fit_all_transition_on_refined_spacings():
+    grid = [0.5, 1.0, 1.5, 2.0, 3.0, 4.0]
+    truth = [1.55, 1.62, 1.71, 1.8]
+    # Each seed refined around its own switch (a union of spacings, NaN elsewhere).
+    extra = [[1.75, 1.625, 1.5625], [1.75, 1.625, 1.5625], [1.75, 1.625, 1.6875],
+             [1.75, 1.875, 1.8125]]
+    h = synthetic_heights(truth, [grid + e for e in extra])
+    c = gather.fit_all(h, n_boot=2000, level=0.9, min_points=3).sel(mu=0.3, B=0.166)
+    tr = float(c["S_c_transition_over_d"])
+    assert tr == pytest.approx(np.mean(truth), abs=0.04)
+    assert float(c["S_c_transition_lo_over_d"]) < np.mean(truth) < float(
+        c["S_c_transition_hi_over_d"])
+    assert int(c["n_seeds_bracketed"]) == 4 and str(c["S_c_transition_bound"].values) == ""
+    assert c["seed_bracket_kind"].values.tolist() == ["bracket"] * 4
+    assert (c["seed_bracket_hi_over_d"] - c["seed_bracket_lo_over_d"]).max() <= 0.1
+    assert float(c["bracket_lo_over_d"]) <= min(truth) and float(c["bracket_hi_over_d"]) >= max(
+        truth)
+
+
+def test_appendix_a_past_the_data_is_a_bound_not_a_value():
+    # Every spacing collapses to a flat heap (the low-friction case): a fit of that branch
+    # extrapolates to S_c far below the smallest spacing; it must be NaN with '<' S_min.
+    h = synthetic_heights([0.1, 0.1, 0.1], [[0.5, 1.0, 1.5, 2.0, 3.0]] * 3,
+                          collapsed=lambda N: 0.2 + 0.004 * N)
+    rng = np.random.default_rng(1)
+    h["H_f_over_H_i"] = h["H_f_over_H_i"] + rng.normal(0, 0.002, h["H_f_over_H_i"].shape)
+    c = gather.fit_all(h, n_boot=200, min_points=3).sel(mu=0.3, B=0.166)
+    assert np.isnan(float(c["S_c_over_d"])) and str(c["S_c_bound"].values) == "<"
+    assert float(c["S_c_bound_over_d"]) == 0.5 and "below the smallest" in str(
+        c["fit_reason"].values)
+    assert str(c["S_c_transition_bound"].values) == "<"
+    assert float(c["S_c_transition_bound_over_d"]) == pytest.approx(0.5)
+    assert int(c["S_c_in_bracket"]) == 0
 
 
 def test_rigid_rings_are_gathered_at_infinite_B(tmp_path):

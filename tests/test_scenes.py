@@ -68,6 +68,33 @@ def test_unused_effects_are_left_out():
     assert "v_rested > 0.5" in script and "v_poured > 0.5" in script
 
 
+def test_the_shared_pour_has_only_grains_and_a_column_from_it_no_pour():
+    data, script, names = built("pour")
+    assert "atom_style sphere" in script and "1 atom types" in data
+    assert names[:1] == ["gravity"] and "pour_wall" in names and "trim_to_height" in names
+    assert not any(n.startswith(("loop", "mold")) for n in names)
+    r_wall = SMALL["R_mold"] - params.defaults()["h"]
+    assert f"zcylinder {r_wall:.9g}" in script  # the loops' inner surface, as inline
+    assert "PHASE pour" in script and "PHASE trimmed 0" in script
+    assert "packing.dump" in script and "%.17g" in script
+    # A column that starts from a packing: no pour, no pour wall, no trim; exact positions.
+    p = params.validate({**SMALL, "mu": 0.5, "S_i": 1.5})
+    rng = np.random.default_rng(3)
+    xyz = rng.uniform(-0.01, 0.01, (20, 3)) + [0, 0, 0.02]
+    pk = scene.Packing(xyz, rng.normal(0, 1e-3, (20, 3)), rng.normal(0, 1e-2, (20, 3)), 31)
+    sc = scene.build("column", p, packing=pk)
+    data, script, names, _ = lammps_input.build(sc, timestep.choose(sc)["dt"])
+    assert "PHASE pour" not in script and "pour_wall" not in names
+    assert "trim_to_height" not in names and "pour_stop" not in names
+    assert "PHASE relax" in script and "PHASE lift" in script
+    atoms = data.split("Atoms # hybrid")[1].split("Velocities")[0].split()
+    rows = np.array(atoms, float).reshape(-1, 8)
+    grains = rows[rows[:, 1] == scene.GRAIN]
+    assert np.array_equal(grains[:, 2:5], xyz)  # bit for bit
+    vel = np.array(data.split("Velocities")[1].split("Bonds")[0].split(), float).reshape(-1, 7)
+    assert np.array_equal(vel[:20, 1:4], pk.velocities) and not vel[20:, 1:].any()
+
+
 def test_pile_has_no_loops_at_all():
     data, script, names = built("pile")
     assert "atom_style sphere" in script

@@ -67,7 +67,10 @@ def test_default_study_plan():
     assert len(runs["rigid_rings"]) == 36 and runs["rigid_rings"][0]["B"] is None
     assert len(runs["ring_compression"]) == 1
     table = study.runs_table(runs)
-    assert len(table) == sum(len(v) for v in runs.values())  # no folder shared by two studies
+    pours = [k for k, r in table.items() if r["scene"] == "pour"]
+    assert all(k.startswith("pours/") for k in pours)
+    # No folder shared by two studies (the shared pours are their own folders).
+    assert len(table) - len(pours) == sum(len(v) for v in runs.values())
 
 
 def test_loop_bending_runs_carry_their_geometry_and_what_they_vary():
@@ -167,3 +170,40 @@ def test_an_unknown_top_level_key_is_refused(tmp_path):
     f.write_text("preset: standard\nscenee: {}\n")
     with pytest.raises(params.ParameterError, match="unknown top-level key"):
         config.load_run_config(str(f))
+
+
+def test_spacings_and_loop_knobs_share_a_pour_grain_knobs_do_not():
+    def pour(numerics=None, scene=None, **sweep):
+        s = {"mu": 0.3, "B": 0.166, "S_i": 1.5, "seed": 1, **sweep}
+        p = config.resolve({"numerics": numerics or {}, "scene": scene or {}}, s)
+        return study.pour_id(p)
+
+    base = pour()
+    assert base == "mu0.300_s1"
+    # Loops, lift and settle do not touch the grains' pour.
+    for same in (pour(S_i=3.0), pour(B=1.66), pour({"bead_mass_scale": 1.0}),
+                 pour({"bead_spacing": 1.0, "bond_stiffness_scale": 1.0}),
+                 pour({"lift_speed": 0.02, "t_settle_max": 3.0}), pour(scene={"E_l": 5e8}),
+                 pour(scene={"rho_l": 500.0})):
+        assert same == base
+    # Friction, seed, geometry and grain numerics make another pour.
+    others = [pour(mu=0.5), pour(seed=2), pour({"E_g_scale": 0.1}), pour({"dt_safety": 0.25}),
+              pour({"ke_rest": 1e-7}), pour(scene={"H_i": 0.08}), pour(scene={"h": 0.002}),
+              pour(scene={"rho_g": 70.0})]
+    assert base not in others and len(set(others)) == len(others)
+
+
+def test_plan_lists_each_shared_pour_once_and_inline_runs_have_none():
+    cfg = merged()
+    runs = study.plan(cfg)
+    table = study.runs_table(runs)
+    pours = {k: r for k, r in table.items() if r["scene"] == "pour"}
+    main = runs["main"]
+    # 3 mu x 3 seeds pours for 54 main runs; rigid rings share the main geometry's pours.
+    assert {r["pour"] for r in main} <= set(pours)
+    assert len({r["pour"] for r in main}) == 9
+    assert all(r["pour"] is None for r in runs["pile"] + runs["ring_compression"])
+    inline = merged(edit=lambda c: c.update(numerics={"shared_pour": False}))
+    assert all(r["pour"] is None for r in study.plan(inline)["main"])
+    p = pours[main[0]["pour"]]
+    assert p["blocks"] == {"preset": "standard", "scene": {}, "numerics": {}}

@@ -58,6 +58,16 @@ def edit_config(workdir: Path, edit) -> None:
     (workdir / "study.yaml").write_text(yaml.safe_dump(cfg))
 
 
+def dry_run_with(workdir: Path, edit) -> dict[str, int]:
+    """The jobs a dry run plans with ``edit`` applied to the config (then undone)."""
+    before = (workdir / "study.yaml").read_text()
+    edit_config(workdir, edit)
+    try:
+        return job_counts(smk(workdir, "-n", "--configfile", "study.yaml"))
+    finally:
+        (workdir / "study.yaml").write_text(before)
+
+
 @pytest.fixture(scope="module")
 def study(tmp_path_factory):
     wd = make_workdir(tmp_path_factory.mktemp("study"))
@@ -68,9 +78,15 @@ def study(tmp_path_factory):
 def test_tiny_study_outputs(study):
     res = study / "results/test"
     h = xr.open_dataset(res / "heights.nc")
-    assert dict(h.sizes) == {"mu": 1, "B": 1, "S_i": 4, "seed": 2}
-    assert (h["status"].values == "ok").all()
-    assert h["H_f_over_H_i"].notnull().all()
+    # The refined study: the start grid's 4 spacings plus the bisection spacings.
+    assert {k: h.sizes[k] for k in ("mu", "B", "seed")} == {"mu": 1, "B": 1, "seed": 2}
+    assert {1.5, 2.0, 2.5, 3.0} <= set(h["S_i"].values.tolist()) and h.sizes["S_i"] > 4
+    run = h["round"].values >= 0
+    assert (h["status"].values[run] == "ok").all()
+    assert (h["status"].values[~run] == "not run").all()
+    assert h["H_f_over_H_i"].values[run].size and np.isfinite(h["H_f_over_H_i"].values[run]).all()
+    assert (h["round"].sel(S_i=[1.5, 2.0, 2.5, 3.0]) == 0).all() and int(h["round"].max()) >= 1
+    assert all(e for e in h["chain_end"].values.ravel())  # every chain says how it ended
     assert float(h["H_f_over_H_i"].min()) < 0.9  # the sparsest loops lose grains
     assert h["H_f"].attrs["units"] == "m" and h["S_i"].attrs["units"] == "d"
     for key in ("config_hash", "package_version", "lammps_version", "geometry_d"):
@@ -78,17 +94,22 @@ def test_tiny_study_outputs(study):
     c = xr.open_dataset(res / "critical_spacing.nc")
     for var in ("S_c", "S_c_over_d", "S_c_over_d_sigma", "S_c_over_d_boot_lo", "slope",
                 "n_points", "theory_S_c_f_over_d", "theory_S_c_B_over_d", "beta_he",
-                "theory_branch"):
+                "theory_branch", "S_c_transition_over_d", "S_c_transition_lo_over_d",
+                "S_c_transition_bound", "S_c_bound", "S_c_in_bracket",
+                "seed_bracket_lo_over_d"):
         assert var in c, var
     assert c["S_c"].attrs["units"] == "m"
     assert c.attrs["theory_H_i"] == 0.06 and c.attrs["theory_phi_rlp"] == 0.55
-    assert int(c["n_points"].max()) >= 2
+    # each seed's bracket was bisected to the tolerance (or the rounds ran out)
+    width = (c["seed_bracket_hi_over_d"] - c["seed_bracket_lo_over_d"]).values
+    ends = " ".join(h["chain_end"].values.ravel())
+    assert np.nanmax(width) <= 0.15 + 1e-9 or "max_rounds" in ends
     for fig in ("heights_vs_spacings", "critical_vs_alpha", "sim_vs_theory", "column_snapshots"):
         for ext in ("png", "pdf"):
             f = res / "figures" / f"{fig}.{ext}"
             assert f.stat().st_size > 5000, f
     recs = sorted((res / "runs/standard").glob("*/record.nc"))
-    assert len(recs) == 8
+    assert len(recs) == int(run.sum())
     assert (res / "logs/simulate/runs/standard").is_dir() and (res / "benchmarks/gather").is_dir()
     # the record holds what figures need (no figure reads a run's working files)
     r = xr.open_dataset(recs[0])
@@ -102,38 +123,66 @@ def test_tiny_study_outputs(study):
     assert sorted(listing) == sorted(str(p.relative_to(study)) for p in recs)
 
 
+def test_every_spacing_of_a_seed_starts_from_its_one_pour(study):
+    """Pour once, lift many: all spacings of a (mu, seed) share bit-identical grains."""
+    from elastogranular import runner
+
+    res = study / "results/test"
+    pours = sorted((res / "pours").glob("*/record.nc"))
+    assert len(pours) == 2  # one per seed, for every spacing and round
+    by_seed: dict[int, set] = {}
+    for path in sorted((res / "runs/standard").glob("*/record.nc")):
+        r = xr.open_dataset(path)
+        assert r.attrs["pour_protocol"] == "shared" and r.attrs["pour_status"] == "ok"
+        by_seed.setdefault(int(r.attrs["param_seed"]), set()).add(
+            (r.attrs["packing_sha256"], r.attrs["pour_run_id"]))
+    assert all(len(v) == 1 for v in by_seed.values()) and len(by_seed) == 2
+    hashes = {}
+    for path in pours:
+        p = xr.open_dataset(path)
+        hashes[int(p.attrs["param_seed"])] = runner.packing_hash(p["final_position"].values)
+        assert int(p["n_grains"]) < int(p["n_poured"])  # trimmed to H_i
+    assert {s: next(iter(v))[0] for s, v in by_seed.items()} == hashes
+    assert hashes[1] != hashes[2]
+
+
+def test_rerun_scope_loop_knob_reuses_the_pours_grain_knob_does_not(study):
+    loop = dry_run_with(study, lambda c: c["numerics"].update(bead_mass_scale=1.0))
+    grain = dry_run_with(study, lambda c: c["numerics"].update(E_g_scale=0.5))
+    assert loop["simulate"] == 8 and grain["simulate"] == 8 + 2  # + one pour per seed
+    assert loop["refine"] == 1 and grain["refine"] == 1
+
+
 def test_nothing_to_do_after_a_complete_run(study):
     assert job_counts(smk(study, "-n", "--configfile", "study.yaml")) == {}
 
 
 def test_rerun_scope_new_mu(study):
-    edit_config(study, lambda c: c["grid"]["mu"].append(0.3))
-    try:
-        jobs = job_counts(smk(study, "-n", "--configfile", "study.yaml"))
-    finally:
-        edit_config(study, lambda c: c["grid"]["mu"].remove(0.3))
-    assert jobs == {"simulate": 8, "record_list": 1, "gather": 1, "fit": 1,
-                    "figure_heights_vs_spacings": 1, "figure_critical_vs_alpha": 1,
-                    "figure_sim_vs_theory": 1}
+    jobs = dry_run_with(study, lambda c: c["grid"]["mu"].append(0.3))
+    # the new mu's start grid and its pours; refinement round 0 sees it (later rounds are
+    # planned once it has run)
+    assert jobs == {"simulate": 8 + 2, "refine": 1, "record_list": 1, "gather": 1, "fit": 1,
+                    "critical_spacing_table": 1, "figure_heights_vs_spacings": 1,
+                    "figure_critical_vs_alpha": 1, "figure_sim_vs_theory": 1}
 
 
 def test_rerun_scope_figure_style(study):
-    edit_config(study, lambda c: c["figures"]["sim_vs_theory"].update(dpi=150))
-    try:
-        jobs = job_counts(smk(study, "-n", "--configfile", "study.yaml"))
-    finally:
-        edit_config(study, lambda c: c["figures"]["sim_vs_theory"].clear())
+    jobs = dry_run_with(study, lambda c: c["figures"]["sim_vs_theory"].update(dpi=150))
     assert jobs == {"figure_sim_vs_theory": 1}
 
 
 def test_rerun_scope_fit_setting(study):
-    edit_config(study, lambda c: c["fit"].update(gamma=0.85))
-    try:
-        jobs = job_counts(smk(study, "-n", "--configfile", "study.yaml"))
-    finally:
-        edit_config(study, lambda c: c["fit"].update(gamma=0.9))
-    assert jobs == {"fit": 1, "figure_heights_vs_spacings": 1, "figure_critical_vs_alpha": 1,
-                    "figure_sim_vs_theory": 1}
+    jobs = dry_run_with(study, lambda c: c["fit"].update(gamma=0.85))
+    # gamma says what stands: refinement round 0 is replanned, and what follows it
+    assert jobs == {"refine": 1, "record_list": 1, "gather": 1, "fit": 1,
+                    "critical_spacing_table": 1, "figure_heights_vs_spacings": 1,
+                    "figure_critical_vs_alpha": 1, "figure_sim_vs_theory": 1}
+
+
+def test_rerun_scope_bootstrap_setting(study):
+    jobs = dry_run_with(study, lambda c: c["fit"].update(n_boot=60))
+    assert jobs == {"fit": 1, "critical_spacing_table": 1, "figure_heights_vs_spacings": 1,
+                    "figure_critical_vs_alpha": 1, "figure_sim_vs_theory": 1}
 
 
 def test_side_studies_run_from_config(study):
@@ -247,7 +296,7 @@ def test_a_study_picks_its_own_preset(tmp_path):
 def test_paper_config_plans(tmp_path):
     shutil.copytree(ROOT / "config", tmp_path / "config")
     jobs = job_counts(smk(tmp_path, "-n", "--configfile", "config/paper.yaml"))
-    assert jobs["simulate"] == 6 * 5 * 9 * 3
+    assert jobs["simulate"] == 6 * 5 * 9 * 3 + 6 * 3  # the start grid and one pour per mu, seed
 
 
 @pytest.mark.parametrize(
@@ -258,6 +307,8 @@ def test_paper_config_plans(tmp_path):
         (lambda c: c["scene"].update(d=0.05), "d = 0.05"),
         (lambda c: c["grid"].update(S_i=[0.1]), "S_i >= h/d"),
         (lambda c: c["fit"].update(gamma=1.5), "gamma"),
+        (lambda c: c.update(refine={"tolerance": 0.001, "max_rounds": 2}), "tolerance"),
+        (lambda c: c.update(refine={"tolerance": 0.1}), "max_rounds"),
         (lambda c: c["scenes"]["pedestal"].update(mu=[0.2]), "scenes.pedestal.mu"),
         (lambda c: c["scenes"]["ring_compression"]["scene"].update(ring_load_max=900),
          "ring_load_max"),
@@ -291,7 +342,7 @@ def test_large_grid_commands_stay_far_below_the_argument_limit(tmp_path):
 
     wd = make_workdir(tmp_path, edit)
     proc = smk(wd, "-n", "-p", "--configfile", "study.yaml")
-    assert job_counts(proc)["simulate"] == 5000
+    assert job_counts(proc)["simulate"] == 5000 + 10 * 5  # runs + a pour per (mu, seed)
     lines = (proc.stdout + proc.stderr).splitlines()
     cmds = [ln.split("Shell command: ", 1)[1].strip() for ln in lines if "Shell command: " in ln]
     cmds = [c for c in cmds if c and c != "None"]  # record_list runs Python, no shell

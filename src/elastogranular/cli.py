@@ -3,9 +3,13 @@
   elastogranular run --mu 0.4 --B 0.166 --S-i 1.2 --seed 1 --out DIR [--config FILE]
   elastogranular run --scene pile --mu 0.3 --seed 1 --out DIR
   elastogranular run --scene ring_compression --B 0.166 --out DIR
+  elastogranular run --scene pour --mu 0.4 --seed 1 --out POUR    (a shared pour)
+  elastogranular run --mu 0.4 --B 0.166 --S-i 1.2 --seed 1 --pour POUR/record.nc --out DIR
   elastogranular theory --mu 0.3 --B 0.166
   elastogranular gather --records LIST --out heights.nc    (LIST: record paths, one a line)
   elastogranular fit --heights heights.nc --out critical_spacing.nc [--gamma 0.9]
+  elastogranular table --critical critical_spacing.nc --heights heights.nc --out TABLE.md
+  elastogranular refine --config-json CFG --round K [--previous STATE] --results DIR --out S
   elastogranular plot {heights_vs_spacings,critical_vs_alpha,sim_vs_theory,...} ...
   elastogranular collect {repose,ring,pedestal,loop_bending} --records LIST --out FILE
   elastogranular accuracy collect --config-json CFG --records LIST --out accuracy_cost.nc
@@ -47,7 +51,8 @@ def cmd_run(a) -> int:
         raise params.ParameterError(f"scene {a.scene} needs {flags}")
     p = config.resolve(cfg, sweep, a.set, a.scene)
     path = runner.run_scene(p, a.out, scene_kind=a.scene, ranks=a.ranks, threads=a.threads,
-                            timeout=a.timeout, preset=cfg.get("preset", "standard"))
+                            timeout=a.timeout, preset=cfg.get("preset", "standard"),
+                            pour=a.pour)
     ds = record.read(path)
     status = ds.attrs["status"]
     print(json.dumps({"record": str(path), "scene": a.scene, "status": status,
@@ -75,7 +80,8 @@ def cmd_gather(a) -> int:
     from . import gather
 
     cfg = json.loads(a.config_json) if a.config_json else {}
-    ds = gather.gather(read_listing(a.records), cfg)
+    state = json.loads(Path(a.refine).read_text()) if a.refine else None
+    ds = gather.gather(read_listing(a.records), cfg, state)
     gather.write_netcdf(ds, a.out)
     print(f"gathered {ds.attrs['n_runs_ok']}/{ds.attrs['n_runs']} ok runs into {a.out}")
     return 0
@@ -87,16 +93,69 @@ def cmd_fit(a) -> int:
     from . import gather
 
     with xr.open_dataset(a.heights) as h:
-        ds = gather.fit_all(h.load(), gamma=a.gamma, min_points=a.min_points, n_boot=a.n_boot)
+        ds = gather.fit_all(h.load(), gamma=a.gamma, min_points=a.min_points, n_boot=a.n_boot,
+                            level=a.level)
     gather.write_netcdf(ds, a.out)
     for mu in ds["mu"].values:
         for B in ds["B"].values:
             s = ds.sel(mu=mu, B=B)
-            print(f"mu={mu:.3f} B={B:.3g} J: S_c/d = {float(s.S_c_over_d):.3f} "
-                  f"+- {float(s.S_c_over_d_sigma):.3f} (theory {float(s.theory_S_c_over_d):.3f},"
-                  f" {str(s.theory_branch.values)})"
-                  f"{'' if int(s.S_c_in_sampled_range) else ' [outside the sampled S_i]'} "
-                  f"{str(s.fit_reason.values)}")
+            print(f"mu={mu:.3f} B={B:.3g} J: transition S_c/d {estimate_text(s, 'transition')};"
+                  f" Appendix A {estimate_text(s, 'fit')}; theory "
+                  f"{float(s.theory_S_c_over_d):.3f} ({str(s.theory_branch.values)})")
+    return 0
+
+
+def estimate_text(s, which: str) -> str:
+    """One (mu, B) estimate of critical_spacing.nc as text: value [interval], or a bound."""
+    if which == "transition":
+        val, lo, hi = (float(s[f"S_c_transition{k}_over_d"]) for k in ("", "_lo", "_hi"))
+        bound, bval = str(s.S_c_transition_bound.values), float(s.S_c_transition_bound_over_d)
+        why = str(s.S_c_transition_reason.values)
+    else:
+        val, lo, hi = (float(s[k]) for k in ("S_c_over_d", "S_c_over_d_boot_lo",
+                                             "S_c_over_d_boot_hi"))
+        bound, bval, why = str(s.S_c_bound.values), float(s.S_c_bound_over_d), str(
+            s.fit_reason.values)
+    if bound:
+        return f"{bound} {bval:.2f}"
+    if val != val:
+        return f"n/a ({why})"
+    return f"{val:.2f} [{lo:.2f}, {hi:.2f}]" if lo == lo else f"{val:.2f} ({why})"
+
+
+def cmd_table(a) -> int:
+    import xarray as xr
+
+    from . import gather
+
+    text = gather.critical_table(xr.load_dataset(a.critical), xr.load_dataset(a.heights))
+    Path(a.out).write_text(text)
+    print(text)
+    return 0
+
+
+def cmd_refine(a) -> int:
+    """One refinement round of the main study: read the runs so far, plan the next."""
+    from . import record, study
+
+    cfg = json.loads(a.config_json)
+    if a.round == 0:
+        runs = study.plan_study(cfg, "main")
+    else:
+        prev = json.loads(Path(a.previous).read_text())
+        if prev["round"] != a.round - 1:
+            raise params.ParameterError(f"--previous is round {prev['round']}, not {a.round - 1}")
+        runs = prev["runs"] + prev["next"]
+    results = {}
+    for r in runs:
+        ds = record.read(Path(a.results) / r["path"] / "record.nc")
+        results[r["path"]] = {"ratio": float(ds["H_f_over_H_i"]), "status": ds.attrs["status"]}
+    state = study.refine_round(cfg, runs, results, a.round)
+    Path(a.out).write_text(json.dumps(state, indent=1, sort_keys=True))
+    for c in state["chains"]:
+        print(f"mu={c['mu']:.3f} B={c['B']:.3g} seed={c['seed']}: {c['kind']} "
+              f"[{c['lo']:.3g}, {c['hi']:.3g}] d {c['end'] or 'bisect'}")
+    print(f"round {a.round}: {len(runs)} runs so far, {len(state['next'])} next")
     return 0
 
 
@@ -252,6 +311,8 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--preset", choices=sorted(presets.PRESETS))
     r.add_argument("--set", action="append", metavar="KEY=VALUE",
                    help="override any parameter (repeatable)")
+    r.add_argument("--pour", help="the pour record.nc to start from (shared_pour; without "
+                   "it the run pours into OUT/pour first)")
     r.add_argument("--ranks", type=int, default=1, help="MPI ranks")
     r.add_argument("--threads", type=int, default=1, help="OpenMP threads per rank")
     r.add_argument("--timeout", type=float, default=None, help="wall-time limit [s]")
@@ -268,6 +329,7 @@ def parser() -> argparse.ArgumentParser:
     g.add_argument("--records", required=True,
                    help="a file listing the run records, one path per line")
     g.add_argument("--config-json", help="the study config as JSON (provenance)")
+    g.add_argument("--refine", help="the last refinement round's state (JSON), if refined")
     g.add_argument("--out", required=True)
     g.set_defaults(func=cmd_gather)
     f = sub.add_parser("fit", help="heights.nc -> critical_spacing.nc")
@@ -276,7 +338,23 @@ def parser() -> argparse.ArgumentParser:
     f.add_argument("--gamma", type=float, default=0.9)
     f.add_argument("--min-points", type=int, default=3)
     f.add_argument("--n-boot", type=int, default=400)
+    f.add_argument("--level", type=float, default=0.9, help="confidence level of intervals")
     f.set_defaults(func=cmd_fit)
+    tb = sub.add_parser("table", help="critical_spacing.nc -> the README's S_c table (markdown)")
+    tb.add_argument("--critical", required=True)
+    tb.add_argument("--heights", required=True)
+    tb.add_argument("--out", required=True)
+    tb.set_defaults(func=cmd_table)
+
+    rf = sub.add_parser("refine", help="one refinement round: runs so far -> the next round")
+    rf.add_argument("--config-json", required=True, help="grid, preset, scene, numerics, run, "
+                    "fit and refine blocks as JSON")
+    rf.add_argument("--round", type=int, required=True, help="this round (0: the start grid)")
+    rf.add_argument("--previous", help="the state of the previous round (round >= 1)")
+    rf.add_argument("--results", required=True, help="the results folder the runs live in")
+    rf.add_argument("--out", required=True, help="this round's state (JSON)")
+    rf.set_defaults(func=cmd_refine)
+
     pl = sub.add_parser("plot", help="render one figure (PNG and PDF)")
     pl.add_argument("figure")
     pl.add_argument("--heights")

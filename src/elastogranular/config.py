@@ -21,12 +21,13 @@ SCENE_KEYS = {
     "rigid_rings": ("mu", "S_i", "seed"),
     "pile": ("mu", "seed"),
     "ring_compression": ("B",),
+    "pour": ("mu", "seed"),
 }
 
 RUN_BLOCKS = ("preset", "scene", "numerics")
 # The workflow config's other blocks: a run takes only RUN_BLOCKS from such a file.
 WORKFLOW_BLOCKS = ("results_dir", "grid", "run", "fit", "snapshots", "figures", "scenes",
-                   "loop_bending", "animation", "accuracy_cost", "study")
+                   "loop_bending", "animation", "accuracy_cost", "study", "refine")
 
 
 def load_run_config(path: str | None) -> dict:

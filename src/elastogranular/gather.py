@@ -38,12 +38,14 @@ def coordinates(ds: xr.Dataset) -> dict:
     return {"mu": float(p["mu"]), "B": B, "S_i": float(p["S_i"]), "seed": int(p["seed"])}
 
 
-def gather(record_paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
+def gather(record_paths: list[str | Path], cfg: dict | None = None,
+           refine_state: dict | None = None) -> xr.Dataset:
     """Records -> one dataset with dims (mu, B, S_i, seed), coordinates from each record.
 
     Grid points with no record are NaN with status 'not run'; a failed run keeps its
     record's 'failed: ...' status and NaN values. Two records of the same point are an
-    error (they would hide one another)."""
+    error (they would hide one another). ``refine_state`` (the last refinement round's
+    state) adds each run's round and how each seed's chain ended."""
     recs = [record.read(Path(path)) for path in record_paths]
     at = [coordinates(ds) for ds in recs]
     dims = ("mu", "B", "S_i", "seed")
@@ -90,18 +92,57 @@ def gather(record_paths: list[str | Path], cfg: dict | None = None) -> xr.Datase
     out.attrs["config"] = json.dumps(cfg or {}, sort_keys=True, default=str)
     out.attrs["n_runs_ok"] = int((status == "ok").sum())
     out.attrs["n_runs"] = len(recs)
+    rounds = np.full(shape, -1)
+    if refine_state is None:
+        rounds[status != "not run"] = 0
+    else:
+        by_id = {r["run_id"]: int(r["round"]) for r in refine_state["runs"]}
+        for idx in zip(*np.nonzero(run_ids != ""), strict=True):
+            rounds[idx] = by_id[run_ids[idx]]
+        ends = np.full((len(coords["mu"]), len(coords["B"]), len(coords["seed"])), "",
+                       dtype=object)
+        for c in refine_state["chains"]:
+            i = (int(np.searchsorted(coords["mu"], c["mu"])),
+                 int(np.searchsorted(coords["B"], c["B"])),
+                 int(np.searchsorted(coords["seed"], c["seed"])))
+            ends[i] = c["end"]
+        out["chain_end"] = (("mu", "B", "seed"), ends.astype(str),
+                            {"long_name": "how the seed's refinement chain ended"})
+        out.attrs["refine_tolerance_d"] = refine_state["tolerance"]
+        out.attrs["refine_max_rounds"] = refine_state["max_rounds"]
+        out.attrs["refine_rounds_run"] = int(refine_state["round"])
+    out["round"] = (dims, rounds, {"units": "1", "long_name": "refinement round the run came "
+                                   "from (0: the start grid; -1: not run)"})
+    out.attrs["refined"] = int(refine_state is not None)
     return out
 
 
 def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_POINTS,
-            n_boot: int = 400, phi_rlp: float = theory.PHI_RLP) -> xr.Dataset:
-    """Per (mu, B): Appendix-A fit, seed bootstrap, and the theory with the runs' geometry."""
+            n_boot: int = 400, phi_rlp: float = theory.PHI_RLP, level: float = 0.9
+            ) -> xr.Dataset:
+    """Per (mu, B): the transition estimate (refine.transition) and the Appendix-A fit with
+    its seed bootstrap, both at confidence ``level``, and the theory with the runs' geometry.
+
+    Appendix A is reported only inside the sampled spacings: a fitted S_c below the
+    smallest (an extrapolation past the largest sampled N_S) or above the largest is NaN,
+    with its reason and the bound it implies. Its flag ``S_c_in_bracket`` says whether it
+    lies where the seeds switch from standing to collapsed."""
+    from . import refine
+
     geo = {k: heights.attrs[f"geometry_{k}"] for k in GEOMETRY if f"geometry_{k}" in heights.attrs}
-    mus, Bs = heights["mu"].values, heights["B"].values
+    mus, Bs, seeds = heights["mu"].values, heights["B"].values, heights["seed"].values
+    shape = (len(mus), len(Bs))
     names = ["S_c_over_d", "S_c_over_d_sigma", "slope", "slope_H_over_d", "intercept"]
-    res = {k: np.full((len(mus), len(Bs)), np.nan) for k in names + ["boot_lo", "boot_hi"]}
-    npts = np.zeros((len(mus), len(Bs)), int)
-    reason = np.full((len(mus), len(Bs)), "", dtype=object)
+    tr_names = ["tr", "tr_lo", "tr_hi", "tr_bound_value", "fit_bound_value", "boot_lo",
+                "boot_hi", "env_lo", "env_hi"]
+    res = {k: np.full(shape, np.nan) for k in names + tr_names}
+    ints = {k: np.zeros(shape, int) for k in ("n_points", "in_bracket", "n_seeds",
+                                               "n_bracketed", "n_non_monotone")}
+    text = {k: np.full(shape, "", dtype=object) for k in ("reason", "fit_bound", "tr_bound",
+                                                          "tr_reason")}
+    seed_lo = np.full(shape + (len(seeds),), np.nan)
+    seed_hi = np.full(shape + (len(seeds),), np.nan)
+    seed_kind = np.full(shape + (len(seeds),), "", dtype=object)
     for i, mu in enumerate(mus):
         for j, B in enumerate(Bs):
             sub = heights.sel(mu=mu, B=B)
@@ -109,14 +150,47 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
             N_S = sub["N_S"].values.ravel()
             seed_idx = np.broadcast_to(sub["seed"].values, sub["N_S"].shape).ravel()
             s_idx = np.broadcast_to(sub["S_i"].values[:, None], sub["N_S"].shape).ravel()
+            ok = np.isfinite(ratio)
             H_d = float(np.nanmean(sub["H_i"].values)) / geo["d"] if np.isfinite(
                 sub["H_i"].values).any() else np.nan
+            # Transition estimate and each seed's bracket.
+            t = refine.transition(s_idx, ratio, seed_idx, gamma, n_boot, level)
+            res["tr"][i, j], res["tr_lo"][i, j], res["tr_hi"][i, j] = t["S_c"], t["lo"], t["hi"]
+            res["tr_bound_value"][i, j] = t["bound_value"]
+            text["tr_bound"][i, j], text["tr_reason"][i, j] = t["bound"], t["reason"]
+            for k in ("n_seeds", "n_bracketed", "n_non_monotone"):
+                ints[k][i, j] = t[k]
+            for m, sd in enumerate(seeds):
+                b = refine.bracket(s_idx[seed_idx == sd], ratio[seed_idx == sd], gamma)
+                seed_lo[i, j, m], seed_hi[i, j, m], seed_kind[i, j, m] = b["lo"], b["hi"], b[
+                    "kind"] if np.isfinite(ratio[seed_idx == sd]).any() else "not run"
+            br = seed_kind[i, j] == "bracket"
+            if br.any():
+                res["env_lo"][i, j] = np.nanmin(seed_lo[i, j][br])
+                res["env_hi"][i, j] = np.nanmax(seed_hi[i, j][br])
+            # Appendix A, kept inside the sampled spacings.
             r = fit.critical_spacing(N_S, ratio, H_d, gamma, min_points, group=s_idx)
+            lo_q, hi_q = fit.bootstrap(N_S, ratio, seed_idx, H_d, gamma, n_boot, group=s_idx,
+                                       min_points=min_points, level=level)
+            S_min = float(s_idx[ok].min()) if ok.any() else np.nan
+            S_max = float(s_idx[ok].max()) if ok.any() else np.nan
+            S_fit = r["S_c_over_d"]
+            if np.isfinite(S_fit) and not S_min <= S_fit <= S_max:
+                below = S_fit < S_min
+                r["reason"] = (f"the fit's S_c = {S_fit:.3g} d lies "
+                               f"{'below the smallest' if below else 'above the largest'} "
+                               f"sampled spacing ({S_min if below else S_max:g} d): "
+                               "an extrapolation past the data, reported as a bound")
+                text["fit_bound"][i, j] = "<" if below else ">"
+                res["fit_bound_value"][i, j] = S_min if below else S_max
+                r["S_c_over_d"] = r["S_c_over_d_sigma"] = np.nan
+                lo_q = hi_q = np.nan
             for k in names:
                 res[k][i, j] = r[k]
-            npts[i, j], reason[i, j] = r["n_points"], r["reason"]
-            res["boot_lo"][i, j], res["boot_hi"][i, j] = fit.bootstrap(
-                N_S, ratio, seed_idx, H_d, gamma, n_boot, group=s_idx, min_points=min_points)
+            ints["n_points"][i, j], text["reason"][i, j] = r["n_points"], r["reason"]
+            res["boot_lo"][i, j], res["boot_hi"][i, j] = lo_q, hi_q
+            ints["in_bracket"][i, j] = int(bool(
+                res["env_lo"][i, j] <= r["S_c_over_d"] <= res["env_hi"][i, j]))
     th = theory.critical_spacing(mus[:, None], Bs[None, :], geo["rho_g"], geo["g"], geo["H_i"],
                                  geo["R_mold"], geo["h"], phi_rlp)
     d = geo["d"]
@@ -125,24 +199,59 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
     def v(x, units, long):
         return (dims, np.asarray(x), {"units": units, "long_name": long})
 
+    lev = f"{100 * level:g} %"
+
+    def interval(name, lo, hi, what, names=None):
+        names = names or (f"{name}_lo_over_d", f"{name}_hi_over_d")
+        return {n: v(x, "1", f"{end} end of the {lev} seed-bootstrap interval of {what}")
+                for n, x, end in zip(names, (lo, hi), ("lower", "upper"), strict=True)}
+
+    def bound(name, kind, value, what):
+        return {f"{name}_bound": v(kind.astype(str), "", f"'<' or '>': {what} is only "
+                                   "bounded (its value is NaN)"),
+                f"{name}_bound_over_d": v(value, "1", f"the bound on {what} / d")}
+
     ds = xr.Dataset(
         {
-            "S_c_over_d": v(res["S_c_over_d"], "1", "critical spacing / d (Appendix-A fit)"),
-            "S_c": v(res["S_c_over_d"] * d, "m", "critical spacing"),
+            "S_c_transition_over_d": v(res["tr"], "1", "critical spacing / d: mean over seeds "
+                                       "of each seed's standing-to-collapsed bracket midpoint"),
+            **interval("S_c_transition", res["tr_lo"], res["tr_hi"], "S_c_transition / d"),
+            **bound("S_c_transition", text["tr_bound"], res["tr_bound_value"],
+                    "the transition S_c"),
+            "S_c_transition_reason": v(text["tr_reason"].astype(str), "",
+                                       "why S_c_transition is NaN or has no interval"),
+            "n_seeds": v(ints["n_seeds"], "1", "seeds with finished runs"),
+            "n_seeds_bracketed": v(ints["n_bracketed"], "1", "seeds whose switch from "
+                                   "standing to collapsed lies inside the sampled spacings"),
+            "n_seeds_non_monotone": v(ints["n_non_monotone"], "1", "seeds that stand again "
+                                      "above a spacing where they collapsed"),
+            "seed_bracket_lo_over_d": (dims + ("seed",), seed_lo, {
+                "units": "1", "long_name": "largest standing spacing below the seed's first "
+                "collapsed one / d"}),
+            "seed_bracket_hi_over_d": (dims + ("seed",), seed_hi, {
+                "units": "1", "long_name": "smallest collapsed spacing of the seed / d"}),
+            "seed_bracket_kind": (dims + ("seed",), seed_kind.astype(str), {
+                "long_name": "bracket | all_stand | all_fall | not run"}),
+            "S_c_over_d": v(res["S_c_over_d"], "1", "critical spacing / d (Appendix-A fit; NaN "
+                            "outside the sampled spacings)"),
+            "S_c": v(res["S_c_over_d"] * d, "m", "critical spacing (Appendix-A fit)"),
             "S_c_over_d_sigma": v(res["S_c_over_d_sigma"], "1", "1-sigma fit error of S_c/d"),
             "S_c_sigma": v(res["S_c_over_d_sigma"] * d, "m", "1-sigma fit error of S_c"),
-            "S_c_over_d_boot_lo": v(res["boot_lo"], "1", "seed-bootstrap 16th percentile S_c/d"),
-            "S_c_over_d_boot_hi": v(res["boot_hi"], "1", "seed-bootstrap 84th percentile S_c/d"),
+            **interval("S_c", res["boot_lo"], res["boot_hi"], "the Appendix-A S_c/d",
+                       names=("S_c_over_d_boot_lo", "S_c_over_d_boot_hi")),
+            **bound("S_c", text["fit_bound"], res["fit_bound_value"],
+                    "the Appendix-A S_c (outside the sampled spacings)"),
+            "S_c_in_bracket": v(ints["in_bracket"], "1", "1 if the Appendix-A S_c lies where "
+                                "the seeds switch from standing to collapsed"),
+            "bracket_lo_over_d": v(res["env_lo"], "1", "smallest seed bracket end: the seeds "
+                                   "switch between bracket_lo and bracket_hi"),
+            "bracket_hi_over_d": v(res["env_hi"], "1", "largest seed bracket end"),
             "slope": v(res["slope"], "1", "fitted d(H_f/H_i)/dN_S on the collapsed branch"),
             "slope_H_over_d": v(res["slope_H_over_d"], "1",
                                 "fitted d(H_f/d)/dN_S (paper: ~ S_c/d)"),
             "intercept": v(res["intercept"], "1", "fitted H_f/H_i at N_S = 0"),
-            "n_points": v(npts, "1", "collapsed points used in the fit"),
-            "fit_reason": v(reason.astype(str), "", "why S_c is NaN (empty if fitted)"),
-            "S_c_in_sampled_range": v(
-                ((res["S_c_over_d"] >= float(heights["S_i"].min()))
-                 & (res["S_c_over_d"] <= float(heights["S_i"].max()))).astype(int), "1",
-                "1 if S_c lies within the sampled S_i (0: extrapolated beyond the grid)"),
+            "n_points": v(ints["n_points"], "1", "collapsed points used in the fit"),
+            "fit_reason": v(text["reason"].astype(str), "", "why S_c is NaN (empty if fitted)"),
             "alpha": ("mu", np.degrees(th["alpha"][:, 0]), {"units": "degree",
                                                            "long_name": "arctan(mu)"}),
             "theory_S_c_f_over_d": v(np.broadcast_to(th["S_c_f_over_d"], (len(mus), len(Bs))),
@@ -154,7 +263,7 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
                          "hydroelastic scale"),
             "theory_branch": v(th["branch"].astype(str), "", "controlling theory branch"),
         },
-        coords={"mu": heights["mu"], "B": heights["B"]},
+        coords={"mu": heights["mu"], "B": heights["B"], "seed": heights["seed"]},
     )
     for k, units in (("d", "m"), ("R_mold", "m"), ("H_i", "m"), ("h", "m"), ("rho_g", "kg m-3"),
                      ("g", "m s-2")):
@@ -162,6 +271,7 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
         ds.attrs[f"theory_{k}_units"] = units
     ds.attrs["theory_phi_rlp"] = phi_rlp
     ds.attrs["gamma"] = gamma
+    ds.attrs["level"] = level
     for k in ("package_version", "lammps_version", "config_hash"):
         ds.attrs[k] = heights.attrs.get(k, "")
     ds.attrs.update({k: v for k, v in provenance.attrs().items() if k != "lammps_version"})
@@ -170,3 +280,46 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
 
 def write_netcdf(ds: xr.Dataset, path) -> None:
     record.write(ds, path)
+
+
+def _estimate_cell(v: float, lo: float, hi: float, bound: str, bval: float) -> str:
+    if bound:
+        return f"{bound} {bval:.2f}"
+    if not np.isfinite(v):
+        return "n/a"
+    return f"{v:.2f} [{lo:.2f}, {hi:.2f}]" if np.isfinite(lo) else f"{v:.2f}"
+
+
+def critical_table(crit: xr.Dataset, heights: xr.Dataset) -> str:
+    """critical_spacing.nc as a markdown table (the README's): per (mu, B) both estimates
+    with their intervals or bounds, the theory and its branch, and the runs behind them."""
+    lev = f"{100 * float(crit.attrs.get('level', 0.9)):g} %"
+    rows = [f"| μ | α (°) | transition S_c/d [{lev}] | half-width | seeds bracketed "
+            f"(non-monotone) | Appendix A S_c/d [{lev}] | in bracket | theory S_c/d (branch) "
+            "| runs |", "|---|---|---|---|---|---|---|---|---|"]
+    for mu in crit["mu"].values:
+        for B in crit["B"].values:
+            c = crit.sel(mu=mu, B=B)
+            h = heights.sel(mu=mu, B=B)
+            f = {k: float(c[k]) for k in ("S_c_transition_over_d", "S_c_transition_lo_over_d",
+                                          "S_c_transition_hi_over_d",
+                                          "S_c_transition_bound_over_d", "S_c_over_d",
+                                          "S_c_over_d_boot_lo", "S_c_over_d_boot_hi",
+                                          "S_c_bound_over_d", "theory_S_c_over_d")}
+            tb, fb = str(c["S_c_transition_bound"].values), str(c["S_c_bound"].values)
+            tr = _estimate_cell(f["S_c_transition_over_d"], f["S_c_transition_lo_over_d"],
+                                f["S_c_transition_hi_over_d"], tb,
+                                f["S_c_transition_bound_over_d"])
+            half = (f["S_c_transition_hi_over_d"] - f["S_c_transition_lo_over_d"]) / 2
+            app = _estimate_cell(f["S_c_over_d"], f["S_c_over_d_boot_lo"],
+                                 f["S_c_over_d_boot_hi"], fb, f["S_c_bound_over_d"])
+            n_ok = int((h["status"].values == "ok").sum())
+            label = f"{mu:g}" if len(crit["B"]) == 1 else f"{mu:g}, B = {B:g} J"
+            rows.append(
+                f"| {label} | {float(c['alpha']):.1f} | {tr} | "
+                f"{f'{half:.3f}' if np.isfinite(half) else '–'} | "
+                f"{int(c['n_seeds_bracketed'])} of {int(c['n_seeds'])} "
+                f"({int(c['n_seeds_non_monotone'])}) | {app} | "
+                f"{'yes' if int(c['S_c_in_bracket']) else 'no'} | "
+                f"{f['theory_S_c_over_d']:.2f} ({str(c['theory_branch'].values)}) | {n_ok} |")
+    return "\n".join(rows) + "\n"

@@ -9,6 +9,8 @@ protocols and effects/ for each effect's commands). Phases are printed as
 
 from __future__ import annotations
 
+import numpy as np
+
 from . import effects, scenes
 from .scene import BEAD, GRAIN, Scene
 
@@ -33,14 +35,24 @@ def data_file(sc: Scene, blocks) -> str:
     lines += ["", f"{-L:.6g} {L:.6g} xlo xhi", f"{-L:.6g} {L:.6g} ylo yhi",
               f"{zlo:.6g} {zhi:.6g} zlo zhi", "", f"Atoms # {flavour}", ""]
     rho_g = p["rho_g"]
+    packing = sc.extras.get("packing")
     rows = [(GRAIN, x, y, z, d, rho_g, 0) for x, y, z in g]
     rows += [(BEAD, x, y, z, h, lp.bead_density, k + 1)
              for (x, y, z), k in zip(lp.positions, lp.loop_index, strict=True)]
+    # A shared pour's grains are written exactly (round-trip reprs): every run that starts
+    # from it starts from the same bits.
+    fx = ".17g" if packing is not None else ".9g"
     for i, (t, x, y, z, dia, rho, mol) in enumerate(rows, start=1):
+        xyz = f"{x:{fx}} {y:{fx}} {z:{fx}}" if t == GRAIN else f"{x:.9g} {y:.9g} {z:.9g}"
         if flavour == "hybrid":
-            lines.append(f"{i} {t} {x:.9g} {y:.9g} {z:.9g} {dia:.9g} {rho:.9g} {mol}")
+            lines.append(f"{i} {t} {xyz} {dia:.9g} {rho:.9g} {mol}")
         else:
-            lines.append(f"{i} {t} {dia:.9g} {rho:.9g} {x:.9g} {y:.9g} {z:.9g}")
+            lines.append(f"{i} {t} {dia:.9g} {rho:.9g} {xyz}")
+    if packing is not None:  # the pour's velocities (grains); beads start at rest
+        vel = np.zeros((ng + nb, 6))
+        vel[:ng, :3], vel[:ng, 3:] = packing.velocities, packing.omegas
+        lines += ["", "Velocities", ""] + [
+            f"{i} " + " ".join(f"{v:.17g}" for v in row) for i, row in enumerate(vel, start=1)]
     if flavour == "sphere" and nb:
         lines += ["", "Molecules", ""] + [f"{i} {r[6]}" for i, r in enumerate(rows, start=1)]
     if bonds:

@@ -234,6 +234,18 @@ def grain_scene(kind: str, p: dict, grain_mass: float, rigid_rings: bool, initia
     return res, arrays
 
 
+def packing(p: dict, grain_mass: float, xyz: np.ndarray, v: np.ndarray, omega: np.ndarray
+            ) -> dict:
+    """A pour's packing after the trim: its fill height (H_i before the loops are placed),
+    grains kept, their mean kinetic energy and largest overlap."""
+    d = p["d"]
+    ke = 0.5 * grain_mass * (v**2).sum(1) + 0.05 * grain_mass * d**2 * (omega**2).sum(1)
+    return {"H_i": column_height(xyz, d, p["R_mold"]), "n_grains": len(xyz),
+            "final_ke_per_grain": float(ke.mean()) if len(ke) else 0.0,
+            "max_overlap_over_d": max_overlap(xyz, np.full(len(xyz), d / 2)) / d,
+            "lost_atoms": 0}
+
+
 def ring(p: dict, ring_radius: float, loads: dict) -> tuple[dict, dict]:
     """Ring compression: loaded-diameter shortening per load level and the ring's constants.
 

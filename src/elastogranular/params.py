@@ -92,14 +92,36 @@ NUMERICS: dict[str, Param] = {
                             "t_settle_max (the pour's early stop follows ke_rest alone)",
                             kind=bool),
     "fill_overfill": _p(1.3, 1.0, 3.0, "1", "grains poured / grains needed to reach H_i"),
+    "shared_pour": _p(True, None, None, "", "pour the grains once per (mu, seed, geometry, grain "
+                      "numerics) without loops and start every loop spacing and loop, lift or "
+                      "settle variant from that packing (a paired design); false = pour around "
+                      "the held loops in every run (column, rigid_rings, pedestal; a pile always "
+                      "pours in its own run)", kind=bool),
     "output_every": _p(0.01, 1e-5, 1.0, "s", "time-series cadence (not part of identity)"),
     "dump_every": _p(0.0, 0.0, 1.0, "s", "trajectory dump cadence for animations (traj.dump; "
                      "0 = none; not part of identity)"),
 }
 
 ALL: dict[str, Param] = {**PHYSICS, **NUMERICS}
-SCENES = ("column", "rigid_rings", "pedestal", "pile", "ring_compression")
+SCENES = ("column", "rigid_rings", "pedestal", "pile", "ring_compression", "pour")
 SWEEP_KEYS = ("mu", "B", "S_i", "seed")
+# Scenes that can start from a shared pour (their grains fill the loops from inside).
+POURED_SCENES = ("column", "rigid_rings", "pedestal")
+# What a pour depends on: the grains, their walls (the pour wall sits at R_mold - h), the
+# fill and the grain numerics. Loops, the lift and the settle do not touch it.
+POUR_KEYS = ("mu", "seed", "d", "E_g", "nu_g", "e_g", "rho_g", "mu_r_ratio", "k_r_ratio",
+             "gamma_r", "R_mold", "H_i", "mu_mold", "h", "g", "dt_safety", "dt",
+             "dt_override", "E_g_scale", "t_pour_max", "ke_rest", "fill_overfill")
+
+
+def pour_values(p: dict[str, Any]) -> dict[str, Any]:
+    """The complete parameters of the pour behind run ``p``: its POUR_KEYS values, every
+    other key at its default (so every run that shares a pour resolves it identically)."""
+    return {**defaults(), **{k: p[k] for k in POUR_KEYS}, "shared_pour": True}
+
+
+def uses_shared_pour(p: dict[str, Any], scene: str) -> bool:
+    return scene in POURED_SCENES and bool(p["shared_pour"])
 
 
 def defaults() -> dict[str, Any]:
@@ -179,6 +201,11 @@ def _check_cross(v: dict[str, Any], scene: str = "column") -> None:
         )
     if h >= d:
         raise ParameterError(f"h = {h:g} m must be thinner than the grains: allowed h < d = {d:g}")
+    if scene == "pour":  # no loops yet: no spacing to check
+        if v["H_i"] < 2 * d:
+            raise ParameterError(f"H_i = {v['H_i']:g} m is too short: allowed H_i >= 2 d = "
+                                 f"{2 * d:g} m")
+        return
     if v["S_i"] * d < h:
         raise ParameterError(
             f"S_i = {v['S_i']:g} d = {v['S_i'] * d:.4g} m is below the loop thickness h = {h:g} m;"

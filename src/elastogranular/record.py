@@ -47,6 +47,9 @@ SCALARS = {
     "max_overlap_over_d_run": ("1", "largest grain-grain overlap / d over the run"),
     "final_ke_per_grain": ("J", "mean grain kinetic energy at the end"),
     "max_bead_omega": ("rad s-1", "largest loop-bead angular velocity (beads do not spin)"),
+    "pour_steps": ("1", "timesteps of the shared pour this run started from (NaN: poured "
+                   "inline; a shared pour's steps count once per pour)"),
+    "pour_wall_time": ("s", "wall-clock time of that pour"),
 }
 # Written only by the scenes that measure them.
 SCENE_SCALARS = {
@@ -75,6 +78,8 @@ ARRAYS = {
     "particle_radius": ("m", "particle radius"),
     "particle_type": ("1", "particle type: 1 grain, 2 loop bead"),
     "particle_loop": ("1", "loop of a bead (1, 2, ...; 0 for grains)"),
+    "final_velocity": ("m s-1", "velocity of every grain at the end (pour records)"),
+    "final_omega": ("rad s-1", "angular velocity of every grain at the end (pour records)"),
     "traj_position": ("m", "particle positions per trajectory frame (NaN past its count)"),
     "traj_radius": ("m", "particle radii per trajectory frame"),
     "traj_type": ("1", "particle types per trajectory frame (0 past its count)"),
@@ -91,6 +96,7 @@ REQUIRED = {
     "pedestal": ("H_i", "final_ke_per_grain", "H_f", "H_f_over_H_i"),  # loops may all fall
     "pile": ("H_i", "final_ke_per_grain", "H_f", "heap_apex"),  # alpha may be NaN: too flat
     "ring_compression": ("D0", "max_Delta"),
+    "pour": ("H_i", "n_grains", "final_ke_per_grain"),
 }
 SERIES = {
     "H_top": ("m", "column top on the footprint"),

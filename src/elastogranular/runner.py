@@ -12,6 +12,7 @@ the child process only. Several MPI ranks use the same wheel's ``mpirun``.
 
 from __future__ import annotations
 
+import hashlib
 import math
 import os
 import re
@@ -139,24 +140,85 @@ def run_column(values: dict, out_dir: str | os.PathLike, **kw) -> Path:
     return run_scene(values, out_dir, scene_kind="column", **kw)
 
 
+def load_pour(path: str | os.PathLike, p: dict) -> tuple[scene.Packing, dict]:
+    """The packing of a pour record, checked against the run that starts from it: every
+    POUR_KEYS value must match (else ParameterError), and the pour must have succeeded
+    (else RunFailed naming its status)."""
+    ds = record.read(path)
+    if ds.attrs.get("scene") != "pour":
+        raise params.ParameterError(f"{path} is not a pour record (scene "
+                                    f"{ds.attrs.get('scene')!r})")
+    have = record.params_of(ds)
+    diff = [k for k in params.POUR_KEYS if not _same(have.get(k), p[k])]
+    if diff:
+        raise params.ParameterError(
+            f"the pour {path} was made with other values of {diff} "
+            f"({', '.join(f'{k}: {have.get(k)!r} vs {p[k]!r}' for k in diff)})")
+    status = ds.attrs.get("status", "unknown")
+    info = {"pour_run_id": ds.attrs.get("run_id", ""), "pour_record": str(path),
+            "pour_status": status}
+    if status != "ok":
+        raise RunFailed(f"its pour {ds.attrs.get('run_id', path)} {status}")
+    pk = scene.Packing(positions=ds["final_position"].values,
+                       velocities=ds["final_velocity"].values,
+                       omegas=ds["final_omega"].values, n_poured=int(ds["n_poured"]))
+    info.update(packing_sha256=packing_hash(pk.positions), pour_steps=int(ds["steps"]),
+                pour_wall_time=float(ds["wall_time"]))
+    return pk, info
+
+
+def _same(a, b) -> bool:
+    if isinstance(b, bool) or isinstance(a, bool):
+        return int(bool(a)) == int(bool(b))
+    try:
+        return float(a) == float(b)
+    except (TypeError, ValueError):
+        return a == b
+
+
+def packing_hash(positions: np.ndarray) -> str:
+    """SHA-256 of the grain positions' float64 bytes: equal hashes, identical packings."""
+    return hashlib.sha256(np.ascontiguousarray(positions, dtype="<f8").tobytes()).hexdigest()
+
+
 def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "column",
               ranks: int = 1, threads: int = 1, timeout: float | None = None,
               progress: Callable[[str], None] | None = None, keep_files: bool = True,
-              everything: bool = False, preset: str = "standard") -> Path:
+              everything: bool = False, preset: str = "standard",
+              pour: str | os.PathLike | None = None) -> Path:
     """Validate, build, simulate, measure; write ``out_dir/record.nc``. Returns its path.
 
     Parameter or timestep errors raise before LAMMPS starts. A LAMMPS failure writes a
     record with status 'failed: ...' and NaN results; an interrupt or timeout writes none.
-    ``everything`` switches every effect on (the all-on baseline; benchmarks only);
-    ``preset`` names the numerics preset ``values`` were resolved with (the run id's hash
-    is relative to it, study.run_id).
+    ``everything`` switches every effect on (the all-on baseline; benchmarks only; it
+    pours inline); ``preset`` names the numerics preset ``values`` were resolved with (the
+    run id's hash is relative to it, study.run_id). With ``shared_pour`` on, a column,
+    rigid-ring or pedestal run starts from the pour record ``pour`` (its POUR_KEYS must
+    match), or, without one, pours first into ``out_dir/pour``.
     """
     progress = progress or (lambda s: print(s, file=sys.stderr, flush=True))
     p = params.validate(values, scene_kind)
-    sc = scene.build(scene_kind, p)
+    if scene_kind == "pour":
+        p = params.validate(params.pour_values(p), "pour")
+    out = Path(out_dir)
+    packing, pour_info = None, {}
+    if params.uses_shared_pour(p, scene_kind) and not everything:
+        if pour is None:
+            pour = run_scene(params.pour_values(p), out / "pour", scene_kind="pour",
+                             ranks=ranks, threads=threads, timeout=timeout,
+                             progress=progress, keep_files=keep_files)
+            pour_info["pour_protocol"] = "own"
+        try:
+            packing, more = load_pour(pour, p)
+            pour_info.update(more)
+        except RunFailed as exc:
+            return _failed_before_start(p, scene_kind, preset, out, str(exc), progress)
+        pour_info.setdefault("pour_protocol", "shared")
+    else:
+        pour_info["pour_protocol"] = "inline" if scene_kind in params.POURED_SCENES else ""
+    sc = scene.build(scene_kind, p, packing=packing)
     ts = timestep.choose(sc)
     dt = ts["dt"]
-    out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     rec_path = out / "record.nc"
     if rec_path.exists():
@@ -168,7 +230,7 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
     data, script, effect_names, t_total = lammps_input.build(sc, dt, everything)
     (work / "data.lmp").write_text(data)
     (work / "in.lmp").write_text(script)
-    label = study.run_id(scene_kind, p, preset)
+    label = study.pour_id(p) if scene_kind == "pour" else study.run_id(scene_kind, p, preset)
     progress(f"[{scene_kind} {label}] dt = {dt:.3g} s (limited by {ts['limited_by']}), "
              f"{len(sc.grains)} grains, {len(sc.loops.positions)} loop beads, "
              f"{len(sc.loops.heights)} loops, ranks {ranks}, threads {threads}; effects: "
@@ -208,10 +270,14 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
         "effects": effect_names,
         "all_effects_on": int(everything),
         "phase_start_times": starts,  # simulated time [s] at which each phase began
+        **{k: v for k, v in pour_info.items() if k not in ("pour_steps", "pour_wall_time")},
     }
     scal = {"dt": dt, "wall_time": wall, "core_seconds": wall * ranks * threads,
             "steps": steps, "n_loops": len(sc.loops.heights),
-            "n_beads": len(sc.loops.positions), "n_poured": len(sc.grains)}
+            "n_beads": len(sc.loops.positions),
+            "n_poured": packing.n_poured if packing is not None else len(sc.grains),
+            "pour_steps": pour_info.get("pour_steps", np.nan),
+            "pour_wall_time": pour_info.get("pour_wall_time", np.nan)}
     if sc.has_loops and scene_kind != "ring_compression":
         scal["N_S"] = p["H_i"] / (p["S_i"] * p["d"])
     if len(series["time"]):
@@ -223,7 +289,8 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
     status = "ok"
     arrays: dict = {}
     try:
-        if rc != 0 or not (work / "final.dump").exists():
+        last = "packing.dump" if scene_kind == "pour" else "final.dump"
+        if rc != 0 or not (work / last).exists():
             raise RunFailed(out_.explain(err, dt) or f"LAMMPS exited with code {rc}")
         res, arrays = _measure(sc, work, dt, series)
         scal.update(res)
@@ -250,7 +317,19 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
 def _measure(sc: scene.Scene, work: Path, dt: float, series: dict) -> tuple[dict, dict]:
     """Read what LAMMPS wrote and measure it: (scalars, arrays) for the record, including
     the final particles (and the trajectory, if one was dumped) so that figures and side
-    studies read the record, never the run's working files."""
+    studies read the record, never the run's working files. A pour keeps its packing at
+    full precision with velocities (what the runs that start from it read)."""
+    if sc.kind == "pour":
+        cols = out_.read_dump(work / "packing.dump")
+        xyz = np.column_stack([cols["x"], cols["y"], cols["z"]])
+        v = np.column_stack([cols["vx"], cols["vy"], cols["vz"]])
+        om = np.column_stack([cols["omegax"], cols["omegay"], cols["omegaz"]])
+        res = measure.packing(sc.params, sc.grain_mass, xyz, v, om)
+        return res, {"final_position": (("particle", "xyz"), xyz),
+                     "final_velocity": (("particle", "xyz"), v),
+                     "final_omega": (("particle", "xyz"), om),
+                     "particle_radius": ("particle", cols["radius"]),
+                     "particle_type": ("particle", np.full(len(xyz), scene.GRAIN))}
     fin_cols = out_.read_dump(work / "final.dump")
     fin = out_.particles(fin_cols)
     arrays = {"final_position": (("particle", "xyz"), fin["xyz"]),
@@ -273,6 +352,17 @@ def _measure(sc: scene.Scene, work: Path, dt: float, series: dict) -> tuple[dict
         out_.particles(out_.read_dump(work / "initial.dump")), fin,
         removed=int(gone[-1]) if len(gone) else 0, loop_com=(t * dt, z))
     return res, {**arrays, **more}
+
+
+def _failed_before_start(p: dict, kind: str, preset: str, out: Path, why: str,
+                         progress: Callable[[str], None]) -> Path:
+    """A run that cannot start (its pour failed): a record saying so, NaN results."""
+    label = study.run_id(kind, p, preset)
+    scal = {k: np.nan for k in record.REQUIRED[kind]}
+    attrs = {"run_id": label, "scene": kind, "preset": preset, "package_version": __version__,
+             **provenance.attrs(), "status": f"failed: {why}"}
+    progress(f"[{kind} {label}] failed: {why}")
+    return record.write(record.build(p, scal, None, {}, attrs), out / "record.nc")
 
 
 def run_script(script: str, workdir: str | os.PathLike, files: dict[str, str] | None = None,

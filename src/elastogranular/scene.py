@@ -3,8 +3,9 @@
 Scenes (SCENES): ``column`` (the paper's column with flexible loops), ``rigid_rings``
 (the same column with rigid acrylic-like rings), ``pedestal`` (the column on a pedestal
 of its own diameter), ``pile`` (no loops: the grains collapse into a heap) and
-``ring_compression`` (one loop, no grains). Which effects each simulates is decided in
-scenes.py.
+``ring_compression`` (one loop, no grains) and ``pour`` (the grains alone, poured inside
+the loops' inner radius and trimmed: the packing a column starts from when
+``shared_pour`` is on). Which effects each simulates is decided in scenes.py.
 
 Geometry (SI): the mold is a cylinder of inner radius R_mold on the floor z = 0. Loops
 are rings of beads of diameter h whose centre line has radius R_mold - h/2 (they lie
@@ -172,23 +173,43 @@ def no_loops() -> Loops:
                  np.zeros(0), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
 
-def build(kind: str, p: dict) -> Scene:
-    """A scene of ``kind`` (one of SCENES) from validated parameters (params.validate)."""
+@dataclass(frozen=True)
+class Packing:
+    """A settled, trimmed pour: grain centres, velocities and angular velocities (SI)."""
+
+    positions: np.ndarray  # (n, 3)
+    velocities: np.ndarray  # (n, 3)
+    omegas: np.ndarray  # (n, 3)
+    n_poured: int  # grains poured before the trim
+
+
+def build(kind: str, p: dict, packing: Packing | None = None) -> Scene:
+    """A scene of ``kind`` (one of SCENES) from validated parameters (params.validate).
+
+    With ``packing`` (a pour's result) the grains start there, at the pour's velocities,
+    instead of on the lattice: the scene then skips its own pour and trim."""
     if kind not in SCENES:
         raise ValueError(f"scene = {kind!r} is unknown; allowed: {list(SCENES)}")
     E, K_t, K_r = grain_stiffness(p)
     rigid = kind == "rigid_rings"
+    extras: dict = {}
     if kind == "ring_compression":
         grains = np.zeros((0, 3))
         loops = build_loops(p, heights=np.zeros(1))
+    elif packing is not None:
+        if kind not in ("column", "rigid_rings", "pedestal"):
+            raise ValueError(f"scene {kind!r} cannot start from a shared pour")
+        grains = np.asarray(packing.positions, float)
+        loops = build_loops(p, rigid=rigid)
+        extras = {"packing": packing}
     else:
         rng = np.random.default_rng(p["seed"])
         n = int(math.ceil(grains_needed(p) * p["fill_overfill"]))
         grains = grain_lattice(p, n, rng, inner=p["R_mold"] - (0 if kind == "pile" else p["h"]))
-        loops = no_loops() if kind == "pile" else build_loops(p, rigid=rigid)
+        loops = no_loops() if kind in ("pile", "pour") else build_loops(p, rigid=rigid)
     return Scene(kind=kind, params=dict(p), grains=grains, loops=loops,
                  grain_mass=p["rho_g"] * math.pi / 6 * p["d"] ** 3, E_contact=E, K_t=K_t,
-                 K_r=K_r, rigid_rings=rigid)
+                 K_r=K_r, rigid_rings=rigid, extras=extras)
 
 
 def build_column(p: dict) -> Scene:

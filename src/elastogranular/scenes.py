@@ -19,6 +19,14 @@ Column protocol (phases ``pour``, ``relax``, ``lift``, ``settle``):
 With drop_height > 0 the settled, filled column is raised and falls onto the floor inside
 the mold before the lift (the impact scene).
 
+Shared pour (``shared_pour``, the default): steps 1-2 run once, without loops, as the
+``pour`` scene (phases ``pour`` and ``trimmed``, a zero-step phase after the trim that
+writes the packing at full precision, packing.dump); every column, rigid-ring and
+pedestal run with that (mu, seed, geometry, grain numerics) then starts from it
+(phases ``relax``, ``lift``, ``settle``): the loops are placed around the packing and
+released with it. Without loops the pour wall at R_mold - h is all that holds the grains,
+as the held loops' inner surface is in the inline pour.
+
 Ring compression (Appendix B): one loop, no grains, no gravity, no walls; point loads
 raised level by level (phases ``load0``, ``load1``, ...) under viscous damping.
 """
@@ -51,9 +59,12 @@ def _grain_blocks(sc: Scene, dt: float, everything: bool) -> list:
     kind = sc.kind
     lift = p["lift_speed"] > 0
     post = ("relax", "lift", "settle")
+    poured = "packing" in sc.extras  # starts from a shared pour: no pour, no trim
     b = []
     if p["g"] > 0 or everything:
         b.append(gravity.gravity(p["g"]))
+    if kind == "pour":
+        return _pour_blocks(sc, b)
     b.append(contact.grain_contact(sc, beads=sc.has_loops, everything=everything))
     if kind == "pedestal":
         b.append(walls.pedestal(sc, everything))
@@ -64,17 +75,19 @@ def _grain_blocks(sc: Scene, dt: float, everything: bool) -> list:
             b.append(removal.fallen_grains(p["d"], output_steps(p, dt), p["seed"]))
     else:
         b.append(walls.floor(sc, everything))
-    inner = p["R_mold"] - (p["h"] if sc.has_loops else 0.0)
-    b.append(walls.pour_wall(sc, inner, everything=everything))
+    if not poured:
+        inner = p["R_mold"] - (p["h"] if sc.has_loops else 0.0)
+        b.append(walls.pour_wall(sc, inner, everything=everything))
     b.append(walls.mold_static(sc, everything=everything))
     if lift:
         b.append(walls.mold_lift(sc, everything))
     b.append(grains.grains(sc, _ke_bound(sc)))
-    if p["ke_rest"] > 0 or everything:
+    if (p["ke_rest"] > 0 or everything) and not poured:
         b.append(settle.pour_stop(p["ke_rest"]))
     if (p["ke_rest"] > 0 and p["settle_early_stop"]) or everything:
         b.append(settle.settle_stop(p["ke_rest"]))
-    b.append(grains.trim(p["H_i"], p["d"]))
+    if not poured:
+        b.append(grains.trim(p["H_i"], p["d"]))
     if p["drop_height"] > 0:
         b.append(grains.drop(p["drop_height"], "lift" if lift else "settle"))
     if sc.rigid_rings:
@@ -92,12 +105,26 @@ def _grain_blocks(sc: Scene, dt: float, everything: bool) -> list:
     return b
 
 
+def _pour_blocks(sc: Scene, b: list) -> list:
+    """The shared pour: grains fall inside the pour wall at R_mold - h onto the floor,
+    come to rest (or t_pour_max), are trimmed to H_i; the packing is written exactly."""
+    p = sc.params
+    b += [contact.grain_contact(sc, beads=False), walls.floor(sc),
+          walls.pour_wall(sc, p["R_mold"] - p["h"]), grains.grains(sc, _ke_bound(sc))]
+    if p["ke_rest"] > 0:
+        b.append(settle.pour_stop(p["ke_rest"]))
+    return b + [grains.trim(p["H_i"], p["d"], before="trimmed"), grains.packing("trimmed")]
+
+
 def _grain_phases(sc: Scene) -> list[Phase]:
     p = sc.params
     stop = p["ke_rest"] > 0
     rest = stop and p["settle_early_stop"]
-    ph = [Phase("pour", p["t_pour_max"], "poured" if stop else None),
-          Phase("relax", p["t_relax"])]
+    pour = Phase("pour", p["t_pour_max"], "poured" if stop else None)
+    if sc.kind == "pour":
+        return [pour, Phase("trimmed", 0.0)]
+    ph = [] if "packing" in sc.extras else [pour]
+    ph.append(Phase("relax", p["t_relax"]))
     if p["lift_speed"] > 0:
         ph.append(Phase("lift", walls.lift_time(p)))
     ph.append(Phase("settle", p["t_settle_max"], "rested" if rest else None))
@@ -153,4 +180,4 @@ def effects_and_phases(sc: Scene, dt: float, everything: bool = False):
 
 def boundary(sc: Scene) -> str:
     # Fixed floor (grains never go below z = 0) unless grains fall off a pedestal.
-    return "m m fm" if sc.kind in ("column", "rigid_rings", "pile") else "m m m"
+    return "m m fm" if sc.kind in ("column", "rigid_rings", "pile", "pour") else "m m m"

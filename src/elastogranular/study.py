@@ -28,7 +28,7 @@ GEOMETRY_KEYS = ("H_i", "R_mold", "d", "h")
 
 
 def _readable(scene: str, mu: float, B: float, S_i: float, seed: int) -> str:
-    if scene == "pile":
+    if scene in ("pile", "pour"):
         return f"mu{mu:.3f}_s{int(seed)}"
     if scene == "ring_compression":
         return f"B{B:.3e}"
@@ -58,6 +58,29 @@ def run_id(scene: str, p: dict, preset: str = "standard") -> str:
     return f"{rid}_{identity_hash(extra)}" if extra else rid
 
 
+def pour_id(p: dict) -> str:
+    """The id of the pour behind run ``p``: its (mu, seed) and a hash of its other POUR_KEYS
+    values that differ from the paper's defaults (presets do not enter: two presets with
+    the same grain numerics share their pours)."""
+    pv, base = params.pour_values(p), params.defaults()
+    extra = {k: pv[k] for k in params.POUR_KEYS
+             if k not in ("mu", "seed") and pv[k] != base[k]}
+    rid = _readable("pour", pv["mu"], 0.0, 0.0, pv["seed"])
+    return f"{rid}_{identity_hash(extra)}" if extra else rid
+
+
+def pour_blocks(p: dict) -> dict:
+    """The blocks a pour resolves from (config.resolve): its non-default POUR_KEYS only."""
+    pv, base = params.pour_values(p), params.defaults()
+    diff = {k: pv[k] for k in params.POUR_KEYS if k not in ("mu", "seed") and pv[k] != base[k]}
+    return {"preset": "standard",
+            "scene": {k: v for k, v in diff.items() if k in params.PHYSICS},
+            "numerics": {k: v for k, v in diff.items() if k in params.NUMERICS}}
+
+
+POURS = "pours"  # the shared pours' folder below the results folder (every study's)
+
+
 @dataclass(frozen=True)
 class Study:
     scene: str  # the scene its runs simulate
@@ -69,7 +92,8 @@ class Study:
 
 # Every study: its scene, its outputs and its figures. "main" is the config's grid:.
 STUDIES: dict[str, Study] = {
-    "main": Study("column", "gather", ("heights.nc", "critical_spacing.nc"),
+    "main": Study("column", "gather", ("heights.nc", "critical_spacing.nc",
+                                       "critical_spacing_table.md"),
                   ("heights_vs_spacings", "critical_vs_alpha", "sim_vs_theory",
                    "column_snapshots")),
     "rigid_rings": Study("rigid_rings", "gather", ("rigid_rings/heights.nc",
@@ -163,10 +187,21 @@ def _run(cfg: dict, study: str, scene: str, sweep: dict, blocks: dict, folder: s
         where = "grid" if study == "main" else study
         raise params.ParameterError(f"invalid {where} run {sweep}: {exc}") from None
     rid = run_id(scene, p, blocks["preset"])
+    pour = f"{POURS}/{pour_id(p)}" if params.uses_shared_pour(p, scene) else None
     return {"path": f"{folder}/{rid}", "run_id": rid, "study": study, "scene": scene,
             "preset": blocks["preset"], **{k: sweep.get(k) for k in params.SWEEP_KEYS},
             "blocks": blocks, "ranks": int(cfg["run"]["ranks"]),
-            "timeout_s": float(cfg["run"]["timeout_s"]), **extra}
+            "timeout_s": float(cfg["run"]["timeout_s"]), "pour": pour, **extra}
+
+
+def pour_run(run: dict) -> dict:
+    """The planned pour a planned run starts from (run["pour"] must be set)."""
+    p = config.resolve(run["blocks"], {k: run[k] for k in params.SWEEP_KEYS}, scene=run["scene"])
+    blocks = pour_blocks(p)
+    return {"path": run["pour"], "run_id": pour_id(p), "study": "pours", "scene": "pour",
+            "preset": "standard", "mu": p["mu"], "B": None, "S_i": None, "seed": p["seed"],
+            "blocks": blocks, "ranks": run["ranks"], "timeout_s": run["timeout_s"],
+            "pour": None}
 
 
 def plan_study(cfg: dict, name: str) -> list[dict]:
@@ -175,9 +210,9 @@ def plan_study(cfg: dict, name: str) -> list[dict]:
     s = STUDIES[name]
     keys = config.SCENE_KEYS[s.scene]
     if name == "main":
-        blocks = {"preset": cfg["preset"], "scene": cfg.get("scene", {}),
-                  "numerics": cfg.get("numerics", {})}
-        return [_run(cfg, name, s.scene, r, blocks, f"runs/{blocks['preset']}")
+        refine_settings(cfg)  # checked before any run starts
+        blocks = main_blocks(cfg)
+        return [_run(cfg, name, s.scene, r, blocks, f"runs/{blocks['preset']}", round=0)
                 for r in _sweep_rows({**block["grid"]}, keys)]
     if name == "accuracy_cost":
         return plan_accuracy(cfg, block)
@@ -197,6 +232,49 @@ def plan_study(cfg: dict, name: str) -> list[dict]:
     except params.ParameterError as exc:
         raise params.ParameterError(f"{name}: {exc}") from None
     return [_run(cfg, name, s.scene, r, b, f"{s.prefix}runs/{b['preset']}") for r in sweeps]
+
+
+def refine_settings(cfg: dict) -> dict | None:
+    """The refine: block (tolerance [d], max_rounds), or None for the fixed grid."""
+    r = cfg.get("refine") or None
+    if r is None:
+        return None
+    for k, lo, hi in (("tolerance", 0.01, 10.0), ("max_rounds", 0, 10)):
+        if k not in r or not lo <= r[k] <= hi:
+            raise params.ParameterError(f"refine.{k} = {r.get(k)!r}; allowed: {lo:g} <= "
+                                        f"refine.{k} <= {hi:g}")
+    return {"tolerance": float(r["tolerance"]), "max_rounds": int(r["max_rounds"])}
+
+
+def main_blocks(cfg: dict) -> dict:
+    return {"preset": cfg["preset"], "scene": cfg.get("scene", {}),
+            "numerics": cfg.get("numerics", {})}
+
+
+def plan_round(cfg: dict, points: list[dict], round_k: int) -> list[dict]:
+    """The main study's runs of refinement round ``round_k`` at ``points`` (mu, B, seed,
+    S_i): planned and checked like the start grid's (round 0)."""
+    b = main_blocks(cfg)
+    return [_run(cfg, "main", "column", {k: pt[k] for k in params.SWEEP_KEYS}, b,
+                 f"runs/{b['preset']}", round=round_k) for pt in points]
+
+
+def refine_round(cfg: dict, runs: list[dict], results: dict[str, dict], round_k: int
+                 ) -> dict:
+    """The state after round ``round_k``: every run so far (``runs``, each with its round),
+    the chains, and the runs of the next round (``next``; empty when ``done``).
+
+    ``results``: run path -> {ratio, status} of the runs so far (from their records)."""
+    from . import refine
+
+    rs = refine_settings(cfg)
+    rows = [{"mu": r["mu"], "B": r["B"], "seed": r["seed"], "S_i": r["S_i"],
+             "run_id": r["run_id"], **results[r["path"]]} for r in runs]
+    new, chains = refine.step(rows, float(cfg["fit"]["gamma"]), rs["tolerance"], round_k,
+                              rs["max_rounds"])
+    nxt = plan_round(cfg, new, round_k + 1)
+    return {"round": round_k, "runs": runs, "next": nxt, "chains": chains, "done": not nxt,
+            "tolerance": rs["tolerance"], "max_rounds": rs["max_rounds"]}
 
 
 def plan_accuracy(cfg: dict, block: dict) -> list[dict]:
@@ -247,8 +325,13 @@ def _check_pedestal(cfg: dict, runs: dict) -> None:
 
 
 def runs_table(studies: dict[str, list[dict]]) -> dict[str, dict]:
-    """Run folder -> run, over every study (what the one simulate rule looks up)."""
-    return {r["path"]: r for runs in studies.values() for r in runs}
+    """Run folder -> run, over every study and the pours they start from (what the one
+    simulate rule looks up)."""
+    table = {r["path"]: r for runs in studies.values() for r in runs}
+    for r in list(table.values()):
+        if r.get("pour") and r["pour"] not in table:
+            table[r["pour"]] = pour_run(r)
+    return table
 
 
 def cli_args(run: dict) -> str:

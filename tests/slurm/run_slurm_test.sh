@@ -94,7 +94,10 @@ import sys
 import numpy as np
 import xarray as xr
 a, b = (xr.open_dataset(p) for p in sys.argv[1:3])
-assert (b["status"].values == "ok").all(), b["status"].values
+# refined spacings: a seed not run at another seed's spacing is 'not run' in both
+assert np.isin(b["status"].values, ["ok", "not run"]).all(), b["status"].values
+assert (a["status"].values == b["status"].values).all()
+assert (a["round"].values == b["round"].values).all()
 np.testing.assert_array_equal(a["H_f"].values, b["H_f"].values)
 np.testing.assert_array_equal(a["H_i"].values, b["H_i"].values)
 print("SLURM outputs match the local run:", a["H_f_over_H_i"].values.ravel().round(3))

@@ -14,7 +14,8 @@ for _study in STUDIES:
             name:
                 f"gather{_sfx}"
             input:
-                listing(_study),
+                records=listing(_study),
+                refine=refine_input(_study),
             output:
                 _out[0],
             log:
@@ -28,10 +29,13 @@ for _study in STUDIES:
                 runtime=10,
             params:
                 provenance=provenance(_study),
+                refine=lambda wc, input: (
+                    f"--refine {input.refine}" if input.refine else ""
+                ),
             message:
                 f"gather the {_study} study's records into {{output}}"
             shell:
-                "elastogranular gather --records {input} "
+                "elastogranular gather --records {input.records} {params.refine} "
                 "--config-json '{params.provenance}' --out {output} > {log} 2>&1"
 
         rule:
@@ -54,12 +58,13 @@ for _study in STUDIES:
                 gamma=config["fit"]["gamma"],
                 min_points=config["fit"]["min_points"],
                 n_boot=config["fit"]["n_boot"],
+                level=config["fit"].get("level", 0.9),
             message:
                 "fit S_c of {input} (Appendix A, gamma = {params.gamma}) and the theory"
             shell:
                 "elastogranular fit --heights {input} --out {output} "
                 "--gamma {params.gamma} --min-points {params.min_points} "
-                "--n-boot {params.n_boot} > {log} 2>&1"
+                "--n-boot {params.n_boot} --level {params.level} > {log} 2>&1"
 
     else:
 
@@ -87,3 +92,27 @@ for _study in STUDIES:
             shell:
                 "elastogranular collect {params.kind} --records {input} "
                 "--config-json '{params.provenance}' --out {output} > {log} 2>&1"
+
+
+# The main study's S_c table (markdown; `elastogranular splice --mark critical-spacing-table`
+# puts it into the README).
+rule critical_spacing_table:
+    input:
+        critical=f"{RESULTS}/critical_spacing.nc",
+        heights=f"{RESULTS}/heights.nc",
+    output:
+        f"{RESULTS}/critical_spacing_table.md",
+    log:
+        f"{RESULTS}/logs/critical_spacing_table/critical_spacing_table.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/critical_spacing_table/critical_spacing_table.tsv"
+    localrule: True
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=5,
+    message:
+        "tabulate both S_c estimates of {input.critical}"
+    shell:
+        "elastogranular table --critical {input.critical} --heights {input.heights} "
+        "--out {output} > {log} 2>&1"

@@ -23,18 +23,82 @@ FIGURES = eg_study.study_figures(config, PLAN)
 FIGURE_CODE = Path(eg_figures.__file__).parent
 
 
+REFINE = eg_study.refine_settings(config)  # None: the fixed grid
+
+
 wildcard_constraints:
     path=r"[A-Za-z0-9_.+/-]+",
     study="|".join(STUDIES),
+    k=r"\d+",
+
+
+def run_of(path):
+    """The planned run (or pour) in folder ``path`` (the wildcard is a key, never parsed).
+    Refinement runs are planned by the refine checkpoints: they are read from its states.
+    """
+    if path not in RUNS:
+        for f in sorted(Path(RESULTS, "refine", "main").glob("round*.json")):
+            for r in json.loads(f.read_text())["next"]:
+                RUNS.setdefault(r["path"], r)
+    return RUNS[path]
+
+
+def refine_config():
+    """What the refine checkpoint plans from, as JSON (of fit: only gamma, which says
+    what stands; the bootstrap settings are the fit's alone)."""
+    keys = ("grid", "preset", "scene", "numerics", "run", "refine")
+    cfg = {k: config[k] for k in keys if k in config}
+    return json.dumps({**cfg, "fit": {"gamma": config["fit"]["gamma"]}}, sort_keys=True)
+
+
+def refine_state(k):
+    """Round k's state file (after its checkpoint has run)."""
+    return checkpoints.refine.get(k=k).output[0]
+
+
+def round_records(k):
+    """The records refinement round k reads: the grid's, then every round's new runs."""
+    if k == 0:
+        return [f"{RESULTS}/{r['path']}/record.nc" for r in PLAN["main"]]
+    st = json.loads(Path(refine_state(k - 1)).read_text())
+    return [f"{RESULTS}/{r['path']}/record.nc" for r in st["runs"] + st["next"]]
+
+
+def final_refine_state():
+    """The last round's state: the checkpoints are followed until every chain ended."""
+    k = 0
+    while True:
+        path = refine_state(k)
+        if json.loads(Path(path).read_text())["done"]:
+            return path
+        k += 1
 
 
 def run_field(key):
-    """Look a run's value up by its folder (the wildcard is a key, never parsed)."""
-    return lambda wc: RUNS[wc.path][key]
+    """Look a run's value up by its folder."""
+    return lambda wc: run_of(wc.path)[key]
+
+
+def pour_record(path):
+    """The shared pour's record a run starts from ([] if it pours inline, or is a pour)."""
+    pour = run_of(path).get("pour")
+    return f"{RESULTS}/{pour}/record.nc" if pour else []
 
 
 def records(study):
-    return [f"{RESULTS}/{r['path']}/record.nc" for r in PLAN[study]]
+    """A study's records (the refined main study: every round's, after the last round)."""
+    if study == "main" and REFINE is not None:
+        runs = json.loads(Path(final_refine_state()).read_text())["runs"]
+    else:
+        runs = PLAN[study]
+    return [f"{RESULTS}/{r['path']}/record.nc" for r in runs]
+
+
+def refine_input(study):
+    """gather's refinement state (rounds and chain ends): the main study's, if refined."""
+    if study == "main" and REFINE is not None:
+        return lambda wc: final_refine_state()
+    return []
 
 
 def listing(study):
@@ -58,6 +122,7 @@ def provenance(study):
             "numerics": config["numerics"],
             "block": block,
             "run": config["run"],
+            "refine": config.get("refine", False) if study == "main" else False,
         },
         sort_keys=True,
     )

@@ -1,24 +1,28 @@
 # Expensive stage: one LAMMPS run per planned run folder, for every study (main grid,
-# side studies, accuracy variants). Depends on no analysis code.
+# side studies, accuracy variants) and every shared pour (results/pours/<id>) they start
+# from. Depends on no analysis code.
 
 
 rule simulate:
+    input:
+        pour=lambda wc: pour_record(wc.path),
     output:
         record=f"{RESULTS}/{{path}}/record.nc",
     log:
         f"{RESULTS}/logs/simulate/{{path}}.log",
     benchmark:
         f"{RESULTS}/benchmarks/simulate/{{path}}.tsv"
-    threads: lambda wc: RUNS[wc.path]["ranks"]
+    threads: lambda wc: run_of(wc.path)["ranks"]
     resources:
         mem_mb=1500,
-        runtime=lambda wc: int(RUNS[wc.path]["timeout_s"]) // 60 + 1,
-        tasks=lambda wc: RUNS[wc.path]["ranks"],  # MPI ranks: SLURM --ntasks
+        runtime=lambda wc: int(run_of(wc.path)["timeout_s"]) // 60 + 1,
+        tasks=lambda wc: run_of(wc.path)["ranks"],  # MPI ranks: SLURM --ntasks
         cpus_per_task=1,
     params:
         scene=run_field("scene"),
-        sweep=lambda wc: eg_study.cli_args(RUNS[wc.path]),
-        blocks=lambda wc: json.dumps(RUNS[wc.path]["blocks"], sort_keys=True),
+        sweep=lambda wc: eg_study.cli_args(run_of(wc.path)),
+        blocks=lambda wc: json.dumps(run_of(wc.path)["blocks"], sort_keys=True),
+        pour=lambda wc, input: f"--pour {input.pour}" if input.pour else "",
         ranks=run_field("ranks"),
         timeout=run_field("timeout_s"),
         out=lambda wc, output: str(Path(output.record).parent),
@@ -26,7 +30,7 @@ rule simulate:
         "simulate {wildcards.path}"
     shell:
         "elastogranular run --scene {params.scene} {params.sweep} "
-        "--config-json '{params.blocks}' --ranks {params.ranks} "
+        "--config-json '{params.blocks}' {params.pour} --ranks {params.ranks} "
         "--timeout {params.timeout} --out {params.out} > {log} 2>&1"
 
 

@@ -241,6 +241,9 @@ properties:
         description: grains poured / grains needed to reach H_i [1] (default 1.3)
         minimum: 1.0
         maximum: 3.0
+      shared_pour:
+        type: boolean
+        description: "pour the grains once per (mu, seed, geometry, grain numerics) without loops and start every loop spacing and loop, lift or settle variant from that packing (a paired design); false = pour around the held loops in every run (column, rigid_rings, pedestal; a pile always pours in its own run) (default True)"
       output_every:
         type: number
         description: time-series cadence (not part of identity) [s] (default 0.01)
@@ -289,6 +292,35 @@ properties:
         minimum: 0
         default: 400
         description: seed-bootstrap resamples
+      level:
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 0.9
+        description: confidence level of the S_c intervals (seed bootstrap) [1]
+  refine:
+    description: 'adaptive refinement of S_i per (mu, B, seed): the grid''s S_i are the start
+      spacings; each round bisects every seed''s bracket (largest standing spacing below its
+      first collapsed one, H_f/H_i >= gamma) until narrower than tolerance or max_rounds.
+      false: the fixed grid'
+    default: false
+    oneOf:
+      - type: boolean
+        enum: [false]
+      - type: object
+        additionalProperties: false
+        required: [tolerance, max_rounds]
+        properties:
+          tolerance:
+            type: number
+            minimum: 0.01
+            maximum: 10
+            description: stop once a seed's bracket is narrower than this [d]
+          max_rounds:
+            type: integer
+            minimum: 0
+            maximum: 10
+            description: bisection rounds after the start grid [1]
   figures:
     type: object
     additionalProperties: false

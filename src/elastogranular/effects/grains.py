@@ -69,3 +69,12 @@ def trajectory(every: int, mol: bool = True) -> Block:
     cols = "id type mol x y z radius" if mol else "id type x y z radius"
     return Block("trajectory", setup=(f"dump traj all custom {every} traj.dump {cols}",
                                       "dump_modify traj sort id"))
+
+
+def packing(after: str) -> Block:
+    """The pour's result at full precision (packing.dump, sorted by id): a column that
+    starts from it sees the very grain positions and velocities the pour ended with."""
+    return Block("packing", actions=((f"after:{after}",
+                                      "write_dump grains custom packing.dump id x y z vx vy vz "
+                                      "omegax omegay omegaz radius modify sort id format float "
+                                      "%.17g"),))

@@ -1,4 +1,7 @@
-"""S_c/d vs alpha coloured by B/rho, with the theory's friction and bending branches."""
+"""S_c/d vs alpha coloured by B/rho, with the theory's friction and bending branches.
+
+Both estimates: the transition (diamonds) and Appendix A (open circles), with their
+seed-bootstrap intervals; a bound is an arrow from the bound."""
 
 from __future__ import annotations
 
@@ -31,11 +34,12 @@ def render(out, style, heights=None, critical=None):
         ax.plot(a_line, th["S_c_B_over_d"], "-", lw=0.8, color=col,
                 label=f"$S_c^B$, B = {B:.3g} J" if len(Bs) <= 3 else None)
         sub = c.sel(B=B)
-        y = sub["S_c_over_d"].values
-        lo = y - sub["S_c_over_d_sigma"].values
-        hi = y + sub["S_c_over_d_sigma"].values
-        ax.errorbar(sub["alpha"].values, y, yerr=[y - lo, hi - y], fmt="D", ms=4, color=col,
-                    mec="k", mew=0.4, capsize=1.5, lw=0.8)
+        a = sub["alpha"].values
+        first = B == Bs[0]
+        st.draw_estimate(ax, a - 0.4, st.estimate(sub, "transition"), color=col, marker="D",
+                         label="transition" if first else None)
+        st.draw_estimate(ax, a + 0.4, st.estimate(sub, "fit"), color=col, marker="o",
+                         filled=False, label="Appendix A" if first else None)
     sm = st.plt.cm.ScalarMappable(norm=norm, cmap=cmap)
     fig.colorbar(sm, ax=ax, label=r"$B/\rho$ (J m$^3$ kg$^{-1}$)")
     ax.set_xlabel(r"$\alpha = \arctan\mu$ (degrees)")

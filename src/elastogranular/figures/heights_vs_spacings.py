@@ -1,4 +1,6 @@
-"""H_f/H_i vs N_S per (mu, B) with the Appendix-A fit and the gamma line (paper's Fig. 6)."""
+"""H_f/H_i vs N_S per (mu, B) with the Appendix-A fit and the gamma line (paper's Fig. 6).
+
+Stars: the transition S_c (as N_S = H_i/S_c at gamma) with its interval."""
 
 from __future__ import annotations
 
@@ -35,6 +37,15 @@ def render(out, style, heights=None, critical=None):
                 x_end = min((gamma - a) / b, 2 * np.nanmax(x))
                 xs = np.linspace(np.nanmin(x[collapsed]), x_end, 20)
                 ax.plot(xs, a + b * xs, "-", color=col, lw=1)
+            # The transition S_c as N_S at gamma, with its interval (a star on the line).
+            tr = float(cc["S_c_transition_over_d"])
+            if np.isfinite(tr):
+                H_d = np.nanmean(sub["N_S"].values * sub["S_i"].values[:, None])
+                lo, hi = (float(cc[f"S_c_transition_{k}_over_d"]) for k in ("lo", "hi"))
+                xerr = [[H_d / tr - H_d / hi], [H_d / lo - H_d / tr]] if np.isfinite(lo) else None
+                ax.errorbar([H_d / tr], [gamma], xerr=xerr, fmt="*", ms=6, color=col,
+                            mec="k", mew=0.3, capsize=1.5, lw=0.8,
+                            label="transition $S_c$" if i == 0 and j == 0 else None)
         ax.axhline(gamma, color="k", ls="--", lw=0.8)
         ax.text(0.02, gamma + 0.02, f"$\\gamma$ = {gamma:g}", transform=ax.get_yaxis_transform(),
                 fontsize=s["font_size"] - 1)

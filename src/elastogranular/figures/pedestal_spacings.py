@@ -1,7 +1,8 @@
 """Columns on a pedestal with S_i > S_c: loop spacing / S_c vs time (the paper's Fig. 5b).
 
-S_c is the fitted critical spacing of the main study (critical_spacing.nc) at the same
-mu and B; lines are the mean (solid) and median (dashed) spacing of adjacent loops.
+S_c is the main study's transition estimate (critical_spacing.nc) at the same mu and B
+(the Appendix-A fit where the transition is only a bound); lines are the mean (solid)
+and median (dashed) spacing of adjacent loops.
 """
 
 from __future__ import annotations
@@ -20,7 +21,9 @@ def render(out, style, data, critical):
     mus = np.unique(ds["mu"].values)
     for k, run in enumerate(ds["run"].values):
         mu, B = float(ds["mu"][k]), float(ds["B"][k])
-        S_c = float(c["S_c_over_d"].sel(mu=mu, B=B, method="nearest"))
+        cc = c.sel(mu=mu, B=B, method="nearest")
+        S_c = float(cc["S_c_transition_over_d"])
+        S_c = S_c if np.isfinite(S_c) else float(cc["S_c_over_d"])
         col = f"C{int(np.searchsorted(mus, mu))}"
         t = ds["time"].values[k]
         lab = f"$\\mu$={mu:g} ($S_c$={S_c:.2f}d)" if run == ds["run"].values[

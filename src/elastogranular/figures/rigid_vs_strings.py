@@ -1,4 +1,6 @@
-"""S_c/d vs alpha for flexible strings and rigid rings (the paper's Fig. 2c squares)."""
+"""S_c/d vs alpha for flexible strings and rigid rings (the paper's Fig. 2c squares).
+
+The transition estimate with its seed-bootstrap interval; bounds as arrows."""
 
 from __future__ import annotations
 
@@ -15,12 +17,12 @@ def render(out, style, critical, rigid):
         c = xr.load_dataset(path)
         a = np.degrees(np.arctan(c["mu"].values))
         for j, B in enumerate(c["B"].values):
-            y = c["S_c_over_d"].values[:, j]
-            e = c["S_c_over_d_sigma"].values[:, j]
             name = lab if np.isinf(B) else f"{lab}, B = {B:g} J"
-            ax.errorbar(a, y, yerr=e, fmt=mk, ms=4, capsize=1.5, lw=0.8, label=name)
+            col = ("C0" if mk == "o" else "C3") if j == 0 else f"C{(j + 4) % 10}"
+            st.draw_estimate(ax, a, st.estimate(c.isel(B=j), "transition"), color=col,
+                             marker=mk, label=name + " (transition)")
             th = c["theory_S_c_over_d"].values[:, j]
-            ax.plot(a, th, ls="--", lw=0.7, color=ax.lines[-1].get_color())
+            ax.plot(a, th, ls="--", lw=0.7, color=col)
     ax.set_xlabel(r"$\alpha=\arctan\mu$ [deg]")
     ax.set_ylabel(r"$S_c/d$ (theory dashed)")
     ax.set_ylim(0, None)

@@ -1,4 +1,7 @@
-"""Simulated S_c/d vs theory S_c/d, y = x line, filled by controlling branch (Fig. 4f)."""
+"""Simulated S_c/d vs theory S_c/d, y = x line, filled by controlling branch.
+
+The paper's Fig. 4f plots experiments; this plots the simulations: both estimates with
+their intervals, bounds as arrows."""
 
 from __future__ import annotations
 
@@ -13,17 +16,21 @@ def render(out, style, heights=None, critical=None):
     c = xr.load_dataset(critical)
     fig, ax = st.figure(s)
     x = c["theory_S_c_over_d"].values.ravel()
-    y = c["S_c_over_d"].values.ravel()
-    e = c["S_c_over_d_sigma"].values.ravel()
     br = c["theory_branch"].values.ravel()
     beta = np.broadcast_to(c["beta_he"].values, c["S_c_over_d"].shape).ravel()
-    for name, filled in (("friction", True), ("bending", False)):
-        m = br == name
-        if m.any():
-            ax.errorbar(x[m], y[m], yerr=e[m], fmt="o", ms=4, mfc="C0" if filled else "white",
-                        mec="C0", color="C0", capsize=1.5, lw=0.8, label=f"{name} controlled")
-    finite = np.isfinite(np.concatenate([x, y]))
-    top = 1.15 * np.nanmax(np.concatenate([x, y])[finite]) if finite.any() else 2.0
+    ys = [x]
+    for which, col, mk in (("transition", "C0", "D"), ("fit", "C1", "o")):
+        e = {k: (np.ravel(v) if k != "label" else v) for k, v in st.estimate(c, which).items()}
+        ys += [e["value"], e["hi"], e["bound_value"]]
+        for name, filled in (("friction", True), ("bending", False)):
+            m = br == name
+            if m.any():
+                st.draw_estimate(ax, x[m], {k: (v[m] if k != "label" else v)
+                                            for k, v in e.items()}, color=col, marker=mk,
+                                 filled=filled, label=f"{e['label']}, {name} controlled")
+    allv = np.concatenate(ys)
+    finite = np.isfinite(allv)
+    top = 1.15 * np.nanmax(allv[finite]) if finite.any() else 2.0
     ax.plot([0, top], [0, top], "k--", lw=0.8, label="$y=x$")
     ax.set_xlim(0, top)
     ax.set_ylim(0, top)

@@ -29,3 +29,43 @@ def save(fig, out: str, s: dict) -> None:
     fig.savefig(f"{out}.png", dpi=s["dpi"])
     fig.savefig(f"{out}.pdf")
     plt.close(fig)
+
+
+# The two S_c estimates of critical_spacing.nc: value, interval ends, bound and its value.
+ESTIMATES = {
+    "transition": ("S_c_transition_over_d", "S_c_transition_lo_over_d",
+                   "S_c_transition_hi_over_d", "S_c_transition_bound",
+                   "S_c_transition_bound_over_d", "transition (seed brackets)"),
+    "fit": ("S_c_over_d", "S_c_over_d_boot_lo", "S_c_over_d_boot_hi", "S_c_bound",
+            "S_c_bound_over_d", "Appendix A (fit)"),
+}
+
+
+def estimate(c, which: str, sel: dict | None = None) -> dict:
+    """One estimate's arrays from a critical_spacing dataset (optionally a selection)."""
+    c = c.sel(sel) if sel else c
+    v, lo, hi, bound, bval, label = ESTIMATES[which]
+    return {"value": c[v].values, "lo": c[lo].values, "hi": c[hi].values,
+            "bound": c[bound].values.astype(str), "bound_value": c[bval].values, "label": label}
+
+
+def draw_estimate(ax, x, e: dict, *, color, marker="o", filled=True, label=None, ms=4):
+    """Values with their interval; bounds as arrows from the bound ('<' down, '>' up)."""
+    import numpy as np
+
+    x = np.ravel(x)
+    v, lo, hi = (np.ravel(e[k]) for k in ("value", "lo", "hi"))
+    bound, bval = np.ravel(e["bound"]), np.ravel(e["bound_value"])
+    ok = np.isfinite(v)
+    err = np.vstack([np.where(np.isfinite(lo), v - lo, 0), np.where(np.isfinite(hi), hi - v, 0)])
+    mfc = color if filled else "white"
+    if ok.any():
+        ax.errorbar(x[ok], v[ok], yerr=err[:, ok], fmt=marker, ms=ms, color=color, mfc=mfc,
+                    mec=color, capsize=1.5, lw=0.8, label=label)
+        label = None
+    for k in np.flatnonzero(~ok & np.isin(bound, ["<", ">"]) & np.isfinite(bval)):
+        dy = -0.25 if bound[k] == "<" else 0.25
+        ax.plot(x[k], bval[k], "_", ms=7, color=color, label=label)
+        ax.annotate("", xy=(x[k], bval[k] + dy), xytext=(x[k], bval[k]),
+                    arrowprops={"arrowstyle": "->", "color": color, "lw": 0.9})
+        label = None

@@ -1,0 +1,143 @@
+"""Adaptive refinement of the loop spacing, and the transition estimate of S_c. Pure.
+
+A chain is one (mu, B, seed): the spacings its columns were run at and how each ended.
+Its bracket is where that packing switches from standing (H_f/H_i >= gamma) to collapsed:
+``hi`` is the smallest spacing at which it collapsed, ``lo`` the largest spacing below
+``hi`` at which it stood. A seed that stands again above ``hi`` is non-monotone (packing
+noise near S_c); it is flagged and its lowest switch is the one bracketed. A seed that
+collapses at its smallest spacing is censored below (S_c < S_min), one that stands at
+every spacing censored above (S_c > S_max): bounds, never values.
+
+``step`` plans one bisection round: each chain whose bracket is wider than the tolerance
+gets its midpoint; a chain ends (with its reason) once converged, censored, out of
+rounds, or when one of its runs failed (the run's status is named). Every round halves
+each open bracket, so a chain ends after at most log2(width/tolerance) rounds.
+
+``transition`` is the ensemble estimate: S_c as the mean over seeds of each seed's
+crossing, the crossing of a seed drawn uniformly inside its bracket; its interval is a
+seed bootstrap (seeds resampled with replacement, each crossing redrawn in its bracket),
+so it carries both the packing noise and the bracket's resolution. A mean of per-seed
+crossings is used rather than a fitted probability of standing because the chains
+bracket each packing's own switch directly (paired spacings on one pour); a logistic
+fit would need many spacings per seed near S_c to constrain its width.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+KINDS = ("bracket", "all_stand", "all_fall", "no_data")
+
+
+def bracket(S, ratio, gamma: float = 0.9) -> dict:
+    """One seed's switch from standing to collapsed (see the module docstring).
+
+    ``S`` spacings [d] and ``ratio`` H_f/H_i (NaN: not run or failed, ignored). Returns
+    lo, hi (NaN where censored), kind (KINDS) and non_monotone."""
+    S, ratio = np.asarray(S, float), np.asarray(ratio, float)
+    ok = np.isfinite(S) & np.isfinite(ratio)
+    S, ratio = S[ok], ratio[ok]
+    out = {"lo": np.nan, "hi": np.nan, "kind": "no_data", "non_monotone": False}
+    if len(S) == 0:
+        return out
+    stand = ratio >= gamma
+    if stand.all():
+        return {**out, "lo": float(S.max()), "kind": "all_stand"}
+    first_fall = float(S[~stand].min())
+    out["non_monotone"] = bool((stand & (S > first_fall)).any())
+    below = stand & (S < first_fall)
+    if not below.any():
+        return {**out, "hi": first_fall, "kind": "all_fall"}
+    return {**out, "lo": float(S[below].max()), "hi": first_fall, "kind": "bracket"}
+
+
+def _chain_end(b: dict, tolerance: float, failed: str) -> str:
+    if failed:
+        return f"stopped: {failed}"
+    if b["kind"] == "no_data":
+        return "stopped: no run of this seed finished"
+    if b["kind"] == "all_stand":
+        return f"bound: stands at every sampled spacing (S_c > {b['lo']:g} d)"
+    if b["kind"] == "all_fall":
+        return f"bound: collapses at the smallest sampled spacing (S_c < {b['hi']:g} d)"
+    width = b["hi"] - b["lo"]
+    if width <= tolerance + 1e-9:
+        return f"converged: bracket {b['lo']:g}-{b['hi']:g} d"
+    return ""
+
+
+def step(rows: list[dict], gamma: float, tolerance: float, round_k: int, max_rounds: int
+         ) -> tuple[list[dict], list[dict]]:
+    """One refinement round from the runs so far.
+
+    ``rows``: one per run, with mu, B, seed, S_i [d], ratio (H_f/H_i), status and run_id.
+    Returns (new runs: mu, B, seed, S_i of round ``round_k + 1``; chains: mu, B, seed, lo,
+    hi, kind, non_monotone, n_runs and ``end``, '' while the chain goes on)."""
+    keys = sorted({(r["mu"], r["B"], r["seed"]) for r in rows})
+    new, chains = [], []
+    for mu, B, seed in keys:
+        mine = [r for r in rows if (r["mu"], r["B"], r["seed"]) == (mu, B, seed)]
+        bad = [r for r in mine if r["status"] != "ok"]
+        failed = f"run {bad[0]['run_id']} {bad[0]['status']}" if bad else ""
+        b = bracket([r["S_i"] for r in mine],
+                    [r["ratio"] if r["status"] == "ok" else np.nan for r in mine], gamma)
+        end = _chain_end(b, tolerance, failed)
+        if not end:
+            mid = round((b["lo"] + b["hi"]) / 2, 3)
+            if round_k >= max_rounds:
+                end = f"max_rounds ({max_rounds}) reached: bracket {b['lo']:g}-{b['hi']:g} d"
+            elif mid in (b["lo"], b["hi"]) or any(abs(r["S_i"] - mid) < 5e-4 for r in mine):
+                end = f"converged: bracket {b['lo']:g}-{b['hi']:g} d at the id precision"
+            else:
+                new.append({"mu": mu, "B": B, "seed": seed, "S_i": mid})
+        chains.append({"mu": mu, "B": B, "seed": seed, **b, "n_runs": len(mine), "end": end})
+    return new, chains
+
+
+def transition(S, ratio, seed, gamma: float = 0.9, n_boot: int = 400, level: float = 0.9,
+               rng_seed: int = 0) -> dict:
+    """The ensemble transition estimate of S_c/d over seeds (see the module docstring).
+
+    Flat arrays over runs: spacing ``S`` [d], ``ratio`` (NaN: not run), ``seed``. Returns
+    S_c (mean of bracket midpoints), lo/hi (the ``level`` seed-bootstrap interval),
+    bound ('<', '>' or '') and bound_value, n_seeds, n_bracketed, n_non_monotone, reason
+    (why S_c is NaN)."""
+    S, ratio, seed = (np.asarray(x) for x in (S, ratio, seed))
+    seeds = [s for s in np.unique(seed) if np.isfinite(ratio[seed == s]).any()]
+    br = [bracket(S[seed == s], ratio[seed == s], gamma) for s in seeds]
+    out = {"S_c": np.nan, "lo": np.nan, "hi": np.nan, "bound": "", "bound_value": np.nan,
+           "n_seeds": len(br), "n_bracketed": sum(b["kind"] == "bracket" for b in br),
+           "n_non_monotone": sum(b["non_monotone"] for b in br), "reason": ""}
+    if not br:
+        return {**out, "reason": "no finished runs"}
+    kinds = {b["kind"] for b in br}
+    # Per-seed limits of the crossing: [lo, hi], censored seeds open on one side.
+    lo = np.array([b["lo"] for b in br])
+    hi = np.array([b["hi"] for b in br])
+    rng = np.random.default_rng(rng_seed)
+    q = ((1 - level) / 2, (1 + level) / 2)
+    if "all_fall" in kinds and "all_stand" in kinds:
+        return {**out, "reason": "seeds censored on both sides (some stand at every spacing, "
+                                 "some collapse at the smallest)"}
+    if kinds & {"all_fall", "all_stand"}:
+        # The mean crossing is bounded by the mean of the seeds' limits on the open side.
+        upper = "all_fall" in kinds
+        lim = hi if upper else lo
+        boot = [lim[rng.integers(0, len(lim), len(lim))].mean() for _ in range(n_boot)]
+        val = float(np.quantile(boot, q[1] if upper else q[0])) if len(lim) > 1 else float(
+            lim[0])
+        n_cens = sum(b["kind"] in ("all_fall", "all_stand") for b in br)
+        return {**out, "bound": "<" if upper else ">", "bound_value": val,
+                "reason": f"{n_cens} of {len(br)} seeds "
+                          f"{'collapse at the smallest' if upper else 'stand at every'} "
+                          "sampled spacing: a bound"}
+    mids = (lo + hi) / 2
+    out["S_c"] = float(mids.mean())
+    if len(br) < 2:
+        return {**out, "reason": "one seed: no seed spread for an interval"}
+    boot = np.empty(n_boot)
+    for i in range(n_boot):
+        k = rng.integers(0, len(br), len(br))
+        boot[i] = rng.uniform(lo[k], hi[k]).mean()
+    out["lo"], out["hi"] = (float(x) for x in np.quantile(boot, q))
+    return out
