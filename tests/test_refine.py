@@ -123,3 +123,16 @@ def test_plan_round_makes_checked_runs_on_the_shared_pour():
     bad = merged(edit=lambda c: c.update(refine={"tolerance": 0.001, "max_rounds": 3}))
     with pytest.raises(study.params.ParameterError, match="refine.tolerance"):
         study.plan(bad)
+
+
+def test_a_marginal_point_does_not_move_the_switch():
+    # Settled to just under gamma at the smallest spacing, yet stands at 1.0 and 1.5 d.
+    b = refine.bracket([0.5, 1.0, 1.5, 2.0, 3.0], [0.8999, 0.93, 0.91, 0.48, 0.44])
+    assert (b["kind"], b["lo"], b["hi"], b["non_monotone"]) == ("bracket", 1.5, 2.0, True)
+    # Barely stands at a large spacing above a clear collapse: the switch stays low.
+    b = refine.bracket([1.5, 1.625, 1.75, 2.0, 2.5, 3.0], [0.99, 0.96, 0.80, 0.897, 0.91, 0.76])
+    assert (b["kind"], b["lo"], b["hi"]) == ("bracket", 1.625, 1.75)
+    # A clean collapse everywhere, and a clean stand everywhere, are censored.
+    assert refine.bracket([0.5, 1.0], [0.85, 0.3])["kind"] == "all_fall"
+    assert refine.bracket([0.5, 1.0], [0.95, 0.92])["kind"] == "all_stand"
+    assert not refine.bracket([0.5, 1.0, 2.0], [0.95, 0.92, 0.5])["non_monotone"]

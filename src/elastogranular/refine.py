@@ -2,11 +2,13 @@
 
 A chain is one (mu, B, seed): the spacings its columns were run at and how each ended.
 Its bracket is where that packing switches from standing (H_f/H_i >= gamma) to collapsed:
-``hi`` is the smallest spacing at which it collapsed, ``lo`` the largest spacing below
-``hi`` at which it stood. A seed that stands again above ``hi`` is non-monotone (packing
-noise near S_c); it is flagged and its lowest switch is the one bracketed. A seed that
-collapses at its smallest spacing is censored below (S_c < S_min), one that stands at
-every spacing censored above (S_c > S_max): bounds, never values.
+the two neighbouring sampled spacings between which a step (stand below, collapse above)
+contradicts the data least, contradictions weighted by their distance from gamma (see
+``bracket``). A seed with any point on the wrong side of its switch is non-monotone
+(packing noise near S_c, or a standing column that settled to just under gamma); it is
+flagged. A seed whose switch lies below its smallest spacing is censored below
+(S_c < S_min), one whose switch lies above its largest censored above (S_c > S_max):
+bounds, never values.
 
 ``step`` plans one bisection round: each chain whose bracket is wider than the tolerance
 gets its midpoint; a chain ends (with its reason) once converged, censored, out of
@@ -32,23 +34,35 @@ KINDS = ("bracket", "all_stand", "all_fall", "no_data")
 def bracket(S, ratio, gamma: float = 0.9) -> dict:
     """One seed's switch from standing to collapsed (see the module docstring).
 
-    ``S`` spacings [d] and ``ratio`` H_f/H_i (NaN: not run or failed, ignored). Returns
-    lo, hi (NaN where censored), kind (KINDS) and non_monotone."""
+    ``S`` spacings [d] and ``ratio`` H_f/H_i (NaN: not run or failed, ignored). The switch
+    is the step function (stand below, collapse above) that the data contradict least: of
+    every threshold between neighbouring sampled spacings (or below all, or above all),
+    the one whose contradicting points lie closest to gamma in total, sum |ratio - gamma|
+    (the lowest such threshold on a tie). A column that settled to just under gamma at a
+    small spacing, or one that barely stood at a large one, thus does not move the switch.
+    Returns lo, hi (the sampled spacings either side; NaN where censored), kind (KINDS)
+    and non_monotone (some point contradicts the chosen switch)."""
     S, ratio = np.asarray(S, float), np.asarray(ratio, float)
     ok = np.isfinite(S) & np.isfinite(ratio)
-    S, ratio = S[ok], ratio[ok]
+    order = np.argsort(S[ok], kind="stable")
+    S, ratio = S[ok][order], ratio[ok][order]
     out = {"lo": np.nan, "hi": np.nan, "kind": "no_data", "non_monotone": False}
-    if len(S) == 0:
+    n = len(S)
+    if n == 0:
         return out
     stand = ratio >= gamma
-    if stand.all():
-        return {**out, "lo": float(S.max()), "kind": "all_stand"}
-    first_fall = float(S[~stand].min())
-    out["non_monotone"] = bool((stand & (S > first_fall)).any())
-    below = stand & (S < first_fall)
-    if not below.any():
-        return {**out, "hi": first_fall, "kind": "all_fall"}
-    return {**out, "lo": float(S[below].max()), "hi": first_fall, "kind": "bracket"}
+    margin = np.abs(ratio - gamma)
+    # cost[k]: threshold between S[k-1] and S[k]; points below it should stand, above fall
+    fall_below = np.concatenate([[0.0], np.cumsum(np.where(~stand, margin, 0.0))])
+    stand_above = np.concatenate([np.cumsum(np.where(stand, margin, 0.0)[::-1])[::-1], [0.0]])
+    cost = fall_below + stand_above
+    k = int(np.argmin(cost))
+    out["non_monotone"] = bool(cost[k] > 0)
+    if k == 0:
+        return {**out, "hi": float(S[0]), "kind": "all_fall"}
+    if k == n:
+        return {**out, "lo": float(S[-1]), "kind": "all_stand"}
+    return {**out, "lo": float(S[k - 1]), "hi": float(S[k]), "kind": "bracket"}
 
 
 def _chain_end(b: dict, tolerance: float, failed: str) -> str:
