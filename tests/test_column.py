@@ -64,7 +64,8 @@ def test_loop_beads_do_not_spin(standing):
 
 
 def test_blown_up_run_is_marked_failed_not_complete(tmp_path, small):
-    ds = run(tmp_path, "boom", **small, mu=0.5, S_i=1.0, seed=1, dt=2e-4, dt_override=True)
+    ds = run(tmp_path, "boom", **small, mu=0.5, S_i=1.0, seed=1, dt=2e-4, dt_override=True,
+             shared_pour=False)  # inline: this run's own monitors stop it
     assert ds.attrs["status"].startswith("failed")
     assert "health check health_ke" in ds.attrs["status"]  # names what broke
     assert np.isnan(float(ds["H_f"])) and np.isnan(float(ds["H_f_over_H_i"]))

@@ -42,13 +42,22 @@ def test_too_soft_string_is_stopped_by_the_strain_monitor(tmp_path):
     assert np.isnan(float(ds["H_f"]))
 
 
+# dt is a pour key: with a shared pour, the pour would blow up first (and the run say so,
+# test_column); inline, the whole protocol's monitors are under test.
 def test_too_large_dt_is_stopped_by_a_health_monitor(tmp_path):
-    ds = run(tmp_path, **BASE, dt=1e-4, dt_override=True)
+    ds = run(tmp_path, **BASE, dt=1e-4, dt_override=True, shared_pour=False)
     assert ds.attrs["status"].startswith("failed: health check health_"), ds.attrs["status"]
     assert ds.attrs["dt_override"] == 1
 
 
 def test_far_too_large_dt_fails_loudly(tmp_path):
-    ds = run(tmp_path, **BASE, dt=4e-4, dt_override=True)
+    ds = run(tmp_path, **BASE, dt=4e-4, dt_override=True, shared_pour=False)
     assert ds.attrs["status"].startswith(("failed: health check", "failed: numerical blow-up"))
     assert ds.attrs["dt_override"] == 1
+
+
+def test_a_blown_up_shared_pour_fails_its_run_and_says_so(tmp_path):
+    ds = run(tmp_path, **BASE, dt=1e-4, dt_override=True)
+    status = ds.attrs["status"]
+    assert status.startswith("failed: its pour mu") and "health check health_" in status
+    assert ds.attrs["pour_protocol"] == "own" and np.isnan(float(ds["H_f"]))

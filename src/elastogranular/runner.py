@@ -212,7 +212,8 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
             packing, more = load_pour(pour, p)
             pour_info.update(more)
         except RunFailed as exc:
-            return _failed_before_start(p, scene_kind, preset, out, str(exc), progress)
+            return _failed_before_start(p, scene_kind, preset, out, str(exc), progress,
+                                        {**pour_info, "pour_record": str(pour)})
         pour_info.setdefault("pour_protocol", "shared")
     else:
         pour_info["pour_protocol"] = "inline" if scene_kind in params.POURED_SCENES else ""
@@ -355,12 +356,12 @@ def _measure(sc: scene.Scene, work: Path, dt: float, series: dict) -> tuple[dict
 
 
 def _failed_before_start(p: dict, kind: str, preset: str, out: Path, why: str,
-                         progress: Callable[[str], None]) -> Path:
+                         progress: Callable[[str], None], extra: dict) -> Path:
     """A run that cannot start (its pour failed): a record saying so, NaN results."""
     label = study.run_id(kind, p, preset)
     scal = {k: np.nan for k in record.REQUIRED[kind]}
     attrs = {"run_id": label, "scene": kind, "preset": preset, "package_version": __version__,
-             **provenance.attrs(), "status": f"failed: {why}"}
+             **provenance.attrs(), **extra, "status": f"failed: {why}"}
     progress(f"[{kind} {label}] failed: {why}")
     return record.write(record.build(p, scal, None, {}, attrs), out / "record.nc")
 

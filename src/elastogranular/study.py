@@ -12,6 +12,12 @@ A run's folder is ``<study prefix>runs/<preset>/<run id>`` (the accuracy study:
 defaults and the preset's numerics, a short hash of those values: two studies with
 different overrides never share or overwrite a run, and the default study's ids stay
 readable. Output cadence (``output_every``, ``dump_every``) is not part of a run's identity.
+
+Shared pours: a run with ``shared_pour`` names the pour it starts from (``pour``, a folder
+``pours/<pour id>``; the id is the pour's (mu, seed) and a hash of its other non-default
+POUR_KEYS values), and ``runs_table`` lists each pour once beside the runs. Refinement:
+the main study's grid is round 0; ``refine_round`` turns the runs so far into the next
+round's runs (refine.step), which the workflow's checkpoint writes as a state file.
 """
 
 from __future__ import annotations
