@@ -308,7 +308,7 @@ def test_paper_config_plans(tmp_path):
         (lambda c: c["grid"].update(S_i=[0.1]), "S_i >= h/d"),
         (lambda c: c["fit"].update(gamma=1.5), "gamma"),
         (lambda c: c.update(refine={"tolerance": 0.001, "max_rounds": 2}), "tolerance"),
-        (lambda c: c.update(refine={"tolerance": 0.1}), "max_rounds"),
+        (lambda c: c.update(refine={"tolerance": 0.1, "max_rounds": 50}), "max_rounds"),
         (lambda c: c["scenes"]["pedestal"].update(mu=[0.2]), "scenes.pedestal.mu"),
         (lambda c: c["scenes"]["ring_compression"]["scene"].update(ring_load_max=900),
          "ring_load_max"),
