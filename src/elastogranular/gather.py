@@ -161,9 +161,9 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
             for k in ("n_seeds", "n_bracketed", "n_non_monotone"):
                 ints[k][i, j] = t[k]
             for m, sd in enumerate(seeds):
-                b = refine.bracket(s_idx[seed_idx == sd], ratio[seed_idx == sd], gamma)
+                b = t["brackets"].get(sd, {"lo": np.nan, "hi": np.nan, "kind": "not run"})
                 seed_lo[i, j, m], seed_hi[i, j, m], seed_kind[i, j, m] = b["lo"], b["hi"], b[
-                    "kind"] if np.isfinite(ratio[seed_idx == sd]).any() else "not run"
+                    "kind"]
             br = seed_kind[i, j] == "bracket"
             if br.any():
                 res["env_lo"][i, j] = np.nanmin(seed_lo[i, j][br])

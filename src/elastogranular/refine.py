@@ -115,13 +115,14 @@ def transition(S, ratio, seed, gamma: float = 0.9, n_boot: int = 400, level: flo
     Flat arrays over runs: spacing ``S`` [d], ``ratio`` (NaN: not run), ``seed``. Returns
     S_c (mean of bracket midpoints), lo/hi (the ``level`` seed-bootstrap interval),
     bound ('<', '>' or '') and bound_value, n_seeds, n_bracketed, n_non_monotone, reason
-    (why S_c is NaN)."""
+    (why S_c is NaN) and brackets (seed -> its bracket, for the seeds with finished runs)."""
     S, ratio, seed = (np.asarray(x) for x in (S, ratio, seed))
     seeds = [s for s in np.unique(seed) if np.isfinite(ratio[seed == s]).any()]
     br = [bracket(S[seed == s], ratio[seed == s], gamma) for s in seeds]
     out = {"S_c": np.nan, "lo": np.nan, "hi": np.nan, "bound": "", "bound_value": np.nan,
            "n_seeds": len(br), "n_bracketed": sum(b["kind"] == "bracket" for b in br),
-           "n_non_monotone": sum(b["non_monotone"] for b in br), "reason": ""}
+           "n_non_monotone": sum(b["non_monotone"] for b in br), "reason": "",
+           "brackets": dict(zip(seeds, br, strict=True))}
     if not br:
         return {**out, "reason": "no finished runs"}
     kinds = {b["kind"] for b in br}

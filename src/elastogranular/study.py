@@ -64,21 +64,24 @@ def run_id(scene: str, p: dict, preset: str = "standard") -> str:
     return f"{rid}_{identity_hash(extra)}" if extra else rid
 
 
+def _pour_overrides(p: dict) -> dict:
+    """The pour's POUR_KEYS values (besides mu, seed) that differ from the defaults."""
+    pv, base = params.pour_values(p), params.defaults()
+    return {k: pv[k] for k in params.POUR_KEYS if k not in ("mu", "seed") and pv[k] != base[k]}
+
+
 def pour_id(p: dict) -> str:
     """The id of the pour behind run ``p``: its (mu, seed) and a hash of its other POUR_KEYS
     values that differ from the paper's defaults (presets do not enter: two presets with
     the same grain numerics share their pours)."""
-    pv, base = params.pour_values(p), params.defaults()
-    extra = {k: pv[k] for k in params.POUR_KEYS
-             if k not in ("mu", "seed") and pv[k] != base[k]}
-    rid = _readable("pour", pv["mu"], 0.0, 0.0, pv["seed"])
+    extra = _pour_overrides(p)
+    rid = _readable("pour", p["mu"], 0.0, 0.0, p["seed"])
     return f"{rid}_{identity_hash(extra)}" if extra else rid
 
 
 def pour_blocks(p: dict) -> dict:
     """The blocks a pour resolves from (config.resolve): its non-default POUR_KEYS only."""
-    pv, base = params.pour_values(p), params.defaults()
-    diff = {k: pv[k] for k in params.POUR_KEYS if k not in ("mu", "seed") and pv[k] != base[k]}
+    diff = _pour_overrides(p)
     return {"preset": "standard",
             "scene": {k: v for k, v in diff.items() if k in params.PHYSICS},
             "numerics": {k: v for k, v in diff.items() if k in params.NUMERICS}}
