@@ -1,31 +1,34 @@
 # The accuracy-cost study at CI size (used with config/test.yaml or alone):
 #   snakemake --cores 2 accuracy_cost --configfile config/accuracy_cost_test.yaml
-# Two cases on the study's reduced geometry, the standard preset as the reference (a
-# paper-faithful reference costs ~5 core-min a case), three knobs. Snakemake merges this
-# over config/config.yaml key by key, so every knob is listed ([] = not moved).
+# One line on a reduced geometry, two seeds, the standard preset as the base, its loops at
+# true bead mass as a stand-in numerics reference (the reference preset would cost ~5
+# core-min a column here), a faster lift as the protocol reference, two knobs. Snakemake merges this over
+# config/config.yaml key by key, so every knob is listed ([] = not moved) and the
+# reference's numerics name every key config.yaml's reference moves.
 
 results_dir: results/accuracy_test   # output folder
 
 accuracy_cost:
-  scene: {R_mold: 0.025, H_i: 0.06}  # reduced geometry [m]
-  cases:                             # seed 1
-    - {mu: 0.3, B: 0.166, S_i: 1.0}  # stands
-    - {mu: 0.3, B: 0.166, S_i: 3.0}  # collapses
-  critical_line: {mu: 0.3, B: 0.166} # S_c between the two spacings
-  reference_seeds: null              # no extra reference seeds
-  presets: [standard, fast]
-  reference: standard
+  lines:
+    - {mu: 0.3, B: 0.166, S_i: [0.6, 2.0]}   # [1], [J], start grid [d]: stands, collapses
+  seeds: [1, 2]                      # [1]
+  refine: {tolerance: 1.0, max_rounds: 1, max_rounds_started: 1}   # [d], [1], [1]
   base: standard
+  reference:                         # standard's loops at true bead mass (the same pours)
+    name: true_mass_loops
+    preset: standard
+    numerics: {bead_mass_scale: 1.0, lift_speed: 0.2, ke_rest: 1.0e-6,
+               rolling_stiffness_scale: 0.1}
+    seeds: [1, 2]
+  protocol_reference: {lift_speed: 0.5}   # [m/s]
+  presets: []
   knobs:                             # units as in params.NUMERICS
-    dt_safety: []
-    E_g_scale: []
-    bead_spacing: []
     bead_mass_scale: []
+    bead_spacing: []
     bond_stiffness_scale: []
-    lift_speed: [0.5]                # [m/s]
-    ke_rest: []
+    rolling_stiffness_scale: []
+    lift_speed: [0.0]                # instant removal
     settle_early_stop: [false]       # no early stop after the lift
-    t_settle_max: []
-    seeds: [2]                       # [1]
-  full_size: null                    # no full-size check
+  full_reference: null
+  scene: {R_mold: 0.025, H_i: 0.06}  # reduced geometry [m]
   timeout_s: 600                     # [s]

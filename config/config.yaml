@@ -100,44 +100,39 @@ animation:                 # a GIF of one mold lift (target: animation), from a 
   numerics:
     dump_every: 0.02       # frame cadence [s]
 
-accuracy_cost:             # what accuracy costs in time (target: accuracy_cost); ~2 core-hours
-  scene:                   # reduced geometry for every variant and its reference alike [m]:
-    R_mold: 0.025          # same d, h and materials; 5 d tall, 2.2 d in radius (~90 grains),
-    H_i: 0.06              # so a paper-faithful reference costs ~5 core-min, not ~1 h
-  cases:                   # seed 1; S_c ~ 1.1 d at mu 0.3 on this geometry
-    - {mu: 0.3, B: 0.166, S_i: 0.6}     # below S_c (stands)
-    - {mu: 0.3, B: 0.166, S_i: 1.0}     # just below S_c
-    - {mu: 0.3, B: 0.166, S_i: 1.25}    # near S_c
-    - {mu: 0.3, B: 0.166, S_i: 1.5}     # just above S_c
-    - {mu: 0.3, B: 0.166, S_i: 3.0}     # far above S_c (collapses)
-    - {mu: 0.55, B: 0.166, S_i: 1.25}   # high friction, near its S_c
-    - {mu: 0.1, B: 0.166, S_i: 1.0}     # low friction (collapses)
-    - {mu: 0.3, B: 0.0166, S_i: 1.25}   # soft loops [J]
-    - {mu: 0.3, B: 1.66, S_i: 1.25}     # stiff loops [J]
-  critical_line: {mu: 0.3, B: 0.166}    # each variant's S_c from the cases on this line
-  reference_seeds:         # the reference again at another packing on the cases where the
-    cases:                 # cheap variants disagree with it most: its own noise floor
-      - {mu: 0.55, B: 0.166, S_i: 1.25}
-      - {mu: 0.1, B: 0.166, S_i: 1.0}
-      - {mu: 0.3, B: 0.166, S_i: 1.5}
-    seed: 2                # [1]
-  presets: [reference, standard, fast]  # each is a variant
-  reference: reference     # every error is against this preset (paper-faithful numerics)
-  base: standard           # each knob below is moved alone from this preset
-  knobs:                   # numerics key -> values (units in params.NUMERICS); one variant each
-    dt_safety: [0.25, 0.9]              # fraction of the critical step [1]
-    E_g_scale: [0.1, 0.01]              # grain softening [1]
-    bead_spacing: [1.0, 3.0]            # loop bead spacing r0 [h]
-    bead_mass_scale: [1.0, 50.0]        # loop bead mass multiplier [1]
-    bond_stiffness_scale: [1.0, 0.01]   # bond stiffness over Y = E_l pi h/8 [1]
-    lift_speed: [0.02, 0.5, 0.0]        # mold lift speed [m/s]; 0 = instant removal
-    ke_rest: [0.0, 1.0e-5]              # at-rest threshold [J] (pour and settle); 0 = never
+accuracy_cost:             # what S_c's accuracy costs (target: accuracy_cost): paired, full size
+  lines:                   # S_c of every variant on each (mu [1], B [J]) line; S_i: the base's
+    - {mu: 0.1, B: 0.166, S_i: [0.5, 1.0, 1.5]}   # start grid [d] (then bisected)
+    - {mu: 0.3, B: 0.166, S_i: [1.0, 1.5, 2.0]}
+  seeds: [1, 2, 3, 4]      # packings, shared by every variant with the base's grain numerics [1]
+  refine:                  # per chain: its bracket width [d] and rounds after its first runs
+    tolerance: 0.1         # (the base's from its start grid; every other variant's from
+    max_rounds: 4          # the base's bracket, which it may first have to step out of)
+    max_rounds_started: 6
+  min_S_i: 0.35            # a chain stepping down stops here [d] (below: ~50+ loops a column)
+  base: standard           # the preset under test: its chains bisect from the start grids;
+                           # every other variant starts from its final brackets
+  reference:               # (a) numerics: every numerics variant is scored against this:
+    name: reference_loops  # its variant id
+    preset: reference      # the paper-faithful loops (beads at h, true mass, full EA) ...
+    numerics:              # ... on the base's grains, so that it lifts the same pours:
+      lift_speed: 0.2      # the base's lift [m/s]
+      ke_rest: 1.0e-6      # the base's at-rest threshold (it also ends the pour) [J]
+      rolling_stiffness_scale: 0.1   # the base's rolling spring (a pour key) [1]
+    seeds: [1, 2, 3]       # [1] (~25-40 core-min a column)
+  protocol_reference: {lift_speed: 0.02}   # (b) protocol: the base at the paper's lift [m/s]
+  presets: [fast]          # other presets, scored in (a)
+  knobs:                   # the base with one numerics key moved (units in params.NUMERICS);
+                           # lift/settle keys are part (b), the others part (a)
+    bead_mass_scale: [1.0, 50.0]        # loop bead inertia (their weight stays true) [1]
+    bead_spacing: [1.0]                 # r0 [h]
+    bond_stiffness_scale: [1.0]         # bonds at the string's EA [1]
+    rolling_stiffness_scale: [1.0]      # the paper's rolling spring (a smaller dt) [1]
+    lift_speed: [0.5, 0.0]              # [m/s]; 0 = instant removal
     settle_early_stop: [false]          # settle the full t_settle_max: what the early stop saves
-    t_settle_max: [0.5, 3.0]            # longest settle after the lift [s]
-    seeds: [3]                          # seeds (seed means; also the seed-spread noise floor)
-  full_size:               # the ranking check at the paper's geometry (scene defaults)
-    scene: {}
-    cases:
-      - {mu: 0.3, B: 0.166, S_i: 3.0}   # collapses: where the knobs move H_f most
-    variants: all
-  timeout_s: 10800         # wall-time limit per run [s] (a full-size reference takes ~1 h)
+  full_reference: null     # paper numerics and protocol (20 mm/s lift) at the numerics
+                           # reference's brackets, to check that (a) and (b) add up, e.g.
+                           # {preset: reference, mu: 0.3, B: 0.166, seeds: [1, 2]}: ~3.5
+                           # core-hours a column here (estimated), so not in the default
+  scene: {}                # physical overrides for this study only [SI]
+  timeout_s: 10800         # wall-time limit per run [s]

@@ -1,172 +1,190 @@
-"""The accuracy-cost study's scoring: variants, plan, Pareto front, S_c crossing, errors
-against the reference, early stop, the README table. Synthetic runs with known answers."""
+"""The accuracy-cost study: its variants, its chains (each started from the base's
+brackets), paired differences of S_c and the budget. Synthetic runs with known answers:
+every variant's columns stand below an injected per-seed S_c and collapse above it."""
+
+import json
 
 import numpy as np
 import pytest
 
-from elastogranular import accuracy, params
+from elastogranular import accuracy, gather, params, record, study
 
-CFG = {
-    "cases": [{"mu": 0.3, "B": 0.166, "S_i": s} for s in (0.6, 1.0, 1.5, 3.0)]
-    + [{"mu": 0.55, "B": 0.166, "S_i": 1.25}],
-    "critical_line": {"mu": 0.3, "B": 0.166},
-    "presets": ["reference", "standard", "fast"],
-    "reference": "reference",
+BLOCK = {
+    "lines": [{"mu": 0.1, "B": 0.166, "S_i": [0.5, 1.0, 1.5]},
+              {"mu": 0.3, "B": 0.166, "S_i": [1.0, 1.5, 2.0]}],
+    "seeds": [1, 2, 3, 4],
+    "refine": {"tolerance": 0.1, "max_rounds": 4, "max_rounds_started": 6},
+    "min_S_i": 0.35,
     "base": "standard",
-    "knobs": {"lift_speed": [0.02, 0.2], "settle_early_stop": [False], "seeds": [3]},
-    "scene": {"R_mold": 0.025, "H_i": 0.06},
+    "reference": {"name": "reference_loops", "preset": "reference",
+                  "numerics": {"lift_speed": 0.2, "ke_rest": 1e-6,
+                               "rolling_stiffness_scale": 0.1}, "seeds": [1, 2, 3]},
+    "protocol_reference": {"lift_speed": 0.02},
+    "presets": ["fast"],
+    "knobs": {"bead_mass_scale": [1.0, 15.0], "lift_speed": [0.0],
+              "settle_early_stop": [False]},
+    "full_reference": None,
+    "scene": {},
+    "timeout_s": 600,
 }
+CFG = {"scene": {}, "run": {"ranks": 1, "timeout_s": 600}}
+# injected per-seed S_c [d] of the base; a variant's shift on top
+S_C = {0.1: [0.72, 0.81, 0.66, 0.9], 0.3: [1.21, 1.33, 1.62, 1.44]}
+SHIFT = {"standard+bead_mass_scale_1": 0.3, "standard+lift_speed_0.02": -0.12}
 
 
-def test_variants_move_one_knob_and_skip_the_base_value():
-    ids = [v["id"] for v in accuracy.variants(CFG)]
-    # lift_speed 0.2 is standard's own value: not a separate variant
-    assert ids == ["reference", "standard", "fast", "standard+lift_speed_0.02",
-                   "standard+settle_early_stop_0", "standard+seeds_3"]
+def truth(variant, mu, seed):
+    return S_C[mu][seed - 1] + SHIFT.get(variant, 0.0)
+
+
+def test_variants_parts_pairing_and_the_base_value_skipped():
+    vs = {v["id"]: v for v in accuracy.variants(BLOCK)}
+    # bead_mass_scale 15 is standard's own value: not a variant
+    assert list(vs) == ["standard", "reference_loops", "standard+lift_speed_0.02", "fast",
+                        "standard+bead_mass_scale_1", "standard+lift_speed_0",
+                        "standard+settle_early_stop_0"]
+    assert vs["standard"]["start"] is None and vs["fast"]["start"] == "standard"
+    assert vs["reference_loops"]["part"] == "reference"
+    assert vs["standard+lift_speed_0"]["part"] == "protocol"
+    assert vs["standard+bead_mass_scale_1"]["part"] == "numerics"
+    # the reference on the base's grains lifts the base's pours; fast (softened) does not
+    assert vs["reference_loops"]["paired"] and not vs["fast"]["paired"]
+    assert vs["standard"]["max_rounds"] == 4 and vs["fast"]["max_rounds"] == 6
 
 
 @pytest.mark.parametrize("edit, needle", [
-    (lambda c: c["knobs"].update(warp=[1]), "accuracy_cost.knobs.warp"),
-    (lambda c: c["knobs"].update(lift_speed=[50.0]), "lift_speed = 50.0 is out of range"),
-    (lambda c: c["knobs"].update(seeds=[1]), "accuracy_cost.knobs.seeds"),
-    (lambda c: c.update(reference="fast", presets=["standard"]), "accuracy_cost.reference"),
-    (lambda c: c.update(base="exact"), "preset = 'exact' is unknown"),
+    (lambda b: b["knobs"].update(warp=[1]), "accuracy_cost.knobs.warp is not a numerics key"),
+    (lambda b: b["knobs"].update(lift_speed=[50.0]), "lift_speed = 50.0 is out of range"),
+    (lambda b: b.update(protocol_reference={"bead_spacing": 1.0}), "protocol_reference moves"),
+    (lambda b: b.update(base="exact"), "preset = 'exact' is unknown"),
+    (lambda b: b.update(seeds=[1, 1]), "accuracy_cost.seeds"),
+    (lambda b: b.update(lines=[{"mu": 0.3, "B": 0.166, "S_i": [1.0]}]), "at least two"),
+    (lambda b: b.update(presets=["standard"]), "listed twice"),
+    (lambda b: b.update(full_reference={"preset": "reference", "mu": 0.2, "B": 0.166,
+                                        "seeds": [1]}), "is not one of accuracy_cost.lines"),
+    (lambda b: b.update(full_reference={"preset": "reference", "mu": 0.3, "B": 0.166,
+                                        "seeds": [4]}), "not seeds of accuracy_cost.reference"),
 ])
 def test_bad_study_config_names_the_key(edit, needle):
-    cfg = {**CFG, "knobs": dict(CFG["knobs"])}
-    edit(cfg)
+    block = json.loads(json.dumps(BLOCK))
+    edit(block)
     with pytest.raises(params.ParameterError, match=needle.replace("(", r"\(")):
-        accuracy.variants(cfg)
+        accuracy.variants(block)
 
 
-def test_plan_shares_the_base_runs_with_the_seeds_variant():
-    rows = accuracy.plan(CFG, scene={"rho_g": 1000.0})
-    sims = {(r["sim"], r["seed"]) for r in rows}
-    assert ("standard", 3) in sims and not any(s.endswith("seeds_3") for s, _ in sims)
-    # 5 cases x (3 presets + 2 knobs) at seed 1, and seeds 2, 3 of the base
-    assert len(rows) == 5 * 5 + 5 * 2
-    r = next(r for r in rows if r["sim"] == "standard+lift_speed_0.02")
-    assert r["blocks"] == {"preset": "standard", "numerics": {"lift_speed": 0.02},
-                           "scene": {"rho_g": 1000.0, "R_mold": 0.025, "H_i": 0.06}}
-    assert all(r["size"] == "reduced" for r in rows)
+def test_round_zero_is_the_base_start_grid_on_shared_pours():
+    runs = study.plan_accuracy(CFG, BLOCK)
+    assert len(runs) == 2 * 4 * 3 and {r["variant"] for r in runs} == {"standard"}
+    assert all(r["path"].startswith("accuracy_cost/standard/") and r["round"] == 0
+               for r in runs)
+    assert {r["pour"] for r in runs} == {f"pours/mu{m:.3f}_s{s}" for m in (0.1, 0.3)
+                                         for s in range(1, 5)}
 
 
-def test_pareto_front():
-    cost = [100, 10, 12, 1, 1, 5]
-    err = [0.0, 0.01, 0.005, 0.2, 0.3, 0.01]
-    assert accuracy.pareto(cost, err).tolist() == [True, False, True, True, False, True]
-    assert accuracy.pareto([1, np.nan], [np.nan, 0.1]).tolist() == [False, False]
+def fake(tmp_path, run, ratio, core=60.0):
+    p = params.validate({k: run[k] for k in params.SWEEP_KEYS})
+    H_i = 0.155
+    scal = {"H_i": H_i, "H_f": ratio * H_i, "H_f_over_H_i": ratio, "wall_time": core,
+            "core_seconds": core, "steps": 1e5 * core / 60, "pour_wall_time": 20.0,
+            "N_S": 0.16 / (run["S_i"] * 0.0115)}
+    ds = record.build(p, scal, {"time": [0, 1], "H_top": [H_i, ratio * H_i]}, {},
+                      {"status": "ok", "lammps_version": "test", "scene": "column",
+                       "run_id": run["run_id"]})
+    path = tmp_path / run["path"] / "record.nc"
+    record.write(ds, path)
+    return path
 
 
-def test_crossing_interpolates_between_standing_and_collapsed():
-    # means: 0.98 at 1.0 (stands), 0.50 at 1.5 -> gamma 0.9 crossed at 1.0 + 0.5*0.08/0.48
-    r = accuracy.crossing([0.6, 1.0, 1.0, 1.5, 1.5, 3.0], [0.99, 0.97, 0.99, 0.4, 0.6, 0.5])
-    assert r["S_c_over_d"] == pytest.approx(1.0 + 0.5 * 0.08 / 0.48)
-    assert r["bracket"] == (1.0, 1.5)
-    assert np.isnan(accuracy.crossing([1, 2], [0.5, 0.4])["S_c_over_d"])
-    assert "every" in accuracy.crossing([1, 2], [0.95, 0.99])["reason"]
+def run_study(tmp_path, core=lambda r: 60.0):
+    runs, k, paths = study.plan_accuracy(CFG, BLOCK), 0, {}
+    while True:
+        res = {}
+        for r in runs:
+            stand = r["S_i"] < truth(r["variant"], r["mu"], r["seed"])
+            res[r["path"]] = {"ratio": 0.95 if stand else 0.5, "status": "ok"}
+            if r["path"] not in paths:
+                paths[r["path"]] = fake(tmp_path, r, res[r["path"]]["ratio"], core(r))
+        state = study.accuracy_round(CFG, BLOCK, runs, res, k, 0.9)
+        if state["done"]:
+            return state, paths
+        runs, k = state["runs"] + state["next"], k + 1
 
 
-def _synthetic_read(offsets, cost_factor, steps_factor, standing_S=1.0):
-    """Runs whose H_f/H_i is a known profile (S_c = 1.2 d at mu 0.3) plus each variant's
-    injected offset; seeds add +-0.01 around the mean."""
-    def read(size, sim, run_id):
-        S = float(run_id.split("_S")[1].split("_")[0])
-        seed = int(run_id.rsplit("_s", 1)[1])
-        base = 0.98 if S <= standing_S else 0.98 - 0.8 * (S - 1.0)
-        base = max(base, 0.4)
-        jitter = {1: 0.0, 2: 0.01, 3: -0.01}[seed]
-        return {"H_f_over_H_i": base + offsets.get(sim, 0.0) + jitter, "status": "ok",
-                "core_seconds": 100.0 * cost_factor.get(sim, 1.0),
-                "steps": 1e5 * steps_factor.get(sim, 1.0), "H_i_over_d": 0.06 / 0.0115,
-                "lammps_version": "22 Jul 2025"}
-    return read
+@pytest.fixture(scope="module")
+def scored(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("acc")
+    # the reference costs 20x the base per run, the instant lift half
+    state, paths = run_study(tmp, lambda r: {"reference_loops": 1200.0,
+                                             "standard+lift_speed_0": 30.0}.get(
+                                                 r["variant"], 60.0))
+    heights, crit = {}, {}
+    for v in {r["variant"] for r in state["runs"]}:
+        mine = [paths[r["path"]] for r in state["runs"] if r["variant"] == v]
+        heights[v] = gather.gather(mine)
+        crit[v] = gather.fit_all(heights[v], 0.9, n_boot=200)
+    return state, accuracy.score(BLOCK, heights, crit, state, n_boot=200)
 
 
-def test_score_recovers_injected_errors_costs_and_early_stop():
-    offsets = {"standard": 0.01, "fast": -0.05, "standard+lift_speed_0.02": 0.002,
-               "standard+settle_early_stop_0": 0.01}
-    cost = {"reference": 100.0, "standard": 2.0, "fast": 0.5,
-            "standard+lift_speed_0.02": 10.0, "standard+settle_early_stop_0": 3.0}
-    steps = {"reference": 80.0, "standard": 1.0, "standard+settle_early_stop_0": 2.0}
-    ds = accuracy.score(CFG, _synthetic_read(offsets, cost, steps))
-    assert ds.sizes == {"variant": 6, "case": 5}
-    assert float(ds.worst_abs_error.sel(variant="reference")) == 0
-    assert float(ds.worst_abs_error.sel(variant="fast")) == pytest.approx(0.05)
-    assert float(ds.error.sel(variant="standard").max()) == pytest.approx(0.01)
-    assert float(ds.cost_ratio.sel(variant="standard")) == pytest.approx(50.0)
-    assert float(ds.cost_ratio.sel(variant="standard+seeds_3")) == pytest.approx(50 / 3)
-    assert float(ds.steps_ratio.sel(variant="reference")) == 1
-    # seed means: +0.01 and -0.01 cancel, so the seeds variant carries standard's offset
-    assert float(ds.worst_abs_error.sel(variant="standard+seeds_3")) == pytest.approx(0.01)
-    assert ds.seed_spread.values == pytest.approx(np.full(5, 0.01))
-    assert float(ds.worst_error_over_spread.sel(variant="fast")) == pytest.approx(5.0)
-    pareto = dict(zip(ds.variant.values, ds.pareto.values, strict=True))
-    assert pareto["reference"] and pareto["standard"] and pareto["fast"]
-    assert pareto["standard+lift_speed_0.02"]  # 0.002 error for 10x standard's cost
-    assert not pareto["standard+settle_early_stop_0"]  # dearer than standard, no better
-    # reference S_c: 1.0 + 0.5 * (0.98 - 0.9) / (0.98 - 0.58) = 1.1 on the 0.3 line
-    assert float(ds.S_c_over_d.sel(variant="reference")) == pytest.approx(1.1)
-    # standard: +0.01 everywhere -> (0.99-0.9)/0.4 -> 1.1125
-    assert float(ds.S_c_shift.sel(variant="standard")) == pytest.approx(1.1125 / 1.1 - 1)
-    assert ds.standing.values.tolist() == [1, 1, 0, 0, 0]
-    assert ds.attrs["early_stop_step_saving_min"] == pytest.approx(0.5)
-    assert ds.attrs["early_stop_max_rel_dH_f"] == pytest.approx(0.0)
-    assert ds.H_f_over_H_i.attrs["units"] == "1" and ds.core_seconds.attrs["units"] == "s"
+def test_every_chain_brackets_its_own_injected_switch(scored):
+    state, _ = scored
+    for c in state["chains"]:
+        assert c["kind"] == "bracket", c
+        assert c["lo"] < truth(c["variant"], c["mu"], c["seed"]) <= c["hi"]
+        assert c["hi"] - c["lo"] <= 0.1 + 1e-9
+    # a variant that agrees with the base costs two runs a chain; one shifted by 0.3 d
+    # steps out from the base's bracket and bisects back
+    n = {}
+    for r in state["runs"]:
+        n.setdefault((r["variant"], r["mu"], r["seed"]), []).append(r)
+    assert all(len(n[("standard+lift_speed_0", m, s)]) == 2 for m in (0.1, 0.3)
+               for s in range(1, 5))
+    assert all(len(n[("standard+bead_mass_scale_1", m, s)]) > 2 for m in (0.1, 0.3)
+               for s in range(1, 5))
 
 
-def test_a_failed_run_makes_the_worst_error_nan_not_small():
-    base = _synthetic_read({}, {}, {})
-
-    def read(size, sim, run_id):
-        r = base(size, sim, run_id)
-        if sim == "fast" and "S3.000" in run_id:
-            r.update(status="failed: health check health_strain", H_f_over_H_i=np.nan)
-        return r
-
-    ds = accuracy.score(CFG, read)
-    assert np.isnan(float(ds.worst_abs_error.sel(variant="fast")))
-    assert not int(ds.pareto.sel(variant="fast"))
-    assert "failed" in accuracy.table_markdown(ds)
-
-
-def test_full_size_ranking_check():
-    cfg = {**CFG, "full_size": {"scene": {}, "cases": [{"mu": 0.3, "B": 0.166, "S_i": 3.0}],
-                                "variants": ["standard", "fast", "standard+lift_speed_0.02"]}}
-    offsets = {"standard": 0.01, "fast": -0.05, "standard+lift_speed_0.02": 0.002}
-    ds = accuracy.score(cfg, _synthetic_read(offsets, {}, {}))
-    assert ds.full_error.dims == ("variant", "full_case")
-    not_run = ds.full_error.sel(variant="standard+settle_early_stop_0")  # not run full size
-    assert np.isnan(not_run.values).all()
-    assert ds.attrs["full_size_rank_correlation"] == pytest.approx(1.0)
+def test_paired_differences_recover_the_injected_shifts(scored):
+    _, ds = scored
+    for v, shift in [("standard+bead_mass_scale_1", 0.3), ("standard+lift_speed_0", 0.0),
+                     ("standard", 0.0)]:
+        for ln in ds["line"].values:
+            y = ds.sel(variant=v, line=ln)
+            assert float(y.dS_c_vs_numerics_reference_over_d) == pytest.approx(shift, abs=0.06)
+            assert float(y.dS_c_vs_numerics_reference_lo_over_d) <= shift + 0.02
+            assert float(y.dS_c_vs_numerics_reference_hi_over_d) >= shift - 0.02
+    # the base against the protocol reference (its S_c 0.12 d lower)
+    y = ds.sel(variant="standard", line=ds["line"].values[1])
+    assert float(y.dS_c_vs_protocol_reference_over_d) == pytest.approx(0.12, abs=0.06)
+    # total error of the base = its numerics part (~0) + its protocol part (~+0.12)
+    assert float(y.bias_lo_over_d) < 0.12 < float(y.bias_hi_over_d) + 0.02
+    # paired H_f differences: zero where the knob changes nothing
+    dH = ds["dH_f_over_H_i_vs_numerics_reference"].sel(variant="standard+lift_speed_0")
+    assert np.nanmax(np.abs(dH.values)) == 0.0
 
 
-def test_table_and_splice():
-    ds = accuracy.score(CFG, _synthetic_read({"fast": 0.05}, {"fast": 0.01}, {}))
+def test_budget_costs_and_seeds(scored):
+    _, ds = scored
+    y = ds.sel(line=ds["line"].values[1])
+    per = y["core_seconds_per_chain"]
+    runs = ds.attrs["base_runs_per_chain"]
+    assert float(per.sel(variant="standard")) == pytest.approx(60 * runs + 20, rel=0.01)
+    assert float(per.sel(variant="reference_loops")) == pytest.approx(1200 * runs + 20,
+                                                                      rel=0.01)
+    # a bias beyond the target cannot be beaten by seeds
+    n = y["seeds_needed"].sel(variant="standard+bead_mass_scale_1")
+    assert np.isinf(float(n.sel(target=0.1)))
+    assert accuracy.seeds_needed(0.0, 0.2, 0.1) == np.ceil((1.645 * 2) ** 2)
+    assert accuracy.seeds_needed(0.1, 0.2, 0.1) == np.inf
     table = accuracy.table_markdown(ds)
-    assert "| `fast` | 100.0× |" in table and "| 0.050 | 5.0 |" in table
-    text = "intro\n<!-- accuracy-cost-table:start (generated) -->\nSTALE ROW\n" \
-           "<!-- accuracy-cost-table:end -->\nrest\n"
-    out = accuracy.splice(text, table)
-    assert "STALE ROW" not in out and table in out and out.endswith("rest\n")
-    assert accuracy.splice(out, table) == out  # idempotent
-    with pytest.raises(ValueError, match="markers"):
-        accuracy.splice("no markers here", table)
+    assert "`reference_loops`" in table and "bias too large" in table
 
 
-def test_reference_at_another_seed_gives_its_own_noise_floor():
-    cfg = {**CFG, "reference_seeds": {"cases": [{"mu": 0.3, "B": 0.166, "S_i": 1.5}],
-                                      "seed": 2}}
-    rows = accuracy.plan(cfg)
-    assert {(r["sim"], r["case"], r["seed"]) for r in rows if r["sim"] == "reference"
-            and r["seed"] == 2} == {("reference", "mu0.300_B1.660e-01_S1.500", 2)}
-    ds = accuracy.score(cfg, _synthetic_read({}, {}, {}))
-    diff = ds["reference_seed_difference"]
-    assert float(diff.sel(case="mu0.300_B1.660e-01_S1.500")) == pytest.approx(0.01)
-    assert int(diff.notnull().sum()) == 1
-    bad = {**cfg, "reference_seeds": {"cases": [{"mu": 0.2, "B": 0.166, "S_i": 1.5}],
-                                      "seed": 2}}
-    with pytest.raises(params.ParameterError, match="reference_seeds.cases"):
-        accuracy.plan(bad)  # before any run, not at scoring
-    with pytest.raises(params.ParameterError, match="reference_seeds.cases"):
-        accuracy.score(bad, _synthetic_read({}, {}, {}))
+def test_difference_is_a_bound_when_a_crossing_is_censored():
+    r = ([0.9, 1.0, 1.1], [1.0, 1.1, 1.2], ["bracket"] * 3)
+    x = ([np.nan, 1.3, 1.4], [0.5, 1.4, 1.5], ["all_fall", "bracket", "bracket"])
+    d = accuracy.difference(x, r, paired=True)
+    assert d["bound"] == "<" and np.isnan(d["value"])
+    # the largest differences per seed: 0.5-0.9, 1.4-1.0, 1.5-1.1 -> mean 0.267
+    assert d["bound_value"] >= (0.5 - 0.9 + 0.4 + 0.4) / 3 - 1e-9
+    both = ([1.0, np.nan], [np.nan, 0.5], ["all_stand", "all_fall"])
+    assert accuracy.difference(both, r, paired=False)["reason"].startswith(
+        "crossings censored both ways")

@@ -46,14 +46,17 @@ def test_run_id_rounds_and_distinguishes():
 def test_run_folders_match_workflow_wildcard():
     import re
 
-    from elastogranular import study
+    from elastogranular import accuracy, study
 
     smk = (ROOT / "workflow/rules/common.smk").read_text()
     pattern = re.search(r'path=r"([^"]+)"', smk).group(1)
     cfg = yaml.safe_load((ROOT / "config/config.yaml").read_text())
     runs = study.runs_table(study.plan(cfg))
-    assert len(runs) > 300
-    for path in runs:
+    assert len(runs) > 150
+    # every accuracy variant's folder too (its runs after round 0 come from checkpoints)
+    folders = [f"accuracy_cost/{v['id']}/mu0.300_B1.660e-01_S1.000_s1"
+               for v in accuracy.variants(cfg["accuracy_cost"])]
+    for path in [*runs, *folders]:
         assert re.fullmatch(pattern, path), path
 
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from elastogranular import collect, config, params, probes, ring_theory, runner, timestep
-from elastogranular.scene import build_column
+from elastogranular.scene import build_column, build_loops
 
 pytestmark = pytest.mark.lammps
 
@@ -83,3 +83,69 @@ def test_lammps_python_module_loads_without_environment_setup():
             assert lmp.has_package(pkg)
     finally:
         lmp.close()
+
+
+def test_rolling_spring_critical_step_is_its_period_over_pi(tmp_path):
+    """The rolling spring's critical step (timestep.py) is LAMMPS's: just below it the
+    counter-spun pair only oscillates; just above, it grows to the cap and chatters."""
+    p = params.validate({"mu": 0.3, "rolling_stiffness_scale": 1.0})
+    crit = probes.rolling_period(p) / np.pi
+    below, _ = probes.rolling(p, 0.99 * crit, tmp_path / "below")
+    above, _ = probes.rolling(p, 1.02 * crit, tmp_path / "above")
+    assert below.max() <= 1.0 + 1e-9
+    assert above.max() > 1.3
+
+
+@pytest.mark.parametrize("preset", ["reference", "standard", "fast"])
+@pytest.mark.parametrize("rho_g", [2500.0, 70.0])
+def test_rolling_spring_stable_at_every_presets_dt(tmp_path, preset, rho_g):
+    """At the dt a column gets, the rolling torque does not oscillate: a small rolling
+    perturbation never grows (glass grains and the paper's light grains)."""
+    p = config.resolve({"preset": preset}, {"mu": 0.3, "rho_g": rho_g})
+    dt = timestep.choose(build_column(p))
+    assert "rolling_spring" in dt["critical_steps"]
+    w, _ = probes.rolling(p, dt["dt"], tmp_path)
+    assert w.max() <= 1.0 + 1e-9
+
+
+def test_rolling_cap_torque_kept_by_softened_spring(tmp_path):
+    """A pair spun far past the cap decelerates at mu_r F_n R* / I, whatever the rolling
+    stiffness: rolling_stiffness_scale changes only the elastic rolling before the cap."""
+    decel = {}
+    for scale in (1.0, 0.1):
+        p = params.validate({"mu": 0.3, "rolling_stiffness_scale": scale})
+        dt = 0.5 * probes.rolling_period(p) / np.pi
+        w, omega0 = probes.rolling(p, dt, tmp_path / f"s{scale}", amplitude=1e4, steps=2000)
+        slope = np.polyfit(np.arange(len(w)) * dt, w * omega0, 1)[0]  # d|omega|/dt
+        decel[scale] = -slope
+    inertia = 0.1 * p["rho_g"] * np.pi / 6 * p["d"] ** 5
+    expect = probes.rolling_cap_torque(p, 1e-6) / inertia
+    assert decel[1.0] == pytest.approx(expect, rel=0.02)
+    assert decel[0.1] == pytest.approx(expect, rel=0.02)
+
+
+@pytest.mark.parametrize("preset", ["reference", "standard", "fast"])
+def test_loops_weigh_what_the_string_weighs(tmp_path, preset):
+    """Scaled bead inertia does not scale the loops' weight: gravity on one loop equals
+    rho_l (pi h^2/4) L g in every preset (before, x15 beads weighed 15x)."""
+    p = config.resolve({"preset": preset}, {"mu": 0.3})
+    lp = build_loops(p, heights=np.array([0.0]))
+    string = p["rho_l"] * np.pi * p["h"] ** 2 / 4 * lp.r0 * len(lp.positions) * p["g"]
+    assert probes.loop_weight(p, tmp_path) == pytest.approx(string, rel=1e-6)
+
+
+@pytest.mark.parametrize("mode", ["press", "drag"])
+@pytest.mark.parametrize("preset", ["reference", "standard", "fast"])
+def test_loops_do_not_pass_through_each_other(tmp_path, preset, mode):
+    """Two loops pressed together with 1 N (about the weight of the grains one loop
+    holds at S_i = d, 200x a loop's weight), and dragged across each other, stay stacked
+    at every preset's bead spacing: the upper one rests on the lower one's beads."""
+    p = config.resolve({"preset": preset}, {"mu": 0.3})
+    assert probes.loop_pair(p, mode, tmp_path) > 0.3 * p["h"]
+
+
+def test_loops_at_twice_the_bead_diameter_pass_through(tmp_path):
+    """The crossing check can fail: at r0 = 2h a bead fits through the gap between two
+    beads of the other loop, and the pressed loop falls through."""
+    p = config.resolve({"preset": "standard"}, {"mu": 0.3, "bead_spacing": 2.0})
+    assert probes.loop_pair(p, "press", tmp_path) < 0.0

@@ -83,14 +83,18 @@ def test_loop_bending_runs_carry_their_geometry_and_what_they_vary():
     assert len({r["path"] for r in runs}) == len(runs)
 
 
-def test_accuracy_runs_reuse_the_base_preset_for_seeds():
-    runs = study.plan_study(merged(), "accuracy_cost")
-    sims = {r["sim"] for r in runs}
-    assert "standard+seeds_3" not in sims and "standard" in sims
-    std = [r for r in runs if r["sim"] == "standard" and r["size"] == "reduced"]
-    assert {r["seed"] for r in std} == {1, 2, 3}
-    assert all(r["ranks"] == 1 and r["timeout_s"] == 10800 for r in runs)
-    assert all(r["path"].startswith(f"accuracy_cost/{r['size']}/{r['sim']}/") for r in runs)
+def test_accuracy_round_zero_is_the_base_on_shared_pours():
+    cfg = merged()
+    runs = study.plan_study(cfg, "accuracy_cost")
+    block = cfg["accuracy_cost"]
+    n = sum(len(ln["S_i"]) for ln in block["lines"]) * len(block["seeds"])
+    assert len(runs) == n and {r["variant"] for r in runs} == {block["base"]}
+    assert all(r["ranks"] == 1 and r["timeout_s"] == 10800 and r["round"] == 0 for r in runs)
+    assert all(r["path"].startswith(f"accuracy_cost/{block['base']}/") for r in runs)
+    # the accuracy study pours where the main study does: the same packings
+    main = {r["pour"] for r in study.plan_study(cfg, "main")}
+    assert {r["pour"] for r in runs if r["mu"] in (0.1, 0.3)} <= main | {
+        f"pours/mu{m:.3f}_s4" for m in (0.1, 0.3)}
 
 
 def test_configs_that_differ_in_one_override_share_no_run():

@@ -236,31 +236,35 @@ def test_rerun_scope_figure_module_edit(study):
 
 
 def test_accuracy_cost_study_runs_and_writes_the_readme_table(study):
-    """The CI-sized accuracy-cost study runs for real; its table, generated from
-    accuracy_cost.nc, lands between the README's markers by the splice step."""
+    """The CI-sized accuracy-cost study runs for real: the base's chains bisect, every
+    other variant starts from the base's brackets on the same pours; its table, generated
+    from accuracy_cost.nc, lands between the README's markers by the splice step."""
     shutil.copy(ROOT / "README.md", study / "README.md")
     args = ["accuracy_cost", "--configfile", "study.yaml", "config/accuracy_cost_test.yaml"]
     smk(study, "--cores", "2", *args)
     res = study / "results/accuracy_test"
     ds = xr.open_dataset(res / "accuracy_cost.nc")
-    assert sorted(ds["variant"].values) == ["fast", "standard", "standard+lift_speed_0.5",
-                                            "standard+seeds_2", "standard+settle_early_stop_0"]
-    assert (ds["status"].values == "ok").all()
-    assert float(ds["worst_abs_error"].sel(variant="standard")) == 0  # the reference
-    assert float(ds["cost_ratio"].sel(variant="fast")) > 1.5  # fast is cheaper, measured
-    assert float(ds["cost_ratio"].sel(variant="standard+seeds_2")) == pytest.approx(
-        float(ds["core_seconds_total"].sel(variant="standard"))
-        / float(ds["core_seconds_total"].sel(variant="standard+seeds_2")))
-    assert ds["standing"].values.tolist() == [1, 0]  # S_i = d stands, 3 d collapses
-    assert 1.0 < float(ds["S_c_over_d"].sel(variant="standard")) < 3.0
-    # no early stop: more steps on the standing column
-    steps = ds["steps"].isel(case=0)
-    assert float(steps.sel(variant="standard+settle_early_stop_0")) > float(
-        steps.sel(variant="standard"))
-    # the early stop after the lift, from the same pour: the issue's target on this column
+    assert sorted(ds["variant"].values) == [
+        "standard", "standard+lift_speed_0", "standard+lift_speed_0.5",
+        "standard+settle_early_stop_0", "true_mass_loops"]
+    # every variant ran both seeds; the variants other than the base at least two runs
+    n = ds["n_runs"].isel(line=0)
+    assert (n >= 2).all() and int(n.sel(variant="standard").min()) == 3
+    kinds = set(ds["seed_bracket_kind"].values.ravel())
+    assert kinds <= {"bracket", "all_stand", "all_fall"}
+    # paired: every variant lifted the base's pours, so at a spacing both ran the packing
+    # is the same; the base against itself is exactly zero
+    dH = ds["dH_f_over_H_i_vs_numerics_reference"].sel(variant="standard")
+    assert np.isfinite(dH.values).sum() >= 4
+    assert float(ds["core_seconds_per_chain"].sel(variant="true_mass_loops").isel(line=0)) > \
+        float(ds["core_seconds_per_chain"].sel(variant="standard").isel(line=0))
+    # the early stop after the lift, from the same pour: the issue's target
     assert ds.attrs["early_stop_step_saving_min"] >= 0.3
     assert ds.attrs["early_stop_max_rel_dH_f"] <= 0.005
     assert ds["core_seconds"].attrs["units"] == "s" and "config" in ds.attrs
+    records = [Path(p) for p in (res / "records/accuracy_cost.txt").read_text().split()]
+    pours = {xr.open_dataset(p).attrs["pour_run_id"] for p in records}
+    assert len(records) == int(n.sum()) and len(pours) == 2  # one pour per seed, shared
     table = (res / "accuracy_cost_table.md").read_text()
     subprocess.run([sys.executable, "-m", "elastogranular.cli", "splice", "--table",
                     str(res / "accuracy_cost_table.md"), "--readme", "README.md"],
@@ -316,11 +320,11 @@ def test_paper_config_plans(tmp_path):
         (lambda c: c["snapshots"].update(seed=7), "snapshots: no runs"),
         (lambda c: c.update(accuracy_cost={"knobs": {"lift_speed": [50.0]}}),
          "lift_speed = 50.0 is out of range"),
-        (lambda c: c.update(accuracy_cost={"cases": [{"mu": 0.3, "B": 0.166, "S_i": 0.1}],
-                                           "reference_seeds": None}),
+        (lambda c: c.update(accuracy_cost={"lines": [{"mu": 0.3, "B": 0.166,
+                                                       "S_i": [0.1, 1.0]}]}),
          "invalid accuracy_cost run"),
-        (lambda c: c.update(accuracy_cost={"cases": [{"mu": 0.3, "B": 0.166, "S_i": 1.0}]}),
-         "reference_seeds.cases"),
+        (lambda c: c.update(accuracy_cost={"protocol_reference": {"bead_spacing": 1.0}}),
+         "protocol_reference moves"),
     ],
 )
 def test_invalid_config_rejected_before_any_run(tmp_path, edit, needle):

@@ -1,417 +1,598 @@
-"""What accuracy costs in time: the variants of the accuracy-cost study and their scores.
+"""What S_c's accuracy costs: the variants of the accuracy-cost study, their chains, and
+the error budget. Pure functions (the workflow and CLI do the I/O).
 
-Pure functions. ``plan`` turns the study's config block into the simulations it needs
-(one row per run: size, variant, case, seed and the run's blocks); ``score`` turns their
-records into one Dataset: per variant and case H_f/H_i, its error against the reference
-preset, core-seconds and steps; per variant the worst error, the cost ratio to the
-reference, the S_c on the critical line and its shift, and whether it is on the Pareto
-front; the early-stop saving; and the full-size check of the ranking.
+The study measures each variant's critical spacing S_c on a few (mu, B) lines at the
+paper's full geometry, by the same refinement as the main study, on shared pours: every
+variant that keeps the grain numerics lifts the same packings, so a difference is the
+knob's, not the packing's (a paired design).
 
-Variants:
-- a preset (``presets``), e.g. reference, standard, fast;
-- ``<base>+<knob>_<value>``: the base preset with one numerics knob moved alone;
-- ``<base>+seeds_<n>``: the base preset with n seeds (seed means; cost summed). It reuses
-  the base preset's runs at seeds 1..n, which also give each case's seed spread: the
-  physical noise floor that no numerics error below it can be told from.
+Variants (``variants``), each with its ``part`` of the error:
+- ``base`` (the cheap preset under test, e.g. standard): its chains bisect from the
+  lines' start grids;
+- the numerics reference (``reference``: e.g. the reference preset at the base's lift
+  speed) and every numerics variant (other presets, numerics knobs moved alone from the
+  base): part (a), numerics at the base's protocol, scored against the reference;
+- the protocol reference (the base with ``protocol_reference`` moved, e.g. the paper's
+  20 mm/s lift) and every protocol knob (lift, settle): part (b), scored against it;
+- ``full_reference`` (the paper-faithful preset and protocol, on one line): checks that
+  parts (a) and (b) add up.
+Every variant but the base starts each (line, seed) chain from the base's (or, for the
+full reference, the numerics reference's) final bracket of that packing, then steps out
+(doubling) or bisects until its own switch is bracketed: a variant that agrees costs two
+runs per chain.
 """
 
 from __future__ import annotations
 
-import json
-from collections.abc import Callable
-
 import numpy as np
 import xarray as xr
 
-from . import __version__, params, presets, provenance
+from . import params, presets, refine
 
-SIZES = ("reduced", "full_size")
+PROTOCOL_KNOBS = ("lift_speed", "ke_rest", "t_settle_max", "settle_early_stop", "t_relax")
+# Numerics knobs that change the pour: variants moving them are compared as ensembles.
+GRAIN_KNOBS = tuple(k for k in params.POUR_KEYS if k in params.NUMERICS)
+FOLDER = "accuracy_cost"
 
 
-def variant_id(base: str, knob: str | None = None, value=None) -> str:
+def variant_id(base: str, moved: dict | None = None) -> str:
     """The one place a variant becomes a string (paths, wildcards, coordinates)."""
-    return base if knob is None else f"{base}+{knob}_{value:g}"
+    return base + "".join(f"+{k}_{v:g}" for k, v in sorted((moved or {}).items()))
+
+
+def _check_numerics(where: str, moved: dict) -> dict:
+    out = {}
+    for k, v in moved.items():
+        if k not in params.NUMERICS:
+            raise params.ParameterError(f"{where}.{k} is not a numerics key; allowed: "
+                                        f"{sorted(params.NUMERICS)}")
+        try:
+            out[k] = params.validate({k: v})[k]
+        except params.ParameterError as exc:
+            raise params.ParameterError(f"{where}: {exc}") from None
+    return out
+
+
+def _seeds(where: str, seeds) -> list[int]:
+    out = [int(s) for s in seeds]
+    if not out or len(set(out)) != len(out) or min(out) < 0:
+        raise params.ParameterError(f"{where} = {seeds!r}: allowed a non-empty list of "
+                                    "distinct seeds >= 0")
+    return out
+
+
+def lines(cfg: dict) -> list[dict]:
+    """The study's (mu, B) lines with their start grids S_i [d] (sorted)."""
+    out = []
+    for i, ln in enumerate(cfg["lines"]):
+        grid = sorted(float(s) for s in ln["S_i"])
+        if len(grid) < 2:
+            raise params.ParameterError(f"accuracy_cost.lines[{i}].S_i = {ln['S_i']!r}: "
+                                        "allowed at least two spacings (a bracket)")
+        out.append({"mu": float(ln["mu"]), "B": float(ln["B"]), "S_i": grid})
+    return out
 
 
 def variants(cfg: dict) -> list[dict]:
-    """Every variant of the study: presets first, then knobs moved alone from ``base``.
+    """Every variant: id, preset, numerics (moved from the preset), part, seeds, start
+    (the variant whose final brackets its chains start from; None for the base), lines
+    (indices into ``lines``) and max_rounds.
 
-    Raises ParameterError naming the key for an unknown preset or knob, or a knob value
-    out of its allowed range.
-    """
+    Raises ParameterError naming the key for an unknown preset or knob, a value out of
+    range, or a variant listed twice."""
     base = cfg["base"]
-    # sim: the folder of the variant's runs (a +seeds variant reuses its preset's)
-    out = [{"id": variant_id(p), "sim": p, "preset": p, "numerics": {}, "knob": "",
-            "value": np.nan, "n_seeds": 1} for p in cfg["presets"]]
-    for p in [base, cfg["reference"], *cfg["presets"]]:
+    seeds = _seeds("accuracy_cost.seeds", cfg["seeds"])
+    n_lines = len(lines(cfg))
+    rounds = int(cfg["refine"]["max_rounds"])
+    # chains started from another variant's bracket may first have to step out to it
+    rounds_started = int(cfg["refine"].get("max_rounds_started", rounds))
+    for p in [base, *cfg.get("presets", []), cfg["reference"]["preset"]]:
         presets.numerics(p)  # unknown preset -> ParameterError
+    ref = cfg["reference"]
+    ref_num = _check_numerics("accuracy_cost.reference.numerics", ref.get("numerics", {}))
+    ref_id = ref.get("name") or variant_id(ref["preset"], ref_num)
+    out = [{"id": base, "preset": base, "numerics": {}, "part": "base", "seeds": seeds,
+            "start": None},
+           {"id": ref_id, "preset": ref["preset"], "numerics": ref_num, "part": "reference",
+            "seeds": _seeds("accuracy_cost.reference.seeds", ref.get("seeds", seeds)),
+            "start": base}]
+    proto = _check_numerics("accuracy_cost.protocol_reference", cfg["protocol_reference"])
+    bad = sorted(set(proto) - set(PROTOCOL_KNOBS))
+    if bad:
+        raise params.ParameterError(f"accuracy_cost.protocol_reference moves {bad}: allowed "
+                                    f"protocol knobs {list(PROTOCOL_KNOBS)}")
+    out.append({"id": variant_id(base, proto), "preset": base, "numerics": proto,
+                "part": "protocol_reference", "seeds": seeds, "start": base})
+    for p in cfg.get("presets", []):
+        out.append({"id": p, "preset": p, "numerics": {}, "part": "numerics", "seeds": seeds,
+                    "start": base})
     base_num = presets.numerics(base)
-    for knob, values in cfg.get("knobs", {}).items():
-        if knob == "seeds":
-            for n in values:
-                if int(n) < 2:
-                    raise params.ParameterError(f"accuracy_cost.knobs.seeds = {n!r}: allowed "
-                                                "n >= 2 (one seed is the base preset itself)")
-                out.append({"id": variant_id(base, "seeds", int(n)), "sim": base,
-                            "preset": base, "numerics": {}, "knob": "seeds",
-                            "value": float(n), "n_seeds": int(n)})
-            continue
-        if knob not in params.NUMERICS:
-            raise params.ParameterError(f"accuracy_cost.knobs.{knob} is not a numerics key; "
-                                        f"allowed: {sorted(params.NUMERICS)} or seeds")
+    for knob, values in (cfg.get("knobs") or {}).items():
         for v in values:
-            checked = params.validate({knob: v})[knob]
-            if checked == base_num[knob]:
-                continue  # the base preset itself
-            vid = variant_id(base, knob, checked)
-            out.append({"id": vid, "sim": vid, "preset": base, "numerics": {knob: checked},
-                        "knob": knob, "value": float(checked), "n_seeds": 1})
+            moved = _check_numerics("accuracy_cost.knobs", {knob: v})
+            if moved[knob] == base_num[knob]:
+                continue  # the base itself
+            out.append({"id": variant_id(base, moved), "preset": base, "numerics": moved,
+                        "part": "protocol" if knob in PROTOCOL_KNOBS else "numerics",
+                        "seeds": seeds, "start": base})
+    for v in out:
+        v.update(lines=list(range(n_lines)),
+                 max_rounds=rounds if v["start"] is None else rounds_started)
+    full = cfg.get("full_reference")
+    if full:
+        where = [i for i, ln in enumerate(lines(cfg))
+                 if np.isclose(ln["mu"], full["mu"]) and np.isclose(ln["B"], full["B"])]
+        if not where:
+            raise params.ParameterError(f"accuracy_cost.full_reference (mu {full['mu']}, B "
+                                        f"{full['B']}) is not one of accuracy_cost.lines")
+        fseeds = _seeds("accuracy_cost.full_reference.seeds", full["seeds"])
+        missing = sorted(set(fseeds) - set(out[1]["seeds"]))
+        if missing:
+            raise params.ParameterError(f"accuracy_cost.full_reference.seeds {missing} are not "
+                                        "seeds of accuracy_cost.reference")
+        out.append({"id": full["preset"], "preset": full["preset"], "numerics": {},
+                    "part": "full_reference", "seeds": fseeds, "start": ref_id,
+                    "lines": where, "max_rounds": int(full.get("max_rounds", 0))})
+        presets.numerics(full["preset"])
     ids = [v["id"] for v in out]
-    if len(set(ids)) != len(ids):
-        raise params.ParameterError(f"accuracy_cost: duplicate variants in {ids}")
-    if cfg["reference"] not in ids:
-        raise params.ParameterError(f"accuracy_cost.reference = {cfg['reference']!r} must be "
-                                    f"one of accuracy_cost.presets {cfg['presets']}")
+    dup = sorted({i for i in ids if ids.count(i) > 1})
+    if dup:
+        raise params.ParameterError(f"accuracy_cost: variants {dup} are listed twice (the "
+                                    "base, the references, presets and knobs must differ)")
+    for v in out:  # paired: lifts the base's pours (the same grain numerics)
+        num = presets.numerics(v["preset"], v["numerics"])
+        v["paired"] = all(num[k] == base_num[k] for k in GRAIN_KNOBS)
     return out
 
 
-def cases(case_list: list[dict]) -> list[dict]:
-    return [{"case": params.case_id(float(c["mu"]), float(c["B"]), float(c["S_i"])),
-             "mu": float(c["mu"]), "B": float(c["B"]), "S_i": float(c["S_i"])}
-            for c in case_list]
+def start_points(cfg: dict) -> list[dict]:
+    """Round 0: the base's chains at every line's start grid (variant, mu, B, seed, S_i)."""
+    v = variants(cfg)[0]
+    return [{"variant": v["id"], "mu": ln["mu"], "B": ln["B"], "seed": s, "S_i": S}
+            for ln in lines(cfg) for s in v["seeds"] for S in ln["S_i"]]
 
 
-def _size_cfg(cfg: dict, size: str) -> tuple[dict, list[dict], list[dict]] | None:
-    """(scene overrides, cases, variants) of one study size, or None if not configured."""
-    vs = variants(cfg)
-    if size == "reduced":
-        return cfg.get("scene", {}), cases(cfg["cases"]), vs
-    full = cfg.get("full_size")
-    if not full:
-        return None
-    pick = full.get("variants", "all")
-    if pick != "all":
-        unknown = sorted(set(pick) - {v["id"] for v in vs})
-        if unknown:
-            raise params.ParameterError(f"accuracy_cost.full_size.variants {unknown} are not "
-                                        f"variants of the study; allowed: {[v['id'] for v in vs]}")
-        vs = [v for v in vs if v["id"] in pick or v["id"] == cfg["reference"]]
-    return full.get("scene", {}), cases(full["cases"]), vs
+def _start_from(src: dict) -> list[float]:
+    """Where a chain starts from its source chain's end: the source's bracket, or its two
+    sampled spacings next to the open side when it was censored."""
+    if src["kind"] == "bracket":
+        return [src["lo"], src["hi"]]
+    S = sorted(src["S_sampled"])
+    return S[:2] if src["kind"] == "all_fall" else S[-2:]
 
 
-def plan(cfg: dict, scene: dict | None = None) -> list[dict]:
-    """The simulations the study needs, one dict per run (size, sim, run_id, sweep, blocks).
+def step(cfg: dict, rows: list[dict], gamma: float, round_k: int
+         ) -> tuple[list[dict], list[dict]]:
+    """One round of every variant's chains: (next runs, chains).
 
-    ``sim`` names the run's folder: the variant, except that ``+seeds_n`` variants share
-    the base preset's runs. ``scene`` holds the study-wide physical overrides (the config's
-    ``scene:``); each size adds its own on top.
-    """
-    rows: dict[tuple, dict] = {}
+    ``rows``: every run so far (variant, mu, B, seed, S_i, ratio, status, run_id, round).
+    A chain not yet started waits for its source chain (same line and seed) to end; it
+    starts from it (``_start_from``) unless the source stopped on a failed run."""
+    tol, floor = float(cfg["refine"]["tolerance"]), float(cfg.get("min_S_i", 0.25))
+    by_key: dict[tuple, list[dict]] = {}
+    for r in rows:
+        by_key.setdefault((r["variant"], r["mu"], r["B"], r["seed"]), []).append(r)
+    chains: dict[tuple, dict] = {}
+    new = []
+    lns = lines(cfg)
+    for v in variants(cfg):  # sources come before the variants that start from them
+        for li in v["lines"]:
+            ln = lns[li]
+            for seed in v["seeds"]:
+                key = (v["id"], ln["mu"], ln["B"], seed)
+                mine = by_key.get(key, [])
+                c = {"variant": v["id"], "mu": ln["mu"], "B": ln["B"], "seed": seed,
+                     "lo": np.nan, "hi": np.nan, "kind": "no_data", "non_monotone": False,
+                     "n_runs": len(mine), "S_sampled": sorted(r["S_i"] for r in mine),
+                     "end": ""}
+                if not mine:
+                    src = chains.get((v["start"], ln["mu"], ln["B"], seed))
+                    if src is None or not src["end"]:
+                        c["end"] = ""  # waiting for its source
+                        c["kind"] = "waiting"
+                    elif src["end"].startswith("stopped"):
+                        c["end"] = f"stopped: its start chain ({v['start']}) {src['end']}"
+                    else:
+                        new += [{"variant": v["id"], "mu": ln["mu"], "B": ln["B"],
+                                 "seed": seed, "S_i": S} for S in _start_from(src)]
+                    chains[key] = c
+                    continue
+                first = min(r["round"] for r in mine)
+                nxt, b, end = refine.chain_step(
+                    [r["S_i"] for r in mine], [r["ratio"] for r in mine],
+                    [r["status"] for r in mine], [r["run_id"] for r in mine], gamma,
+                    tol, round_k - first, v["max_rounds"], expand=v["start"] is not None,
+                    floor=floor)
+                c.update(b)
+                c["end"] = end
+                if nxt is not None:
+                    new.append({"variant": v["id"], "mu": ln["mu"], "B": ln["B"],
+                                "seed": seed, "S_i": nxt})
+                chains[key] = c
+    return new, list(chains.values())
 
-    def add(size, extra_scene, v, c, seed):
-        run = params.run_id(c["mu"], c["B"], c["S_i"], seed)
-        rows[(size, v["sim"], run)] = {
-            "size": size, "sim": v["sim"], "run_id": run, "case": c["case"], "mu": c["mu"],
-            "B": c["B"], "S_i": c["S_i"], "seed": seed,
-            "blocks": {"preset": v["preset"], "scene": {**(scene or {}), **extra_scene},
-                       "numerics": dict(v["numerics"])}}
 
-    for size in SIZES:
-        sc = _size_cfg(cfg, size)
-        if sc is None:
-            continue
-        extra_scene, cs, vs = sc
-        for v in vs:
-            for c in cs:
-                for seed in range(1, v["n_seeds"] + 1):
-                    add(size, extra_scene, v, c, seed)
-    # the reference at another seed on a few cases: its own packing-to-packing spread
-    ref = next(v for v in variants(cfg) if v["id"] == cfg["reference"])
-    for c in _reference_seed_cases(cfg):
-        add("reduced", cfg.get("scene", {}), ref, c, int(cfg["reference_seeds"]["seed"]))
-    return list(rows.values())
+# --- scoring: every variant's S_c, its difference from the references, the budget -------
+
+Z90 = 1.645  # two-sided 90 % normal quantile (seeds needed for a target error)
+TARGETS = (0.05, 0.1, 0.2)  # S_c error targets of the budget table [d]
 
 
-def _reference_seed_cases(cfg: dict) -> list[dict]:
-    """The cases of ``reference_seeds``, each checked to be one of the study's cases."""
-    extra = cfg.get("reference_seeds") or {}
-    known = {c["case"] for c in cases(cfg["cases"])}
-    out = cases(extra.get("cases", []))
-    for c in out:
-        if c["case"] not in known:
-            raise params.ParameterError(f"accuracy_cost.reference_seeds.cases: {c['case']} "
-                                        "is not one of accuracy_cost.cases")
+def crossing_limits(lo, hi, kind) -> tuple[np.ndarray, np.ndarray]:
+    """Per seed, the interval holding its crossing [d]: its bracket; (0, hi) when it
+    collapses at every sampled spacing; (lo, inf) when it stands at every one; NaN when
+    the seed has no finished run."""
+    lo, hi, kind = np.asarray(lo, float), np.asarray(hi, float), np.asarray(kind)
+    a = np.where(kind == "all_fall", 0.0, lo)
+    b = np.where(kind == "all_stand", np.inf, hi)
+    none = ~np.isin(kind, ("bracket", "all_fall", "all_stand"))
+    return np.where(none, np.nan, a), np.where(none, np.nan, b)
+
+
+def difference(x: tuple, r: tuple, paired: bool, n_boot: int = 400, level: float = 0.9,
+               rng_seed: int = 0) -> dict:
+    """S_c(X) - S_c(R) [d] from per-seed crossing limits ((lo, hi, kind) of each, as in
+    crossing_limits).
+
+    Paired (X lifted R's pours): the mean over their common seeds of each seed's
+    difference; its interval is a bootstrap over those seeds with both crossings redrawn
+    inside their brackets. Unpaired: the difference of the two seed means, each
+    bootstrapped on its own. A censored crossing makes the difference a bound: '<' when X
+    collapses at its smallest spacing or R stands at its largest (the bootstrap's upper
+    quantile of the seeds' largest possible differences), '>' the other way round; both
+    ways at once give no bound."""
+    xa, xb = crossing_limits(*x)
+    ra, rb = crossing_limits(*r)
+    xk, rk = np.asarray(x[2]), np.asarray(r[2])
+    out = {"value": np.nan, "lo": np.nan, "hi": np.nan, "bound": "", "bound_value": np.nan,
+           "n": 0, "reason": ""}
+    if paired:
+        ok = np.isfinite(xa) & np.isfinite(ra)
+        okx = okr = ok
+    else:
+        okx, okr = np.isfinite(xa), np.isfinite(ra)
+    if not okx.any() or not okr.any():
+        return {**out, "reason": "no seed with finished runs of both"}
+    xa, xb, xk, ra, rb, rk = xa[okx], xb[okx], xk[okx], ra[okr], rb[okr], rk[okr]
+    out["n"] = int(okx.sum()) if paired else int(min(okx.sum(), okr.sum()))
+    upper = (xk == "all_fall").any() or (rk == "all_stand").any()  # only bounded above
+    lower = (xk == "all_stand").any() or (rk == "all_fall").any()  # only bounded below
+    if upper and lower:
+        return {**out, "reason": "crossings censored both ways: no bound"}
+    rng = np.random.default_rng(rng_seed)
+    q = ((1 - level) / 2, (1 + level) / 2)
+    boot = np.empty(n_boot)
+    for i in range(n_boot):
+        kx = rng.integers(0, len(xa), len(xa))
+        kr = kx if paired else rng.integers(0, len(ra), len(ra))
+        if upper:  # the largest each seed's difference can be
+            boot[i] = xb[kx].mean() - ra[kr].mean()
+        elif lower:
+            boot[i] = xa[kx].mean() - rb[kr].mean()
+        else:
+            boot[i] = rng.uniform(xa[kx], xb[kx]).mean() - rng.uniform(ra[kr], rb[kr]).mean()
+    if upper or lower:
+        val = float(np.quantile(boot, q[1] if upper else q[0]))
+        return {**out, "bound": "<" if upper else ">", "bound_value": val,
+                "reason": "a crossing lies outside its chain's sampled spacings: a bound"}
+    out["value"] = float(((xa + xb) / 2).mean() - ((ra + rb) / 2).mean())
+    if out["n"] < 2:
+        return {**out, "reason": "one seed: no interval"}
+    out["lo"], out["hi"] = (float(v) for v in np.quantile(boot, q))
     return out
 
 
-def pareto(cost, error) -> np.ndarray:
-    """True where no other point is at most as costly and at most as wrong (one strictly)."""
-    cost, error = np.asarray(cost, float), np.asarray(error, float)
-    ok = np.isfinite(cost) & np.isfinite(error)
-    front = np.zeros(len(cost), bool)
-    for i in np.flatnonzero(ok):
-        dominated = ok & (cost <= cost[i]) & (error <= error[i]) & (
-            (cost < cost[i]) | (error < error[i]))
-        front[i] = not dominated.any()
-    return front
+def _line_ids(lns: list[dict]) -> list[str]:
+    return [f"mu{ln['mu']:.3f}_B{ln['B']:.3e}" for ln in lns]
 
 
-def crossing(S_i, ratio, gamma: float = 0.9) -> dict:
-    """S_c/d where the seed-mean H_f/H_i crosses gamma, interpolated linearly in S_i between
-    the largest standing spacing (mean >= gamma) and the next one up.
-
-    The study's short columns span too few spacings for the Appendix A extrapolation (its
-    collapsed branch would hold two or three noisy points); the crossing resolves S_c to
-    the spacing of the sampled S_i. NaN with a reason if no spacing stands, or none above
-    the largest standing one collapses.
-    """
-    S_i, ratio = np.asarray(S_i, float), np.asarray(ratio, float)
-    ok = np.isfinite(S_i) & np.isfinite(ratio)
-    S = np.unique(S_i[ok])
-    m = np.array([ratio[ok & (S_i == s)].mean() for s in S])
-    stand = np.flatnonzero(m >= gamma)
-    if not len(stand):
-        return {"S_c_over_d": np.nan, "reason": "no sampled spacing stands"}
-    k = stand.max()
-    if k + 1 >= len(S):
-        return {"S_c_over_d": np.nan, "reason": "every sampled spacing stands"}
-    s0, s1, r0, r1 = S[k], S[k + 1], m[k], m[k + 1]
-    return {"S_c_over_d": float(s0 + (s1 - s0) * (r0 - gamma) / (r0 - r1)), "reason": "",
-            "bracket": (float(s0), float(s1))}
+def seeds_needed(bias_max: float, sigma: float, target: float) -> float:
+    """Seeds n with bias_max + Z90 sigma / sqrt(n) <= target (at least 2); inf if the bias
+    alone reaches the target, NaN if sigma is unknown."""
+    if not np.isfinite(bias_max) or not np.isfinite(sigma):
+        return np.nan
+    room = target - bias_max
+    if room <= 0:
+        return np.inf
+    return float(max(2, int(np.ceil((Z90 * sigma / room) ** 2))))
 
 
-def _score_size(cfg, size, read: Callable[[str, str, str], dict], gamma):
-    extra_scene, cs, vs = _size_cfg(cfg, size)
-    V, C = len(vs), len(cs)
-    ratio = np.full((V, C), np.nan)
-    core, steps = ratio.copy(), ratio.copy()
-    status = np.full((V, C), "missing", dtype=object)
-    per_seed: dict[tuple[int, int], list[float]] = {}
-    lammps = set()
-    H_i_over_d = np.nan
-    for i, v in enumerate(vs):
-        for j, c in enumerate(cs):
-            rs, cs_, st_, bad = [], 0.0, 0.0, []
-            for seed in range(1, v["n_seeds"] + 1):
-                r = read(size, v["sim"], params.run_id(c["mu"], c["B"], c["S_i"], seed))
-                lammps.add(r["lammps_version"])
-                H_i_over_d = r["H_i_over_d"]
-                cs_ += r["core_seconds"]
-                st_ += r["steps"]
-                if r["status"] != "ok":
-                    bad.append(r["status"])
-                rs.append(r["H_f_over_H_i"] if r["status"] == "ok" else np.nan)
-            per_seed[(i, j)] = rs
-            ratio[i, j] = np.mean(rs) if not bad else np.nan
-            core[i, j], steps[i, j] = cs_, st_
-            status[i, j] = "ok" if not bad else bad[0]
+def score(cfg: dict, heights: dict, crit: dict, state: dict, n_boot: int = 400,
+          level: float = 0.9) -> xr.Dataset:
+    """The study's dataset from each variant's gathered heights and fitted S_c
+    (gather.gather / gather.fit_all of its records, keyed by variant id) and the final
+    refinement state (chain ends, rounds)."""
+
+    vs = [v for v in variants(cfg) if v["id"] in heights]
     ids = [v["id"] for v in vs]
-    iref = ids.index(cfg["reference"])
-    err = ratio - ratio[iref]
-    worst = np.array([np.nanmax(np.abs(e)) if np.isfinite(e).all() else np.nan for e in err])
-    total, total_steps = core.sum(axis=1), steps.sum(axis=1)
-    dims = ("variant", "case")
-    coords = {"variant": ids, "case": [c["case"] for c in cs],
-              "mu": ("case", [c["mu"] for c in cs], {"units": "1", "long_name": "mu_s"}),
-              "B": ("case", [c["B"] for c in cs], {"units": "J", "long_name": "bending B"}),
-              "S_i": ("case", [c["S_i"] for c in cs], {"units": "d",
-                                                        "long_name": "initial loop spacing"}),
-              "preset": ("variant", [v["preset"] for v in vs]),
-              "knob": ("variant", [v["knob"] for v in vs],
-                       {"long_name": "knob moved from the base preset ('' = a preset)"}),
-              "knob_value": ("variant", [v["value"] for v in vs],
-                             {"long_name": "the knob's value (units of params.NUMERICS)"})}
+    lns = lines(cfg)
+    lids = _line_ids(lns)
+    seeds = sorted({s for v in vs for s in v["seeds"]})
+    S_all = sorted({float(s) for h in heights.values() for s in h["S_i"].values})
+    V, L, N, M = len(vs), len(lns), len(seeds), len(S_all)
+    ratio = np.full((V, L, M, N), np.nan)
+    run_steps = ratio.copy()
+    core = np.full((V, L, N), np.nan)
+    steps, nruns = core.copy(), np.zeros((V, L, N), int)
+    blo, bhi = np.full((V, L, N), np.nan), np.full((V, L, N), np.nan)
+    bkind = np.full((V, L, N), "not run", dtype=object)
+    est = {k: np.full((V, L), np.nan) for k in (
+        "tr", "tr_lo", "tr_hi", "tr_bv", "A", "A_lo", "A_hi", "A_bv", "sigma")}
+    est_t = {k: np.full((V, L), "", dtype=object) for k in ("tr_b", "tr_r", "A_b", "A_r")}
+    for i, v in enumerate(vs):
+        h, c = heights[v["id"]], crit[v["id"]]
+        for j, ln in enumerate(lns):
+            if not (np.isclose(h["mu"], ln["mu"]).any() and np.isclose(h["B"], ln["B"]).any()):
+                continue
+            hs = h.sel(mu=ln["mu"], B=ln["B"], method="nearest")
+            cs = c.sel(mu=ln["mu"], B=ln["B"], method="nearest")
+            for n, s in enumerate(seeds):
+                if s not in hs["seed"].values:
+                    continue
+                x = hs.sel(seed=s)
+                ran = x["status"].values != "not run"
+                if not ran.any():
+                    continue
+                for m, S in enumerate(x["S_i"].values):
+                    ratio[i, j, S_all.index(float(S)), n] = float(x["H_f_over_H_i"][m])
+                    run_steps[i, j, S_all.index(float(S)), n] = float(x["steps"][m])
+                # standalone cost of the seed's chain: its runs plus its own pour
+                pour = np.nanmax(x["pour_wall_time"].values) if "pour_wall_time" in x else 0.0
+                core[i, j, n] = float(np.nansum(x["core_seconds"].values[ran])) + (
+                    pour if np.isfinite(pour) else 0.0)
+                steps[i, j, n] = float(np.nansum(x["steps"].values[ran]))
+                nruns[i, j, n] = int(ran.sum())
+                cb = cs.sel(seed=s)
+                blo[i, j, n] = float(cb["seed_bracket_lo_over_d"])
+                bhi[i, j, n] = float(cb["seed_bracket_hi_over_d"])
+                bkind[i, j, n] = str(cb["seed_bracket_kind"].values)
+            est["tr"][i, j] = float(cs["S_c_transition_over_d"])
+            est["tr_lo"][i, j] = float(cs["S_c_transition_lo_over_d"])
+            est["tr_hi"][i, j] = float(cs["S_c_transition_hi_over_d"])
+            est["tr_bv"][i, j] = float(cs["S_c_transition_bound_over_d"])
+            est_t["tr_b"][i, j] = str(cs["S_c_transition_bound"].values)
+            est_t["tr_r"][i, j] = str(cs["S_c_transition_reason"].values)
+            est["A"][i, j] = float(cs["S_c_over_d"])
+            est["A_lo"][i, j] = float(cs["S_c_over_d_boot_lo"])
+            est["A_hi"][i, j] = float(cs["S_c_over_d_boot_hi"])
+            est["A_bv"][i, j] = float(cs["S_c_bound_over_d"])
+            est_t["A_b"][i, j] = str(cs["S_c_bound"].values)
+            est_t["A_r"][i, j] = str(cs["fit_reason"].values)
+            # one seed's crossing: the spread of the bracket midpoints and, inside each
+            # bracket, a uniform position (width^2/12), so a coarse bracket is not no spread
+            mids, width = (blo[i, j] + bhi[i, j]) / 2, bhi[i, j] - blo[i, j]
+            okm = bkind[i, j] == "bracket"
+            est["sigma"][i, j] = float(np.sqrt(np.var(mids[okm], ddof=1) + np.mean(
+                width[okm] ** 2) / 12)) if okm.sum() > 1 else np.nan
+    refs = {"numerics": next(v["id"] for v in vs if v["part"] == "reference"),
+            "protocol": next(v["id"] for v in vs if v["part"] == "protocol_reference")}
+    base = next(v for v in vs if v["part"] == "base")
+    diff = {k: {f: np.full((V, L), np.nan) for f in ("value", "lo", "hi", "bound_value", "n")}
+            for k in refs}
+    diff_t = {k: {f: np.full((V, L), "", dtype=object) for f in ("bound", "reason")}
+              for k in refs}
+    dH = {k: np.full((V, L, M, N), np.nan) for k in refs}
+    for k, rid in refs.items():
+        r = ids.index(rid)
+        for i, v in enumerate(vs):
+            paired = v["paired"] and vs[r]["paired"]
+            for j in range(L):
+                d = difference((blo[i, j], bhi[i, j], bkind[i, j]),
+                               (blo[r, j], bhi[r, j], bkind[r, j]), paired, n_boot, level,
+                               rng_seed=i * 31 + j)
+                for f in diff[k]:
+                    diff[k][f][i, j] = d[f]
+                for f in diff_t[k]:
+                    diff_t[k][f][i, j] = d[f]
+            if paired:
+                dH[k][i] = ratio[i] - ratio[r]
+    # Total S_c error of each variant against the paper-faithful numerics and protocol:
+    # its own part's difference plus the base's difference in the other part (additive).
+    ib = ids.index(base["id"])
+    tot_lo, tot_hi = np.full((V, L), np.nan), np.full((V, L), np.nan)
+    for i, v in enumerate(vs):
+        own = "protocol" if v["part"] in ("protocol", "protocol_reference") else "numerics"
+        other = "numerics" if own == "protocol" else "protocol"
+        tot_lo[i] = diff[own]["lo"][i] + diff[other]["lo"][ib]
+        tot_hi[i] = diff[own]["hi"][i] + diff[other]["hi"][ib]
+    bias_max = np.fmax(np.abs(tot_lo), np.abs(tot_hi))
+    runs_per_chain = float(np.mean(nruns[ib][nruns[ib] > 0])) if (nruns[ib] > 0).any() else np.nan
+    per_run = np.where(nruns > 0, core / np.maximum(nruns, 1), np.nan)
+    # a variant's S_c from scratch: the base's runs per chain at the variant's cost per run
+    chain_standalone = np.nanmean(per_run, axis=2) * runs_per_chain
+    need = np.full((V, L, len(TARGETS)), np.nan)
+    for i in range(V):
+        for j in range(L):
+            for t, target in enumerate(TARGETS):
+                need[i, j, t] = seeds_needed(bias_max[i, j], est["sigma"][i, j], target)
+    hours = need * chain_standalone[:, :, None] / 3600
+
+    def v_(x, units, long):
+        return (("variant", "line"), x, {"units": units, "long_name": long})
+
     ds = xr.Dataset({
-        "H_f_over_H_i": (dims, ratio, {"units": "1", "long_name": "final over initial height "
-                                       "(seed mean for +seeds variants)"}),
-        "error": (dims, err, {"units": "1", "long_name": "H_f/H_i minus the reference's"}),
-        "core_seconds": (dims, core, {"units": "s", "long_name": "wall time x ranks, summed "
-                                      "over the variant's seeds"}),
-        "steps": (dims, steps, {"units": "1", "long_name": "timesteps (summed over seeds)"}),
-        "status": (dims, status.astype(str), {"long_name": "run status"}),
-        "worst_abs_error": ("variant", worst, {"units": "1", "long_name":
-                            "largest |H_f/H_i error| over the cases (NaN if a run failed)"}),
-        "core_seconds_total": ("variant", total, {"units": "s",
-                               "long_name": "core-seconds over all cases"}),
-        "steps_total": ("variant", total_steps, {"units": "1", "long_name": "steps, all cases"}),
-        "cost_ratio": ("variant", total[iref] / total, {"units": "1", "long_name":
-                       "times cheaper than the reference (core-seconds, all cases)"}),
-        "steps_ratio": ("variant", total_steps[iref] / total_steps, {"units": "1",
-                        "long_name": "times fewer steps than the reference"}),
-        "pareto": ("variant", pareto(total, worst).astype(np.int8), {"units": "1",
-                   "long_name": "on the Pareto front of cost and worst error (1 = yes)"}),
-    }, coords=coords)
-    # S_c on the critical line: the cases at (mu, B) of critical_line, every S_i there
-    line = cfg.get("critical_line")
-    S_c = np.full(V, np.nan)
-    S_c_lo, S_c_hi, reason = S_c.copy(), S_c.copy(), [""] * V
-    if line and size == "reduced":
-        on = [j for j, c in enumerate(cs) if np.isclose(c["mu"], line["mu"])
-              and np.isclose(c["B"], line["B"])]
-        for i in range(V):
-            rr, SS = [], []
-            for j in on:
-                rr += per_seed[(i, j)]
-                SS += [cs[j]["S_i"]] * len(per_seed[(i, j)])
-            f = crossing(SS, rr, gamma)
-            S_c[i], reason[i] = f["S_c_over_d"], f["reason"]
-            S_c_lo[i], S_c_hi[i] = f.get("bracket", (np.nan, np.nan))
-        ds.attrs["critical_line"] = f"mu = {line['mu']:g}, B = {line['B']:g} J, S_i = " + \
-            ", ".join(f"{cs[j]['S_i']:g}" for j in on) + " d"
-    ds["S_c_over_d"] = ("variant", S_c, {"units": "1", "long_name": "critical spacing S_c/d:"
-                                         " where H_f/H_i crosses gamma on the critical line"})
-    ds["S_c_bracket_low"] = ("variant", S_c_lo, {"units": "d", "long_name":
-                             "largest standing S_i on the critical line"})
-    ds["S_c_bracket_high"] = ("variant", S_c_hi, {"units": "d", "long_name":
-                              "the next sampled S_i (collapsed)"})
-    ds["S_c_shift"] = ("variant", S_c / S_c[iref] - 1, {"units": "1", "long_name":
-                       "S_c relative to the reference's, minus 1"})
-    ds["S_c_reason"] = ("variant", np.array(reason, dtype=str),
-                        {"long_name": "why S_c is NaN ('' if fitted)"})
-    ds["standing"] = ("case", (ratio[iref] >= gamma).astype(np.int8), {"units": "1",
-                      "long_name": f"the reference column stands (H_f/H_i >= {gamma:g})"})
-    # seed spread of the base preset (physical noise floor), from its +seeds runs
-    nmax = max((v["n_seeds"] for v in vs), default=1)
-    if nmax > 1:
-        i = next(i for i, v in enumerate(vs) if v["n_seeds"] == nmax)
-        spread = [np.std(per_seed[(i, j)], ddof=1) for j in range(C)]
-        ds["seed_spread"] = ("case", spread, {"units": "1", "long_name":
-                             f"std of H_f/H_i over {nmax} seeds of the {cfg['base']} preset"})
-        z = np.abs(err) / np.asarray(spread)[None, :]
-        ds["worst_error_over_spread"] = ("variant", np.array(
-            [np.nanmax(r) if np.isfinite(r).all() else np.nan for r in z]), {"units": "1",
-            "long_name": "largest |H_f/H_i error| / the case's seed spread: errors near 1 "
-                         "cannot be told from a different packing"})
-    extra_cases = _reference_seed_cases(cfg) if size == "reduced" else []
-    if extra_cases:
-        seed = int(cfg["reference_seeds"]["seed"])
-        other = np.full(C, np.nan)
-        for c in extra_cases:
-            r = read(size, cfg["reference"], params.run_id(c["mu"], c["B"], c["S_i"], seed))
-            other[[x["case"] for x in cs].index(c["case"])] = (
-                r["H_f_over_H_i"] if r["status"] == "ok" else np.nan)
-        ds["reference_other_seed"] = ("case", other, {"units": "1", "long_name":
-                                      f"H_f/H_i of the reference at seed {seed} "
-                                      "(NaN where not run)"})
-        ds["reference_seed_difference"] = ("case", other - ratio[iref], {"units": "1",
-                                           "long_name": "reference H_f/H_i at that seed minus "
-                                                        "at seed 1: its own noise floor"})
-    ds.attrs["H_i_over_d"] = H_i_over_d
-    ds.attrs["scene_overrides"] = json.dumps(extra_scene, sort_keys=True)
-    ds.attrs["lammps_version"] = ",".join(sorted(str(x) for x in lammps))
+        "H_f_over_H_i": (("variant", "line", "S_i", "seed"), ratio, {
+            "units": "1", "long_name": "final over initial height (NaN: not run)"}),
+        **{f"dH_f_over_H_i_vs_{k}_reference": (("variant", "line", "S_i", "seed"), dH[k], {
+            "units": "1", "long_name": f"H_f/H_i minus the {k} reference's on the same pour "
+            "and spacing (paired variants only)"}) for k in refs},
+        "run_steps": (("variant", "line", "S_i", "seed"), run_steps, {
+            "units": "1", "long_name": "timesteps of the run (NaN: not run)"}),
+        "seed_bracket_lo_over_d": (("variant", "line", "seed"), blo, {
+            "units": "1", "long_name": "the seed's largest standing spacing / d"}),
+        "seed_bracket_hi_over_d": (("variant", "line", "seed"), bhi, {
+            "units": "1", "long_name": "the seed's smallest collapsed spacing / d"}),
+        "seed_bracket_kind": (("variant", "line", "seed"), bkind.astype(str), {
+            "long_name": "bracket | all_stand | all_fall | not run"}),
+        "core_seconds": (("variant", "line", "seed"), core, {
+            "units": "s", "long_name": "core-seconds of the seed's chain: its runs and its pour"}),
+        "steps": (("variant", "line", "seed"), steps, {
+            "units": "1", "long_name": "timesteps of the seed's chain runs"}),
+        "n_runs": (("variant", "line", "seed"), nruns, {
+            "units": "1", "long_name": "runs of the seed's chain"}),
+        "S_c_transition_over_d": v_(est["tr"], "1", "transition S_c / d (mean of the seeds' "
+                                    "bracket midpoints)"),
+        "S_c_transition_lo_over_d": v_(est["tr_lo"], "1", f"{level:.0%} interval, lower end"),
+        "S_c_transition_hi_over_d": v_(est["tr_hi"], "1", f"{level:.0%} interval, upper end"),
+        "S_c_transition_bound": v_(est_t["tr_b"].astype(str), "", "'<' or '>': only bounded"),
+        "S_c_transition_bound_over_d": v_(est["tr_bv"], "1", "the bound / d"),
+        "S_c_transition_reason": v_(est_t["tr_r"].astype(str), "", "why NaN or no interval"),
+        "S_c_appendix_A_over_d": v_(est["A"], "1", "Appendix-A S_c / d (NaN outside the "
+                                    "sampled spacings)"),
+        "S_c_appendix_A_lo_over_d": v_(est["A_lo"], "1", f"{level:.0%} interval, lower end"),
+        "S_c_appendix_A_hi_over_d": v_(est["A_hi"], "1", f"{level:.0%} interval, upper end"),
+        "S_c_appendix_A_bound": v_(est_t["A_b"].astype(str), "", "'<' or '>': only bounded"),
+        "S_c_appendix_A_bound_over_d": v_(est["A_bv"], "1", "the bound / d"),
+        "S_c_appendix_A_reason": v_(est_t["A_r"].astype(str), "", "why NaN"),
+        "seed_sd_over_d": v_(est["sigma"], "1", "sd of one seed's S_c: the spread of the "
+                             "bracket midpoints with each crossing uniform in its bracket"),
+        **{f"dS_c_vs_{k}_reference_over_d": v_(diff[k]["value"], "1",
+           f"S_c minus the {k} reference's ({refs[k]}) / d (paired where both lift the "
+           "same pours)") for k in refs},
+        **{f"dS_c_vs_{k}_reference_{e}_over_d": v_(diff[k][e], "1", f"{level:.0%} "
+           f"interval of that difference, {e} end") for k in refs for e in ("lo", "hi")},
+        **{f"dS_c_vs_{k}_reference_bound": v_(diff_t[k]["bound"].astype(str), "",
+           "'<' or '>': the difference is only bounded") for k in refs},
+        **{f"dS_c_vs_{k}_reference_bound_over_d": v_(diff[k]["bound_value"], "1",
+           "the bound / d") for k in refs},
+        **{f"dS_c_vs_{k}_reference_reason": v_(diff_t[k]["reason"].astype(str), "",
+           "why NaN") for k in refs},
+        "bias_lo_over_d": v_(tot_lo, "1", "total S_c error against the paper-faithful "
+                             "numerics and protocol, lower end (own part + the base's other "
+                             "part)"),
+        "bias_hi_over_d": v_(tot_hi, "1", "total S_c error, upper end"),
+        "core_seconds_per_chain": v_(chain_standalone, "s", "core-seconds of one seed's S_c "
+                                     "from scratch: the base's runs per chain at this "
+                                     "variant's cost per run (pour included)"),
+        "seeds_needed": (("variant", "line", "target"), need, {
+            "units": "1", "long_name": "seeds for |S_c error| <= target at 90 % (bias upper "
+            "end + 1.645 sd/sqrt(n)); inf: the bias alone exceeds it"}),
+        "core_hours_needed": (("variant", "line", "target"), hours, {
+            "units": "h", "long_name": "core-hours for that many seeds"}),
+    }, coords={
+        "variant": ids, "line": lids, "seed": seeds,
+        "S_i": ("S_i", S_all, {"units": "d", "long_name": "initial loop spacing / d"}),
+        "target": ("target", list(TARGETS), {"units": "d", "long_name": "S_c error target"}),
+        "mu": ("line", [ln["mu"] for ln in lns], {"units": "1", "long_name": "mu_s"}),
+        "B": ("line", [ln["B"] for ln in lns], {"units": "J", "long_name": "bending B"}),
+        "part": ("variant", [v["part"] for v in vs]),
+        "preset": ("variant", [v["preset"] for v in vs]),
+        "moved": ("variant", [", ".join(f"{k}={x:g}" for k, x in v["numerics"].items())
+                              for v in vs], {"long_name": "numerics moved from the preset"}),
+        "paired": ("variant", np.array([v["paired"] for v in vs], np.int8),
+                   {"long_name": "1: lifts the base's pours (paired differences)"}),
+    })
+    ds.attrs.update({"numerics_reference": refs["numerics"],
+                     "protocol_reference": refs["protocol"], "base": base["id"],
+                     "level": level, "n_boot": n_boot,
+                     "base_runs_per_chain": runs_per_chain,
+                     "refine_rounds_run": int(state["round"]),
+                     "refine_tolerance_d": float(state["tolerance"])})
+    ds.attrs.update(early_stop(ds))
     return ds
 
 
-def early_stop(ds: xr.Dataset, base: str) -> dict:
-    """Steps saved by the early stop after the lift (base preset vs
-    base+settle_early_stop_0, which settles for the full t_settle_max from the same pour)
-    on standing columns, and the largest relative change of H_f it makes there."""
-    never = variant_id(base, "settle_early_stop", False)
-    if never not in ds["variant"].values or base not in ds["variant"].values:
+def early_stop(ds) -> dict:
+    """Steps saved by the early stop after the lift on the base's standing columns (the
+    base vs base+settle_early_stop_0 on the same pours and spacings), and the largest
+    relative change of H_f it makes there."""
+    never = variant_id(ds.attrs["base"], {"settle_early_stop": False})
+    if never not in ds["variant"].values:
         return {}
-    stand = ds["standing"].values.astype(bool)
+    b, n = ds.sel(variant=ds.attrs["base"]), ds.sel(variant=never)
+    hb, hn = b["H_f_over_H_i"].values, n["H_f_over_H_i"].values
+    stand = np.isfinite(hb) & np.isfinite(hn) & (hn >= 0.9)
     if not stand.any():
         return {}
-    s_on = ds["steps"].sel(variant=base).values[stand]
-    s_off = ds["steps"].sel(variant=never).values[stand]
-    h_on = ds["H_f_over_H_i"].sel(variant=base).values[stand]
-    h_off = ds["H_f_over_H_i"].sel(variant=never).values[stand]
-    return {"early_stop_step_saving_min": float(np.min(1 - s_on / s_off)),
-            "early_stop_step_saving_mean": float(np.mean(1 - s_on / s_off)),
-            "early_stop_max_rel_dH_f": float(np.max(np.abs(h_on / h_off - 1))),
+    sb, sn = b["run_steps"].values[stand], n["run_steps"].values[stand]
+    return {"early_stop_step_saving_min": float(np.min(1 - sb / sn)),
+            "early_stop_step_saving_mean": float(np.mean(1 - sb / sn)),
+            "early_stop_max_rel_dH_f": float(np.max(np.abs(hb[stand] / hn[stand] - 1))),
             "early_stop_n_standing": int(stand.sum())}
 
 
-def _spearman(a, b) -> float:
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    ok = np.isfinite(a) & np.isfinite(b)
-    if ok.sum() < 3:
-        return np.nan
-    ra = np.argsort(np.argsort(a[ok]))
-    rb = np.argsort(np.argsort(b[ok]))
-    return float(np.corrcoef(ra, rb)[0, 1])
+def _num(x: float, fmt: str = ".2f") -> str:
+    return "—" if not np.isfinite(x) else format(x, fmt)
 
 
-def score(cfg: dict, read: Callable[[str, str, str], dict], gamma: float = 0.9
-          ) -> xr.Dataset:
-    """The study's dataset. ``read(size, sim, run_id)`` returns a run's scalars
-    (H_f_over_H_i, core_seconds, steps, status, H_i_over_d, lammps_version)."""
-    ds = _score_size(cfg, "reduced", read, gamma)
-    ds.attrs.update(early_stop(ds, cfg["base"]))
-    if cfg.get("full_size"):
-        full = _score_size(cfg, "full_size", read, gamma)
-        full = full.rename({"case": "full_case", "mu": "full_mu", "B": "full_B",
-                            "S_i": "full_S_i"})
-        keep = ["H_f_over_H_i", "error", "core_seconds", "steps", "status", "worst_abs_error",
-                "cost_ratio", "steps_ratio", "pareto"]
-        full = full[keep].reindex(variant=ds["variant"].values)
-        for k in keep:
-            ds[f"full_{k}"] = full[k]
-            ds[f"full_{k}"].attrs = {**full[k].attrs, "long_name": "full size: "
-                                     + full[k].attrs.get("long_name", k)}
-        # ranking check: |error| per variant at full size vs the same case reduced
-        rho = []
-        for fc in full["full_case"].values:
-            if fc in ds["case"].values:
-                rho.append(_spearman(np.abs(ds["error"].sel(case=fc).values),
-                                     np.abs(ds["full_error"].sel(full_case=fc).values)))
-        ds.attrs["full_size_rank_correlation"] = float(np.nanmean(rho)) if rho else np.nan
-        ds.attrs["full_size_scene_overrides"] = full.attrs["scene_overrides"]
-    ds.attrs.update({k: v for k, v in provenance.attrs().items() if k != "lammps_version"})
-    ds.attrs.update({"reference": cfg["reference"], "base": cfg["base"], "gamma": gamma,
-                     "package_version": __version__,
-                     "config": json.dumps(cfg, sort_keys=True, default=str)})
-    return ds
+def _estimate(value, lo, hi, bound, bound_value) -> str:
+    if bound:
+        return f"{bound} {_num(bound_value)}"
+    if not np.isfinite(value):
+        return "—"
+    return f"{value:.2f} [{_num(lo)}, {_num(hi)}]" if np.isfinite(lo) else f"{value:.2f}"
 
 
-def table_markdown(ds: xr.Dataset) -> str:
-    """The README table: one row per variant, cheapest last."""
-    has_full, has_z = "full_error" in ds, "worst_error_over_spread" in ds
-    order = np.argsort(-ds["core_seconds_total"].values)
-    head = ("| variant | times cheaper | steps | worst abs(dH_f/H_i) |"
-            + (" worst abs(dH_f/H_i) / seed spread |" if has_z else "")
-            + " S_c/d (shift) | Pareto |"
-            + (" full size: abs(dH_f/H_i), times cheaper |" if has_full else ""))
-    lines = [head, "|" + "---|" * (head.count("|") - 1)]
-    for i in order:
-        v = ds.isel(variant=i)
-        sc = float(v.S_c_over_d)
-        sc_txt = "—" if not np.isfinite(sc) else (
-            f"{sc:.2f} ({100 * float(v.S_c_shift):+.0f} %)")
-        worst = float(v.worst_abs_error)
-        row = (f"| `{v.variant.values}` | {float(v.cost_ratio):.1f}× | {int(v.steps_total):,} | "
-               f"{'failed' if not np.isfinite(worst) else f'{worst:.3f}'} |"
-               + (f" {float(v.worst_error_over_spread):.1f} |" if has_z else "")
-               + f" {sc_txt} | {'yes' if int(v.pareto) else ''} |")
-        if has_full:
-            fe = np.abs(v.full_error.values)
-            row += (" — |" if not np.isfinite(fe).any() else
-                    f" {np.nanmax(fe):.3f}, {float(v.full_cost_ratio):.1f}× |")
-        lines.append(row)
-    notes = [f"Reference: `{ds.attrs['reference']}`; cost is core-seconds over "
-             f"{ds.sizes['case']} cases ({', '.join(map(str, ds['case'].values))}) on one "
-             f"rank, at most one run per core; geometry overrides "
-             f"{ds.attrs['scene_overrides']}."]
+def _signed(value, lo, hi, bound, bound_value) -> str:
+    if bound:
+        return f"{bound} {bound_value:+.2f}"
+    if not np.isfinite(value):
+        return "—"
+    return (f"{value:+.2f} [{lo:+.2f}, {hi:+.2f}]" if np.isfinite(lo) else f"{value:+.2f}")
+
+
+def table_markdown(ds) -> str:
+    """The README's tables: every variant's S_c and its difference from its reference per
+    line; then the budget (seeds and core-hours to know S_c within each target)."""
+    ref = ds.attrs["numerics_reference"]
+    head = ("| variant | part | paired | line | S_c/d transition [90 %] | S_c/d Appendix A | "
+            "ΔS_c/d vs its reference [90 %] | core-min per seed's S_c | times cheaper |")
+    out = [head, "|" + "---|" * 9]
+    for v in ds["variant"].values:
+        x = ds.sel(variant=v)
+        part = str(x["part"].values)
+        k = "protocol" if part in ("protocol", "protocol_reference") else "numerics"
+        for ln in ds["line"].values:
+            y = x.sel(line=ln)
+            if int((y["n_runs"] > 0).sum()) == 0:
+                continue
+            tr = _estimate(*(float(y[f"S_c_transition{s}"]) for s in ("_over_d", "_lo_over_d",
+                           "_hi_over_d")), str(y["S_c_transition_bound"].values),
+                           float(y["S_c_transition_bound_over_d"]))
+            ap = _estimate(*(float(y[f"S_c_appendix_A{s}"]) for s in ("_over_d", "_lo_over_d",
+                           "_hi_over_d")), str(y["S_c_appendix_A_bound"].values),
+                           float(y["S_c_appendix_A_bound_over_d"]))
+            pre = f"dS_c_vs_{k}_reference"
+            dd = ("(itself)" if v == ds.attrs[f"{k}_reference"] else _signed(
+                float(y[f"{pre}_over_d"]), float(y[f"{pre}_lo_over_d"]),
+                float(y[f"{pre}_hi_over_d"]), str(y[f"{pre}_bound"].values),
+                float(y[f"{pre}_bound_over_d"])))
+            c = float(y["core_seconds_per_chain"])
+            cr = float(ds.sel(variant=ref, line=ln)["core_seconds_per_chain"]) / c
+            out.append(f"| `{v}` | {part} | {'yes' if int(x['paired']) else 'no'} | "
+                       f"μ = {float(y['mu']):g} | {tr} | {ap} | {dd} | {_num(c / 60, '.1f')} | "
+                       f"{_num(cr, '.1f')}× |")
+    tg = ds["target"].values
+    out += ["", "| variant | line | total S_c error [90 %] (own part + the base's other) | "
+            "seed sd of S_c/d | " + " | ".join(f"±{t:g} d: seeds, core-h" for t in tg) + " |",
+            "|" + "---|" * (4 + len(tg))]
+    for v in ds["variant"].values:
+        for ln in ds["line"].values:
+            y = ds.sel(variant=v, line=ln)
+            if not np.isfinite(float(y["core_seconds_per_chain"])):
+                continue
+            lo, hi = float(y["bias_lo_over_d"]), float(y["bias_hi_over_d"])
+            cells = []
+            for t in tg:
+                n, hcore = float(y["seeds_needed"].sel(target=t)), float(
+                    y["core_hours_needed"].sel(target=t))
+                cells.append("bias too large" if np.isinf(n) else "—" if not np.isfinite(n)
+                             else f"{int(n)}, {hcore:.1f}")
+            out.append(f"| `{v}` | μ = {float(y['mu']):g} | "
+                       + (f"[{lo:+.2f}, {hi:+.2f}]" if np.isfinite(lo) else "—")
+                       + f" | {_num(float(y['seed_sd_over_d']))} | " + " | ".join(cells) + " |")
+    notes = [f"Numerics reference `{ref}`; protocol reference "
+             f"`{ds.attrs['protocol_reference']}`; base `{ds.attrs['base']}`. Runs per seed's "
+             f"chain of the base: {ds.attrs['base_runs_per_chain']:.1f} (a variant's cost "
+             "per S_c is that many of its runs and its pour). Refinement rounds run: "
+             f"{ds.attrs['refine_rounds_run']}; tolerance {ds.attrs['refine_tolerance_d']:g} d."]
     if "early_stop_step_saving_min" in ds.attrs:
-        notes.append(f"Early stop after the lift (`{ds.attrs['base']}` vs "
-                     f"`+settle_early_stop_0`) on "
-                     f"{ds.attrs['early_stop_n_standing']} standing cases: "
-                     f"{100 * ds.attrs['early_stop_step_saving_min']:.0f}–"
-                     f"{100 * ds.attrs['early_stop_step_saving_mean']:.0f} % (min–mean) of the "
-                     f"steps saved, H_f changed by at most "
+        notes.append(f"Early stop after the lift on {ds.attrs['early_stop_n_standing']} "
+                     f"standing columns: {100 * ds.attrs['early_stop_step_saving_min']:.0f}–"
+                     f"{100 * ds.attrs['early_stop_step_saving_mean']:.0f} % (min–mean) of "
+                     f"the steps saved, H_f changed by at most "
                      f"{100 * ds.attrs['early_stop_max_rel_dH_f']:.2f} %.")
-    if "seed_spread" in ds:
-        notes.append("Seed spread of H_f/H_i (the noise floor): "
-                     + ", ".join(f"{float(s):.3f}" for s in ds["seed_spread"].values) + ".")
-    if "reference_other_seed" in ds:
-        x = ds["reference_seed_difference"].dropna("case")
-        notes.append("The reference itself at another seed moves H_f/H_i by "
-                     + ", ".join(f"{float(v):+.3f} ({c})" for c, v in
-                                 zip(x["case"].values, x.values, strict=True)) + ".")
-    if has_full:
-        notes.append(f"Full-size rank correlation of the variants' errors: "
-                     f"{ds.attrs['full_size_rank_correlation']:.2f}.")
-    return "\n".join(lines) + "\n\n" + "\n".join(notes) + "\n"
+    return "\n".join(out) + "\n\n" + "\n".join(notes) + "\n"
 
 
 MARK = "accuracy-cost-table"

@@ -12,7 +12,8 @@
   elastogranular refine --config-json CFG --round K [--previous STATE] --results DIR --out S
   elastogranular plot {heights_vs_spacings,critical_vs_alpha,sim_vs_theory,...} ...
   elastogranular collect {repose,ring,pedestal,loop_bending} --records LIST --out FILE
-  elastogranular accuracy collect --config-json CFG --records LIST --out accuracy_cost.nc
+  elastogranular accuracy collect --config-json CFG --records LIST --refine STATE
+                                  --out accuracy_cost.nc
   elastogranular accuracy table --data accuracy_cost.nc --out TABLE.md
   elastogranular splice --table results/accuracy_cost_table.md --readme README.md
   elastogranular schema           (JSON schema of scene/numerics, from params.py)
@@ -135,12 +136,14 @@ def cmd_table(a) -> int:
 
 
 def cmd_refine(a) -> int:
-    """One refinement round of the main study: read the runs so far, plan the next."""
+    """One refinement round of a study (main or accuracy_cost): read the runs so far, plan
+    the next."""
     from . import record, study
 
     cfg = json.loads(a.config_json)
     if a.round == 0:
-        runs = study.plan_study(cfg, "main")
+        runs = (study.plan_study(cfg, "main") if a.study == "main"
+                else study.plan_accuracy(cfg, cfg["accuracy_cost"]))
     else:
         prev = json.loads(Path(a.previous).read_text())
         if prev["round"] != a.round - 1:
@@ -150,11 +153,16 @@ def cmd_refine(a) -> int:
     for r in runs:
         ds = record.read(Path(a.results) / r["path"] / "record.nc")
         results[r["path"]] = {"ratio": float(ds["H_f_over_H_i"]), "status": ds.attrs["status"]}
-    state = study.refine_round(cfg, runs, results, a.round)
+    if a.study == "main":
+        state = study.refine_round(cfg, runs, results, a.round)
+    else:
+        state = study.accuracy_round(cfg, cfg["accuracy_cost"], runs, results, a.round,
+                                     float(cfg["fit"]["gamma"]))
     Path(a.out).write_text(json.dumps(state, indent=1, sort_keys=True))
     for c in state["chains"]:
-        print(f"mu={c['mu']:.3f} B={c['B']:.3g} seed={c['seed']}: {c['kind']} "
-              f"[{c['lo']:.3g}, {c['hi']:.3g}] d {c['end'] or 'bisect'}")
+        who = f"{c['variant']} " if "variant" in c else ""
+        print(f"{who}mu={c['mu']:.3f} B={c['B']:.3g} seed={c['seed']}: {c['kind']} "
+              f"[{c['lo']:.3g}, {c['hi']:.3g}] d {c['end'] or 'next'}")
     print(f"round {a.round}: {len(runs)} runs so far, {len(state['next'])} next")
     return 0
 
@@ -204,46 +212,39 @@ def cmd_collect(a) -> int:
     return 0
 
 
-def _accuracy_read(cfg: dict, records: list[Path]):
-    """read(size, sim, key) for accuracy.score: the planned run's record among ``records``."""
-    from . import record, study
-
-    runs = study.plan_accuracy(cfg["config"], cfg["study"])
-    by_suffix = {r["path"] + "/record.nc": r for r in runs}
-    found = {}
-    for path in records:
-        hit = [k for k in by_suffix if path.as_posix().endswith(k)]
-        if hit:
-            found[max(hit, key=len)] = path
-    missing = sorted(set(by_suffix) - set(found))
-    if missing:
-        raise params.ParameterError(f"accuracy collect: {len(missing)} planned runs are not "
-                                    f"in the record list, e.g. {missing[0]}")
-    where = {(r["size"], r["sim"], r["key"]): found[k] for k, r in by_suffix.items()}
-
-    def read(size: str, sim: str, key: str) -> dict:
-        ds = record.read(where[(size, sim, key)])
-        p = record.params_of(ds)
-        return {"H_f_over_H_i": float(ds["H_f_over_H_i"]), "status": ds.attrs["status"],
-                "core_seconds": float(ds["core_seconds"]), "steps": float(ds["steps"]),
-                "H_i_over_d": p["H_i"] / p["d"],
-                "lammps_version": str(ds.attrs.get("lammps_version", ""))}
-
-    return read
-
-
 def cmd_accuracy(a) -> int:
     from . import accuracy, gather
 
     if a.action == "collect":
         cfg = json.loads(a.config_json)
-        ds = accuracy.score(cfg["study"], _accuracy_read(cfg, read_listing(a.records)),
-                            cfg["gamma"])
+        state = json.loads(Path(a.refine).read_text())
+        variant_of = {r["path"]: r["variant"] for r in state["runs"]}
+        groups: dict[str, list[Path]] = {}
+        for path in read_listing(a.records):
+            key = next((k for k in variant_of if path.as_posix().endswith(k + "/record.nc")),
+                       None)
+            if key is None:
+                raise params.ParameterError(f"accuracy collect: {path} is not a run of the "
+                                            "refinement state")
+            groups.setdefault(variant_of[key], []).append(path)
+        heights, crit = {}, {}
+        for vid, paths in groups.items():
+            heights[vid] = gather.gather(paths, cfg)
+            crit[vid] = gather.fit_all(heights[vid], cfg["gamma"], n_boot=cfg["n_boot"],
+                                       level=cfg["level"])
+        ds = accuracy.score(cfg["study"], heights, crit, state, cfg["n_boot"], cfg["level"])
+        ds.attrs["config"] = json.dumps(cfg, sort_keys=True)
         for v in ds["variant"].values:
             x = ds.sel(variant=v)
-            print(f"{v}: {float(x.cost_ratio):.1f}x cheaper, worst |dH_f/H_i| "
-                  f"{float(x.worst_abs_error):.3f}, S_c/d {float(x.S_c_over_d):.3f} "
-                  f"(shift {100 * float(x.S_c_shift):+.1f} %){' PARETO' if int(x.pareto) else ''}")
+            for ln in ds["line"].values:
+                y = x.sel(line=ln)
+                print(f"{v} {ln}: S_c {float(y.S_c_transition_over_d):.3f} d "
+                      f"[{float(y.S_c_transition_lo_over_d):.3f}, "
+                      f"{float(y.S_c_transition_hi_over_d):.3f}] "
+                      f"{str(y.S_c_transition_bound.values)}"
+                      f"{float(y.S_c_transition_bound_over_d):.3g}; dS_c vs numerics ref "
+                      f"{float(y.dS_c_vs_numerics_reference_over_d):+.3f}, vs protocol ref "
+                      f"{float(y.dS_c_vs_protocol_reference_over_d):+.3f}")
         gather.write_netcdf(ds, a.out)
         return 0
     import xarray as xr
@@ -347,6 +348,8 @@ def parser() -> argparse.ArgumentParser:
     tb.set_defaults(func=cmd_table)
 
     rf = sub.add_parser("refine", help="one refinement round: runs so far -> the next round")
+    rf.add_argument("--study", choices=("main", "accuracy_cost"), default="main",
+                    help="the refined study (default: main)")
     rf.add_argument("--config-json", required=True, help="grid, preset, scene, numerics, run, "
                     "fit and refine blocks as JSON")
     rf.add_argument("--round", type=int, required=True, help="this round (0: the start grid)")
@@ -376,8 +379,9 @@ def parser() -> argparse.ArgumentParser:
     co.set_defaults(func=cmd_collect)
     ac = sub.add_parser("accuracy", help="accuracy-cost study: score its runs, write its table")
     ac.add_argument("action", choices=("collect", "table"))
-    ac.add_argument("--config-json", help="collect: {config, study, gamma} as JSON")
+    ac.add_argument("--config-json", help="collect: {study, gamma, n_boot, level} as JSON")
     ac.add_argument("--records", help="collect: a file listing the run records")
+    ac.add_argument("--refine", help="collect: the study's last refinement state (JSON)")
     ac.add_argument("--data", help="table: accuracy_cost.nc")
     ac.add_argument("--out", required=True)
     ac.set_defaults(func=cmd_accuracy)

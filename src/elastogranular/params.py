@@ -76,12 +76,28 @@ NUMERICS: dict[str, Param] = {
     "dt_override": _p(False, None, None, "", "allow an explicit dt above the automatic stable "
                       "bound (recorded)", kind=bool),
     "E_g_scale": _p(1.0, 1e-4, 1.0, "1", "grain softening: contact modulus = E_g * E_g_scale"),
-    "bead_spacing": _p(2.0, 1.0, 4.0, "h", "loop bead spacing r0 in units of h (EI, EA and "
-                       "linear density are kept when r0 > h)"),
-    "bead_mass_scale": _p(15.0, 1.0, 1e4, "1", "loop bead mass multiplier (a larger dt; the "
-                          "loops weigh more too)"),
+    "bead_spacing": _p(1.75, 1.0, 4.0, "h", "loop bead spacing r0 in units of h (EI, EA and "
+                       "linear density are kept when r0 > h; at r0 >= 2h a bead of another "
+                       "loop fits through the gap between two beads, so loops pass through "
+                       "each other)"),
+    "max_overlap": _p(0.0, 0.0, 0.1, "d", "grain softening in physical terms: E_g_scale is "
+                      "set so that the Hertz overlap under the weight of a stack of H_i/d "
+                      "grains is this fraction of d (softening only, E_g_scale <= 1); 0 = "
+                      "E_g_scale as given"),
+    "bead_mass_scale": _p(15.0, 1.0, 1e4, "1", "loop bead inertia multiplier (a larger dt); "
+                          "gravity on the beads is divided by it, so the loops keep their "
+                          "true weight"),
+    "bead_mass_ratio": _p(0.0, 0.0, 10.0, "1", "bead inertia in physical terms: "
+                          "bead_mass_scale is set so that a bead's inertia is this fraction of "
+                          "a grain's mass (never below the bead's true mass); 0 = "
+                          "bead_mass_scale as given"),
     "bond_stiffness_scale": _p(0.1, 1e-4, 1.0, "1", "bond stiffness relative to Y = E_l*pi*h/8"),
+    "rolling_stiffness_scale": _p(0.1, 1e-4, 1.0, "1", "rolling spring K_r relative to "
+                                  "k_r_ratio*K_t (its Coulomb cap mu_r F_n is kept; only the "
+                                  "elastic rolling before the cap grows)"),
     "lift_speed": _p(0.2, 0.0, 10.0, "m s-1", "mold lift speed; 0 = instant removal"),
+    "lift_froude": _p(0.0, 0.0, 100.0, "1", "lift speed in physical terms: lift_speed = "
+                      "lift_froude * sqrt(g d); 0 = lift_speed as given"),
     "t_pour_max": _p(0.6, 0.01, 20.0, "s", "maximum time for the poured grains to settle"),
     "t_relax": _p(0.05, 0.0, 5.0, "s", "settling after trimming to H_i, loops released"),
     "t_settle_max": _p(1.5, 0.01, 60.0, "s", "maximum settling time after the mold is gone"),
@@ -111,7 +127,8 @@ POURED_SCENES = ("column", "rigid_rings", "pedestal")
 # fill and the grain numerics. Loops, the lift and the settle do not touch it.
 POUR_KEYS = ("mu", "seed", "d", "E_g", "nu_g", "e_g", "rho_g", "mu_r_ratio", "k_r_ratio",
              "gamma_r", "R_mold", "H_i", "mu_mold", "h", "g", "dt_safety", "dt",
-             "dt_override", "E_g_scale", "t_pour_max", "ke_rest", "fill_overfill")
+             "dt_override", "E_g_scale", "max_overlap", "rolling_stiffness_scale",
+             "t_pour_max", "ke_rest", "fill_overfill")
 
 
 def pour_values(p: dict[str, Any]) -> dict[str, Any]:
@@ -152,6 +169,33 @@ def validate(values: dict[str, Any], scene: str = "column") -> dict[str, Any]:
         p = ALL[name]
         out[name] = _coerce(name, p, raw)
     _check_cross(out, scene)
+    return physical_knobs(out)
+
+
+def column_weight_force(p: dict[str, Any]) -> float:
+    """The weight of a stack of H_i/d grains [N]: the load max_overlap is defined under."""
+    m = p["rho_g"] * math.pi / 6 * p["d"] ** 3
+    return p["H_i"] / p["d"] * m * p["g"]
+
+
+def physical_knobs(p: dict[str, Any]) -> dict[str, Any]:
+    """Numerics given in physical terms (max_overlap, bead_mass_ratio, lift_froude; 0 =
+    off) set the knobs they stand for, so that they carry across parameter regimes (light
+    grains get the same overlap, the same bead-to-grain inertia, the same Froude lift)."""
+    out = dict(p)
+    d = p["d"]
+    if p["max_overlap"] > 0:
+        F = column_weight_force(p)
+        # Hertz, identical spheres: F = 4/3 E* sqrt(d/4) delta^1.5, E* = E / (2 (1 - nu^2))
+        E_star = 3 * F / (4 * math.sqrt(d / 4) * (p["max_overlap"] * d) ** 1.5)
+        E = E_star * 2 * (1 - p["nu_g"] ** 2)
+        out["E_g_scale"] = float(min(1.0, max(E / p["E_g"], ALL["E_g_scale"].lo)))
+    if p["bead_mass_ratio"] > 0:
+        m_grain = p["rho_g"] * math.pi / 6 * d**3
+        m_bead = p["rho_l"] * math.pi * p["h"] ** 2 / 4 * p["bead_spacing"] * p["h"]
+        out["bead_mass_scale"] = float(max(1.0, p["bead_mass_ratio"] * m_grain / m_bead))
+    if p["lift_froude"] > 0:
+        out["lift_speed"] = float(p["lift_froude"] * math.sqrt(p["g"] * d))
     return out
 
 

@@ -1,17 +1,19 @@
 """Named numerics presets: how faithfully the physics is simulated.
 
 - reference: paper-faithful (beads of spacing h with their own mass, full bond
-  stiffness Y = E_l*pi*h/8, mold lifted at 20 mm/s); dt ~ 8e-7 s, set by the bonds:
-  half an hour to an hour per paper-size column on one core.
-- standard (the default): beads at 2h carrying the string's EI, EA/10 and 15x inertia,
-  mold at 0.2 m/s; dt ~ 9e-6 s, set by the loop beads: about half a
-  core-minute per paper-size column.
-- fast: softened grains (E_g x 0.01), beads at 3h, instant-ish lift, loose rest
-  criterion: for exploration and tests; its error against reference is measured, not
-  assumed.
+  stiffness Y = E_l*pi*h/8, the paper's rolling spring, mold lifted at 20 mm/s);
+  dt ~ 8e-7 s, set by the bonds: about half an hour per paper-size column on one core
+  at a 0.2 m/s lift, hours at 20 mm/s.
+- standard (the default): beads at 1.75h (below 2h, where a bead of another loop fits
+  through the gap between two beads) carrying the string's EI, EA/10 and 15x inertia but
+  their true weight, the rolling spring softened 10x (its Coulomb cap kept), mold at
+  0.2 m/s; dt ~ 8e-6 s, set by a loop bead bent and pinched at once: 2-4 core-minutes
+  per paper-size column here.
+- fast: softened grains (E_g x 0.01), beads at 1.75h with 30x inertia, EA/100, a 0.5 m/s
+  lift, loose rest criterion: for exploration and tests.
 Each preset overrides only numerics keys (params.NUMERICS); physics is untouched. What
-each costs and how far it lands from the reference is measured by the accuracy_cost
-study (accuracy.py, workflow/rules/accuracy.smk), not assumed.
+each costs and how far its S_c lands from the reference's is measured by the
+accuracy_cost study (accuracy.py, workflow/rules/accuracy.smk), not assumed.
 """
 
 from __future__ import annotations
@@ -21,11 +23,12 @@ from . import params
 PRESETS: dict[str, dict] = {
     "reference": {
         "dt_safety": 0.5, "E_g_scale": 1.0, "bead_spacing": 1.0, "bead_mass_scale": 1.0,
-        "bond_stiffness_scale": 1.0, "lift_speed": 0.02, "t_settle_max": 3.0, "ke_rest": 1e-7,
+        "bond_stiffness_scale": 1.0, "rolling_stiffness_scale": 1.0, "lift_speed": 0.02,
+        "t_settle_max": 3.0, "ke_rest": 1e-7,
     },
     "standard": {},
     "fast": {
-        "dt_safety": 0.5, "E_g_scale": 0.01, "bead_spacing": 3.0, "bead_mass_scale": 30.0,
+        "dt_safety": 0.5, "E_g_scale": 0.01, "bead_spacing": 1.75, "bead_mass_scale": 30.0,
         "bond_stiffness_scale": 0.01, "lift_speed": 0.5, "t_pour_max": 0.4, "t_settle_max": 1.0,
         "ke_rest": 1e-5,
     },

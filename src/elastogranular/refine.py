@@ -80,6 +80,41 @@ def _chain_end(b: dict, tolerance: float, failed: str) -> str:
     return ""
 
 
+def chain_step(S, ratio, status, run_ids, gamma: float, tolerance: float, rounds_used: int,
+               max_rounds: int, expand: bool = False, floor: float = 0.0
+               ) -> tuple[float | None, dict, str]:
+    """One chain's next spacing: (S_i of its next run or None, its bracket, its end).
+
+    A chain that is censored ends as a bound, unless ``expand``: then it steps out past
+    its sampled range by that range's width (doubling it; down to ``floor`` [d]), so that a
+    chain started from another variant's bracket finds its own switch. ``rounds_used``:
+    rounds this chain has already had after its first runs."""
+    S = np.asarray(S, float)
+    bad = [i for i, st in enumerate(status) if st != "ok"]
+    failed = f"run {run_ids[bad[0]]} {status[bad[0]]}" if bad else ""
+    b = bracket(S, [r if st == "ok" else np.nan for r, st in zip(ratio, status, strict=True)],
+                gamma)
+    end = _chain_end(b, tolerance, failed)
+    if expand and not failed and b["kind"] in ("all_stand", "all_fall"):
+        width = max(float(S.max() - S.min()), tolerance)
+        nxt = round(float(S.max()) + width if b["kind"] == "all_stand"
+                    else max(float(S.min()) - width, floor), 3)
+        if b["kind"] == "all_fall" and float(S.min()) <= floor + 5e-4:
+            return None, b, end + f" (floor {floor:g} d)"
+        end = ""
+    elif end:
+        return None, b, end
+    else:
+        nxt = round((b["lo"] + b["hi"]) / 2, 3)
+    if rounds_used >= max_rounds:
+        return None, b, (f"max_rounds ({max_rounds}) reached: " + (
+            f"bracket {b['lo']:g}-{b['hi']:g} d" if b["kind"] == "bracket"
+            else _chain_end(b, tolerance, "")))
+    if any(abs(x - nxt) < 5e-4 for x in S):
+        return None, b, f"converged: bracket {b['lo']:g}-{b['hi']:g} d at the id precision"
+    return nxt, b, ""
+
+
 def step(rows: list[dict], gamma: float, tolerance: float, round_k: int, max_rounds: int
          ) -> tuple[list[dict], list[dict]]:
     """One refinement round from the runs so far.
@@ -91,19 +126,11 @@ def step(rows: list[dict], gamma: float, tolerance: float, round_k: int, max_rou
     new, chains = [], []
     for mu, B, seed in keys:
         mine = [r for r in rows if (r["mu"], r["B"], r["seed"]) == (mu, B, seed)]
-        bad = [r for r in mine if r["status"] != "ok"]
-        failed = f"run {bad[0]['run_id']} {bad[0]['status']}" if bad else ""
-        b = bracket([r["S_i"] for r in mine],
-                    [r["ratio"] if r["status"] == "ok" else np.nan for r in mine], gamma)
-        end = _chain_end(b, tolerance, failed)
-        if not end:
-            mid = round((b["lo"] + b["hi"]) / 2, 3)
-            if round_k >= max_rounds:
-                end = f"max_rounds ({max_rounds}) reached: bracket {b['lo']:g}-{b['hi']:g} d"
-            elif mid in (b["lo"], b["hi"]) or any(abs(r["S_i"] - mid) < 5e-4 for r in mine):
-                end = f"converged: bracket {b['lo']:g}-{b['hi']:g} d at the id precision"
-            else:
-                new.append({"mu": mu, "B": B, "seed": seed, "S_i": mid})
+        nxt, b, end = chain_step([r["S_i"] for r in mine], [r["ratio"] for r in mine],
+                                 [r["status"] for r in mine], [r["run_id"] for r in mine],
+                                 gamma, tolerance, round_k, max_rounds)
+        if nxt is not None:
+            new.append({"mu": mu, "B": B, "seed": seed, "S_i": nxt})
         chains.append({"mu": mu, "B": B, "seed": seed, **b, "n_runs": len(mine), "end": end})
     return new, chains
 

@@ -160,11 +160,12 @@ def grain_lattice(p: dict, n: int, rng: np.random.Generator, inner: float | None
 
 
 def grain_stiffness(p: dict) -> tuple[float, float, float]:
-    """Contact modulus after softening, the paper's K_t = 4E/(2(2-nu)(1+nu)), and K_r."""
+    """Contact modulus after softening, the paper's K_t = 4E/(2(2-nu)(1+nu)), and K_r
+    (k_r_ratio K_t, times the numerics' rolling_stiffness_scale)."""
     E = p["E_g"] * p["E_g_scale"]
     nu = p["nu_g"]
     K_t = 4 * E / (2 * (2 - nu) * (1 + nu))
-    return E, K_t, p["k_r_ratio"] * K_t
+    return E, K_t, p["k_r_ratio"] * K_t * p["rolling_stiffness_scale"]
 
 
 def no_loops() -> Loops:

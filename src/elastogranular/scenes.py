@@ -62,7 +62,8 @@ def _grain_blocks(sc: Scene, dt: float, everything: bool) -> list:
     poured = "packing" in sc.extras  # starts from a shared pour: no pour, no trim
     b = []
     if p["g"] > 0 or everything:
-        b.append(gravity.gravity(p["g"]))
+        flexible = sc.has_loops and not sc.rigid_rings
+        b.append(gravity.gravity(p["g"], p["bead_mass_scale"] if flexible else 1.0))
     if kind == "pour":
         return _pour_blocks(sc, b)
     b.append(contact.grain_contact(sc, beads=sc.has_loops, everything=everything))

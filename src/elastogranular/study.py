@@ -286,18 +286,39 @@ def refine_round(cfg: dict, runs: list[dict], results: dict[str, dict], round_k:
             "tolerance": rs["tolerance"], "max_rounds": rs["max_rounds"]}
 
 
+def _accuracy_run(cfg: dict, block: dict, pt: dict, round_k: int) -> dict:
+    """One planned accuracy-cost run at ``pt`` (variant, mu, B, seed, S_i)."""
+    v = next(x for x in accuracy.variants(block) if x["id"] == pt["variant"])
+    blocks = {"preset": v["preset"], "scene": {**cfg.get("scene", {}), **block.get("scene", {})},
+              "numerics": dict(v["numerics"])}
+    run_cfg = {**cfg, "run": {"ranks": 1, "timeout_s": block.get("timeout_s",
+                                                                 cfg["run"]["timeout_s"])}}
+    return _run(run_cfg, "accuracy_cost", "column", {k: pt[k] for k in params.SWEEP_KEYS},
+                blocks, f"{accuracy.FOLDER}/{v['id']}", variant=v["id"], part=v["part"],
+                round=round_k)
+
+
 def plan_accuracy(cfg: dict, block: dict) -> list[dict]:
-    """The accuracy study's runs (accuracy.plan), with folders; ``cfg`` needs only
-    preset, scene, numerics and run."""
-    rows = []
-    for r in accuracy.plan(block, cfg.get("scene", {})):
-        sweep = {k: r[k] for k in params.SWEEP_KEYS}
-        run = _run({**cfg, "run": {"ranks": 1, "timeout_s": block.get(
-            "timeout_s", cfg["run"]["timeout_s"])}}, "accuracy_cost", "column", sweep,
-            r["blocks"], f"accuracy_cost/{r['size']}/{r['sim']}",
-            size=r["size"], sim=r["sim"], key=r["run_id"], case=r["case"])
-        rows.append(run)
-    return rows
+    """The accuracy study's round 0 (the base's start grids), with folders; ``cfg`` needs
+    only scene and run. Every variant is checked here, before any run starts."""
+    accuracy.variants(block)
+    if not 0.1 <= float(block["refine"]["tolerance"]) <= 10 or not 0 <= int(
+            block["refine"]["max_rounds"]) <= 10:
+        raise params.ParameterError(f"accuracy_cost.refine = {block['refine']!r}: allowed "
+                                    "0.1 <= tolerance <= 10 [d], 0 <= max_rounds <= 10")
+    return [_accuracy_run(cfg, block, pt, 0) for pt in accuracy.start_points(block)]
+
+
+def accuracy_round(cfg: dict, block: dict, runs: list[dict], results: dict[str, dict],
+                   round_k: int, gamma: float) -> dict:
+    """The accuracy study's state after round ``round_k`` (as refine_round's)."""
+    rows = [{k: r[k] for k in ("variant", "mu", "B", "seed", "S_i", "run_id", "round")}
+            | results[r["path"]] for r in runs]
+    new, chains = accuracy.step(block, rows, gamma, round_k)
+    nxt = [_accuracy_run(cfg, block, pt, round_k + 1) for pt in new]
+    return {"round": round_k, "runs": runs, "next": nxt, "chains": chains, "done": not nxt,
+            "tolerance": float(block["refine"]["tolerance"]),
+            "max_rounds": int(block["refine"]["max_rounds"])}
 
 
 def plan(cfg: dict) -> dict[str, list[dict]]:

@@ -16,9 +16,12 @@ Candidates (periods):
 - loop angles (cosine): the zigzag mode, omega^2 = 16 B_angle / (r0^2 m_bead);
 - a bead bent and pinched at once: omega^2 = omega_angle^2 + omega_pinched^2 (both push
   it across the ring; measured on the stiffest loops, angle alone was 15 % optimistic);
-- the rolling spring K_r acting on a grain pair (R* = d/4, I* = I/2): recorded but not
-  limiting, because the sds spring force is capped at mu_r F_n, so an overshoot cannot
-  grow past the Coulomb cap (runs at 5x this period stay healthy).
+- the rolling spring K_r acting on a grain pair (R* = d/4, I* = I/2): omega^2 =
+  K_r R*^2 / I*. Its Coulomb cap (mu_r F_n) bounds an unstable spring, but does not
+  make it right: above T/pi the rolling torque flips sign every step at the cap
+  (tests/test_physics.py measures the bound to within 1 % with probes.rolling). The
+  numerics knob rolling_stiffness_scale softens K_r, keeping the cap, so that it does
+  not set dt.
 """
 
 from __future__ import annotations
@@ -28,14 +31,13 @@ import math
 from .params import ParameterError
 from .scene import Scene
 
-INFORMATIONAL = ("rolling_spring",)
 RAYLEIGH_CRITICAL = 0.38  # critical step / t_R for the grains (measured: 0.39-0.48)
 
 
 def critical_steps(cand: dict[str, float]) -> dict[str, float]:
     """Largest stable dt per element, from its period (see the module docstring)."""
     return {k: (RAYLEIGH_CRITICAL * T if k == "grain_rayleigh" else T / math.pi)
-            for k, T in cand.items() if k not in INFORMATIONAL}
+            for k, T in cand.items()}
 
 
 class TimestepError(ParameterError):

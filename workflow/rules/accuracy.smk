@@ -1,14 +1,16 @@
-# The accuracy-cost study (target: accuracy_cost): every variant of the numerics (presets,
-# and knobs moved alone from the base preset) on a fixed set of cases, scored against the
-# reference preset. Its runs are planned by elastogranular.study (folders
-# accuracy_cost/<size>/<variant>/<run id>) and simulated by the one simulate rule. The
-# README's table is spliced by a separate step: elastogranular splice (see README).
+# The accuracy-cost study (target: accuracy_cost): every variant's S_c on the configured
+# (mu, B) lines, refined chain by chain (refine.smk) on shared pours, scored against a
+# numerics and a protocol reference into an error budget. Its runs are planned by
+# elastogranular.study / accuracy (folders accuracy_cost/<variant>/<run id>) and simulated
+# by the one simulate rule. The README's table is spliced by a separate step:
+# elastogranular splice (see README).
 
 if "accuracy_cost" in PLAN:
 
     rule collect_accuracy_cost:
         input:
-            listing("accuracy_cost"),
+            records=listing("accuracy_cost"),
+            refine=refine_input("accuracy_cost"),
         output:
             f"{RESULTS}/accuracy_cost.nc",
         log:
@@ -23,11 +25,10 @@ if "accuracy_cost" in PLAN:
         params:
             cfg=json.dumps(
                 {
-                    "config": {
-                        k: config[k] for k in ("preset", "scene", "numerics", "run")
-                    },
                     "study": config["accuracy_cost"],
                     "gamma": config["fit"]["gamma"],
+                    "n_boot": config["fit"]["n_boot"],
+                    "level": config["fit"]["level"],
                 },
                 sort_keys=True,
             ),
@@ -35,7 +36,7 @@ if "accuracy_cost" in PLAN:
             "score every accuracy-cost variant against the reference into {output}"
         shell:
             "elastogranular accuracy collect --config-json '{params.cfg}' "
-            "--records {input} --out {output} > {log} 2>&1"
+            "--records {input.records} --refine {input.refine} --out {output} > {log} 2>&1"
 
     rule accuracy_cost_table:
         input:

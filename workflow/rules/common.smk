@@ -24,11 +24,16 @@ FIGURE_CODE = Path(eg_figures.__file__).parent
 
 
 REFINE = eg_study.refine_settings(config)  # None: the fixed grid
+# Studies whose spacings are refined by checkpoint rounds (refine.smk)
+REFINED = [
+    s for s in STUDIES if (s == "main" and REFINE is not None) or s == "accuracy_cost"
+]
 
 
 wildcard_constraints:
     path=r"[A-Za-z0-9_.+/-]+",
     study="|".join(STUDIES),
+    refined="|".join(REFINED) or "none",
     k=r"\d+",
 
 
@@ -37,38 +42,43 @@ def run_of(path):
     Refinement runs are planned by the refine checkpoints: they are read from its states.
     """
     if path not in RUNS:
-        for f in sorted(Path(RESULTS, "refine", "main").glob("round*.json")):
-            for r in json.loads(f.read_text())["next"]:
-                RUNS.setdefault(r["path"], r)
+        for study in REFINED:
+            for f in sorted(Path(RESULTS, "refine", study).glob("round*.json")):
+                for r in json.loads(f.read_text())["next"]:
+                    RUNS.setdefault(r["path"], r)
+                    if r.get("pour"):
+                        RUNS.setdefault(r["pour"], eg_study.pour_run(r))
     return RUNS[path]
 
 
-def refine_config():
-    """What the refine checkpoint plans from, as JSON (of fit: only gamma, which says
-    what stands; the bootstrap settings are the fit's alone)."""
+def refine_config(study):
+    """What a study's refine checkpoint plans from, as JSON (of fit: only gamma, which
+    says what stands; the bootstrap settings are the fit's alone)."""
     keys = ("grid", "preset", "scene", "numerics", "run", "refine")
+    if study == "accuracy_cost":
+        keys = ("scene", "run", "accuracy_cost")
     cfg = {k: config[k] for k in keys if k in config}
     return json.dumps({**cfg, "fit": {"gamma": config["fit"]["gamma"]}}, sort_keys=True)
 
 
-def refine_state(k):
-    """Round k's state file (after its checkpoint has run)."""
-    return checkpoints.refine.get(k=k).output[0]
+def refine_state(study, k):
+    """Round k's state file of a refined study (after its checkpoint has run)."""
+    return checkpoints.refine.get(refined=study, k=k).output[0]
 
 
-def round_records(k):
-    """The records refinement round k reads: the grid's, then every round's new runs."""
+def round_records(study, k):
+    """The records refinement round k reads: the start grid's, then every round's runs."""
     if k == 0:
-        return [f"{RESULTS}/{r['path']}/record.nc" for r in PLAN["main"]]
-    st = json.loads(Path(refine_state(k - 1)).read_text())
+        return [f"{RESULTS}/{r['path']}/record.nc" for r in PLAN[study]]
+    st = json.loads(Path(refine_state(study, k - 1)).read_text())
     return [f"{RESULTS}/{r['path']}/record.nc" for r in st["runs"] + st["next"]]
 
 
-def final_refine_state():
+def final_refine_state(study):
     """The last round's state: the checkpoints are followed until every chain ended."""
     k = 0
     while True:
-        path = refine_state(k)
+        path = refine_state(study, k)
         if json.loads(Path(path).read_text())["done"]:
             return path
         k += 1
@@ -86,18 +96,18 @@ def pour_record(path):
 
 
 def records(study):
-    """A study's records (the refined main study: every round's, after the last round)."""
-    if study == "main" and REFINE is not None:
-        runs = json.loads(Path(final_refine_state()).read_text())["runs"]
+    """A study's records (a refined study: every round's, after the last round)."""
+    if study in REFINED:
+        runs = json.loads(Path(final_refine_state(study)).read_text())["runs"]
     else:
         runs = PLAN[study]
     return [f"{RESULTS}/{r['path']}/record.nc" for r in runs]
 
 
 def refine_input(study):
-    """gather's refinement state (rounds and chain ends): the main study's, if refined."""
-    if study == "main" and REFINE is not None:
-        return lambda wc: final_refine_state()
+    """A refined study's last state (rounds and chain ends), for gather or collect."""
+    if study in REFINED:
+        return lambda wc: final_refine_state(study)
     return []
 
 

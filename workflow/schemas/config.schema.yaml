@@ -193,17 +193,39 @@ properties:
       bead_spacing:
         type: number
         description: loop bead spacing r0 in units of h (EI, EA and linear density are kept when r0 >
-          h) [h] (default 2)
+          h; at r0 >= 2h a bead of another loop fits through the gap between two beads, so loops pass
+          through each other) [h] (default 1.75)
         minimum: 1.0
         maximum: 4.0
+      max_overlap:
+        type: number
+        description: 'grain softening in physical terms: E_g_scale is set so that the Hertz overlap under
+          the weight of a stack of H_i/d grains is this fraction of d (softening only, E_g_scale <= 1);
+          0 = E_g_scale as given [d] (default 0)'
+        minimum: 0.0
+        maximum: 0.1
       bead_mass_scale:
         type: number
-        description: loop bead mass multiplier (a larger dt; the loops weigh more too) [1] (default 15)
+        description: loop bead inertia multiplier (a larger dt); gravity on the beads is divided by it,
+          so the loops keep their true weight [1] (default 15)
         minimum: 1.0
         maximum: 10000.0
+      bead_mass_ratio:
+        type: number
+        description: 'bead inertia in physical terms: bead_mass_scale is set so that a bead''s inertia
+          is this fraction of a grain''s mass (never below the bead''s true mass); 0 = bead_mass_scale
+          as given [1] (default 0)'
+        minimum: 0.0
+        maximum: 10.0
       bond_stiffness_scale:
         type: number
         description: bond stiffness relative to Y = E_l*pi*h/8 [1] (default 0.1)
+        minimum: 0.0001
+        maximum: 1.0
+      rolling_stiffness_scale:
+        type: number
+        description: rolling spring K_r relative to k_r_ratio*K_t (its Coulomb cap mu_r F_n is kept; only
+          the elastic rolling before the cap grows) [1] (default 0.1)
         minimum: 0.0001
         maximum: 1.0
       lift_speed:
@@ -211,6 +233,12 @@ properties:
         description: mold lift speed; 0 = instant removal [m s-1] (default 0.2)
         minimum: 0.0
         maximum: 10.0
+      lift_froude:
+        type: number
+        description: 'lift speed in physical terms: lift_speed = lift_froude * sqrt(g d); 0 = lift_speed
+          as given [1] (default 0)'
+        minimum: 0.0
+        maximum: 100.0
       t_pour_max:
         type: number
         description: maximum time for the poured grains to settle [s] (default 0.6)
@@ -243,7 +271,10 @@ properties:
         maximum: 3.0
       shared_pour:
         type: boolean
-        description: "pour the grains once per (mu, seed, geometry, grain numerics) without loops and start every loop spacing and loop, lift or settle variant from that packing (a paired design); false = pour around the held loops in every run (column, rigid_rings, pedestal; a pile always pours in its own run) (default True)"
+        description: pour the grains once per (mu, seed, geometry, grain numerics) without loops and start
+          every loop spacing and loop, lift or settle variant from that packing (a paired design); false
+          = pour around the held loops in every run (column, rigid_rings, pedestal; a pile always pours
+          in its own run) (default True)
       output_every:
         type: number
         description: time-series cadence (not part of identity) [s] (default 0.01)
@@ -299,28 +330,30 @@ properties:
         default: 0.9
         description: confidence level of the S_c intervals (seed bootstrap) [1]
   refine:
-    description: 'adaptive refinement of S_i per (mu, B, seed): the grid''s S_i are the start
-      spacings; each round bisects every seed''s bracket (largest standing spacing below its
-      first collapsed one, H_f/H_i >= gamma) until narrower than tolerance or max_rounds.
-      false: the fixed grid'
+    description: 'adaptive refinement of S_i per (mu, B, seed): the grid''s S_i are the start spacings;
+      each round bisects every seed''s bracket (largest standing spacing below its first collapsed one,
+      H_f/H_i >= gamma) until narrower than tolerance or max_rounds. false: the fixed grid'
     default: false
     oneOf:
-      - type: boolean
-        enum: [false]
-      - type: object
-        additionalProperties: false
-        required: [tolerance, max_rounds]
-        properties:
-          tolerance:
-            type: number
-            minimum: 0.01
-            maximum: 10
-            description: stop once a seed's bracket is narrower than this [d]
-          max_rounds:
-            type: integer
-            minimum: 0
-            maximum: 10
-            description: bisection rounds after the start grid [1]
+    - type: boolean
+      enum:
+      - false
+    - type: object
+      additionalProperties: false
+      required:
+      - tolerance
+      - max_rounds
+      properties:
+        tolerance:
+          type: number
+          minimum: 0.01
+          maximum: 10
+          description: stop once a seed's bracket is narrower than this [d]
+        max_rounds:
+          type: integer
+          minimum: 0
+          maximum: 10
+          description: bisection rounds after the start grid [1]
   figures:
     type: object
     additionalProperties: false
@@ -702,20 +735,20 @@ properties:
     type: object
     additionalProperties: false
     required:
-    - cases
-    - presets
-    - reference
+    - lines
+    - seeds
+    - refine
     - base
-    description: 'what accuracy costs in time: variants of the numerics on fixed cases, scored against
-      the reference preset'
+    - reference
+    - protocol_reference
+    description: 'what S_c''s accuracy costs: every variant''s S_c on (mu, B) lines, paired on shared
+      pours, against a numerics and a protocol reference'
     properties:
-      scene:
-        type: object
-        description: physical overrides of the reduced geometry [SI] (keys of scene)
-      cases:
+      lines:
         type: array
         minItems: 1
-        items: &id006
+        description: the (mu, B) lines and the base's start grid S_i [d]
+        items:
           type: object
           additionalProperties: false
           required:
@@ -723,53 +756,106 @@ properties:
           - B
           - S_i
           properties:
-            mu: &id003
+            mu:
               type: number
               minimum: 0
               maximum: 2
               description: sliding friction [1]
-            B: &id004
+            B:
               type: number
               minimum: 0
               maximum: 100
               description: bending coefficient [J]
             S_i:
-              type: number
-              exclusiveMinimum: 0
-              maximum: 100
-              description: initial loop spacing [d]
-        description: the fixed cases (seed 1)
-      critical_line:
+              type: array
+              minItems: 2
+              items:
+                type: number
+                exclusiveMinimum: 0
+                maximum: 100
+              description: start grid [d]
+      seeds:
+        type: array
+        minItems: 1
+        items: &id003
+          type: integer
+          minimum: 0
+        description: packing seeds of every variant [1]
+      refine:
         type: object
         additionalProperties: false
         required:
-        - mu
-        - B
+        - tolerance
+        - max_rounds
         properties:
-          mu: *id003
-          B: *id004
-        description: the cases at this (mu, B) give each variant's S_c
+          tolerance:
+            type: number
+            minimum: 0.01
+            maximum: 10
+            description: bracket width at which a chain ends [d]
+          max_rounds:
+            type: integer
+            minimum: 0
+            maximum: 10
+            description: rounds per chain after its first runs
+          max_rounds_started:
+            type: integer
+            minimum: 0
+            maximum: 10
+            description: rounds of a chain started from another variant's bracket
+      min_S_i:
+        type: number
+        exclusiveMinimum: 0
+        description: a chain stepping down stops at this spacing [d]
+      base:
+        type: string
+        enum:
+        - reference
+        - standard
+        - fast
+        description: the preset under test
+      reference:
+        type: object
+        additionalProperties: false
+        required:
+        - preset
+        properties:
+          preset:
+            type: string
+            enum:
+            - reference
+            - standard
+            - fast
+          numerics:
+            type: object
+            description: numerics keys moved (keys of numerics:)
+          seeds: &id004
+            type: array
+            minItems: 1
+            items: *id003
+          name:
+            type: string
+            pattern: ^[A-Za-z0-9_.+-]+$
+            description: 'its variant id (default: preset+moved keys)'
+        description: the numerics reference (part a)
+      protocol_reference:
+        type: object
+        description: 'the base with these protocol keys moved: the protocol reference (part b)'
       presets:
         type: array
-        minItems: 1
         items:
           type: string
-          enum: &id005
+          enum:
           - reference
           - standard
           - fast
-      reference:
-        type: string
-        enum: *id005
-        description: the preset every error is measured against
-      base:
-        type: string
-        enum: *id005
-        description: knobs are moved alone from this preset
+        description: other presets (part a)
       knobs:
-        type: object
-        description: numerics key (or seeds) -> values; each value is one variant ([] = none; configs
-          merge key by key)
+        type:
+        - object
+        - 'null'
+        description: numerics key -> values; each value is one variant ([] = none; configs merge key by
+          key)
         additionalProperties:
           type: array
           minItems: 0
@@ -777,50 +863,43 @@ properties:
             type:
             - number
             - boolean
-      full_size:
+      full_reference:
         type:
         - object
         - 'null'
         additionalProperties: false
         required:
-        - cases
-        description: the ranking check at the study's full geometry (null = none)
+        - preset
+        - mu
+        - B
+        - seeds
+        description: paper numerics and protocol at the numerics reference's brackets (null = none)
         properties:
-          scene:
-            type: object
-          cases:
-            type: array
-            minItems: 1
-            items: *id006
-          variants:
-            oneOf:
-            - type: string
-              enum:
-              - all
-            - type: array
-              items:
-                type: string
+          preset:
+            type: string
+            enum:
+            - reference
+            - standard
+            - fast
+          mu:
+            type: number
+            minimum: 0
+            maximum: 2
+          B:
+            type: number
+            minimum: 0
+            maximum: 100
+          seeds: *id004
+          max_rounds:
+            type: integer
+            minimum: 0
+            maximum: 10
+      scene:
+        type: object
+        description: physical overrides for this study only [SI]
       timeout_s:
         type: number
         exclusiveMinimum: 0
         description: wall-time limit per run [s]
-      reference_seeds:
-        type:
-        - object
-        - 'null'
-        additionalProperties: false
-        description: 'the reference at another seed on some of the cases: its own noise floor (null =
-          none)'
-        properties:
-          cases:
-            type: array
-            items: *id006
-          seed:
-            type: integer
-            minimum: 2
-            description: the reference's second seed [1] (the cases run at seed 1 too)
-        required:
-        - cases
-        - seed
 required:
 - grid

@@ -50,3 +50,30 @@ timestep 1e-9
 run 0
 print "RESULT fx $(fx[2]:%.12g)"
 """
+
+
+def rolling(model: str, d: float, rho: float, delta: float, omega0: float, dt: float,
+            steps: int) -> str:
+    """Two grains held at overlap delta, counter-spun at +-omega0 about y: pure rolling,
+    no slip, so only the rolling spring acts. Writes the largest |omega_y| / omega0 at every
+    step of the run's second half to ``omega.txt`` (<= 1 when the spring is integrated
+    stably: it only oscillates and damps)."""
+    half = steps // 2
+    return _HEAD.format(L=5 * d) + f"""
+create_atoms 1 single 0 0 0 units box
+create_atoms 1 single {d - delta:.15g} 0 0 units box
+set group all diameter {d} density {rho}
+pair_style granular
+pair_coeff * * {model}
+fix hold all setforce 0.0 0.0 0.0
+fix i all nve/sphere
+set atom 1 omega 0 {omega0:.15g} 0
+set atom 2 omega 0 {-omega0:.15g} 0
+compute om all property/atom omegay
+variable a atom abs(c_om)/{omega0:.15g}
+compute w all reduce max v_a
+timestep {dt:.15g}
+run {half}
+fix out all ave/time 1 1 1 c_w file omega.txt
+run {steps - half}
+"""
