@@ -3,9 +3,11 @@ brackets), paired differences of S_c and the budget. Synthetic runs with known a
 every variant's columns stand below an injected per-seed S_c and collapse above it."""
 
 import json
+import shutil
 
 import numpy as np
 import pytest
+import xarray as xr
 
 from elastogranular import accuracy, gather, params, record, study
 
@@ -105,6 +107,9 @@ def run_study(tmp_path, core=lambda r: 60.0):
             if r["path"] not in paths:
                 paths[r["path"]] = fake(tmp_path, r, res[r["path"]]["ratio"], core(r))
         state = study.accuracy_round(CFG, BLOCK, runs, res, k, 0.9)
+        out = tmp_path / "refine/accuracy_cost" / f"round{k}.json"
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(json.dumps(state))
         if state["done"]:
             return state, paths
         runs, k = state["runs"] + state["next"], k + 1
@@ -122,11 +127,11 @@ def scored(tmp_path_factory):
         mine = [paths[r["path"]] for r in state["runs"] if r["variant"] == v]
         heights[v] = gather.gather(mine)
         crit[v] = gather.fit_all(heights[v], 0.9, n_boot=200)
-    return state, accuracy.score(BLOCK, heights, crit, state, n_boot=200)
+    return state, accuracy.score(BLOCK, heights, crit, state, n_boot=200), tmp
 
 
 def test_every_chain_brackets_its_own_injected_switch(scored):
-    state, _ = scored
+    state, _, _ = scored
     for c in state["chains"]:
         assert c["kind"] == "bracket", c
         assert c["lo"] < truth(c["variant"], c["mu"], c["seed"]) <= c["hi"]
@@ -143,7 +148,7 @@ def test_every_chain_brackets_its_own_injected_switch(scored):
 
 
 def test_paired_differences_recover_the_injected_shifts(scored):
-    _, ds = scored
+    _, ds, _ = scored
     for v, shift in [("standard+bead_mass_scale_1", 0.3), ("standard+lift_speed_0", 0.0),
                      ("standard", 0.0)]:
         for ln in ds["line"].values:
@@ -162,7 +167,7 @@ def test_paired_differences_recover_the_injected_shifts(scored):
 
 
 def test_budget_costs_and_seeds(scored):
-    _, ds = scored
+    _, ds, _ = scored
     y = ds.sel(line=ds["line"].values[1])
     per = y["core_seconds_per_chain"]
     runs = ds.attrs["base_runs_per_chain"]
@@ -188,3 +193,23 @@ def test_difference_is_a_bound_when_a_crossing_is_censored():
     both = ([1.0, np.nan], [np.nan, 0.5], ["all_stand", "all_fall"])
     assert accuracy.difference(both, r, paired=False)["reason"].startswith(
         "crossings censored both ways")
+
+
+def test_partial_scores_a_study_under_way(scored, tmp_path):
+    """`accuracy partial` scores the latest round's state and the records that exist:
+    here round 2 of the finished synthetic study, with its later states removed."""
+    from elastogranular import cli
+
+    _, _, res = scored
+    part = tmp_path / "res"
+    shutil.copytree(res, part)
+    for f in (part / "refine/accuracy_cost").glob("round*.json"):
+        if int(f.stem[5:]) > 2:
+            f.unlink()
+    cfg = json.dumps({"study": BLOCK, "gamma": 0.9, "n_boot": 50, "level": 0.9})
+    assert cli.main(["accuracy", "partial", "--results", str(part), "--config-json", cfg,
+                     "--out", str(tmp_path / "p.nc")]) == 0
+    ds = xr.load_dataset(tmp_path / "p.nc")
+    assert ds.attrs["partial"] == 1 and ds.attrs["n_chains_open"] > 0
+    assert "open" in set(ds["chain_end"].values.ravel())
+    assert "**Partial" in accuracy.table_markdown(ds)

@@ -286,6 +286,14 @@ def _line_ids(lns: list[dict]) -> list[str]:
     return [f"mu{ln['mu']:.3f}_B{ln['B']:.3e}" for ln in lns]
 
 
+def _cost(x, primary: str, fallback: str) -> np.ndarray:
+    """Per-run cost [s]: ``primary`` where recorded, else ``fallback``."""
+    fb = x[fallback].values if fallback in x else np.full(x["S_i"].shape, np.nan)
+    if primary not in x:
+        return np.asarray(fb, float)
+    return np.where(np.isfinite(x[primary].values), x[primary].values, fb)
+
+
 def seeds_needed(bias_max: float, sigma: float, target: float) -> float:
     """Seeds n with bias_max + Z90 sigma / sqrt(n) <= target (at least 2); inf if the bias
     alone reaches the target, NaN if sigma is unknown."""
@@ -336,10 +344,12 @@ def score(cfg: dict, heights: dict, crit: dict, state: dict, n_boot: int = 400,
                 for m, S in enumerate(x["S_i"].values):
                     ratio[i, j, S_all.index(float(S)), n] = float(x["H_f_over_H_i"][m])
                     run_steps[i, j, S_all.index(float(S)), n] = float(x["steps"][m])
-                # standalone cost of the seed's chain: its runs plus its own pour
-                pour = np.nanmax(x["pour_wall_time"].values) if "pour_wall_time" in x else 0.0
-                core[i, j, n] = float(np.nansum(x["core_seconds"].values[ran])) + (
-                    pour if np.isfinite(pour) else 0.0)
+                # standalone cost of the seed's chain: its runs plus its own pour, in CPU
+                # seconds where recorded (robust to other load), else wall x ranks
+                cost = _cost(x, "cpu_seconds", "core_seconds")[ran]
+                pour = _cost(x, "pour_cpu_seconds", "pour_wall_time")[ran]
+                pour = pour[np.isfinite(pour)]
+                core[i, j, n] = float(np.nansum(cost)) + (float(pour.max()) if len(pour) else 0.0)
                 steps[i, j, n] = float(np.nansum(x["steps"].values[ran]))
                 nruns[i, j, n] = int(ran.sum())
                 cb = cs.sel(seed=s)
@@ -364,8 +374,9 @@ def score(cfg: dict, heights: dict, crit: dict, state: dict, n_boot: int = 400,
             okm = bkind[i, j] == "bracket"
             est["sigma"][i, j] = float(np.sqrt(np.var(mids[okm], ddof=1) + np.mean(
                 width[okm] ** 2) / 12)) if okm.sum() > 1 else np.nan
-    refs = {"numerics": next(v["id"] for v in vs if v["part"] == "reference"),
-            "protocol": next(v["id"] for v in vs if v["part"] == "protocol_reference")}
+    every = variants(cfg)  # the references' ids, whether or not they have runs yet
+    refs = {"numerics": next(v["id"] for v in every if v["part"] == "reference"),
+            "protocol": next(v["id"] for v in every if v["part"] == "protocol_reference")}
     base = next(v for v in vs if v["part"] == "base")
     diff = {k: {f: np.full((V, L), np.nan) for f in ("value", "lo", "hi", "bound_value", "n")}
             for k in refs}
@@ -373,6 +384,10 @@ def score(cfg: dict, heights: dict, crit: dict, state: dict, n_boot: int = 400,
               for k in refs}
     dH = {k: np.full((V, L, M, N), np.nan) for k in refs}
     for k, rid in refs.items():
+        if rid not in ids:  # a study under way: the reference has no runs yet
+            for i in range(V):
+                diff_t[k]["reason"][i, :] = f"the {k} reference ({rid}) has no runs yet"
+            continue
         r = ids.index(rid)
         for i, v in enumerate(vs):
             paired = v["paired"] and vs[r]["paired"]
@@ -399,7 +414,10 @@ def score(cfg: dict, heights: dict, crit: dict, state: dict, n_boot: int = 400,
     runs_per_chain = float(np.mean(nruns[ib][nruns[ib] > 0])) if (nruns[ib] > 0).any() else np.nan
     per_run = np.where(nruns > 0, core / np.maximum(nruns, 1), np.nan)
     # a variant's S_c from scratch: the base's runs per chain at the variant's cost per run
-    chain_standalone = np.nanmean(per_run, axis=2) * runs_per_chain
+    with np.errstate(invalid="ignore"):  # no run of a (variant, line) yet: NaN
+        n_ok = np.isfinite(per_run).sum(axis=2)
+        chain_standalone = np.where(n_ok > 0, np.nansum(per_run, axis=2) / np.maximum(
+            n_ok, 1), np.nan) * runs_per_chain
     need = np.full((V, L, len(TARGETS)), np.nan)
     for i in range(V):
         for j in range(L):
@@ -425,7 +443,8 @@ def score(cfg: dict, heights: dict, crit: dict, state: dict, n_boot: int = 400,
         "seed_bracket_kind": (("variant", "line", "seed"), bkind.astype(str), {
             "long_name": "bracket | all_stand | all_fall | not run"}),
         "core_seconds": (("variant", "line", "seed"), core, {
-            "units": "s", "long_name": "core-seconds of the seed's chain: its runs and its pour"}),
+            "units": "s", "long_name": "cost of the seed's chain: its runs and its pour (CPU "
+            "seconds where recorded, else wall x ranks)"}),
         "steps": (("variant", "line", "seed"), steps, {
             "units": "1", "long_name": "timesteps of the seed's chain runs"}),
         "n_runs": (("variant", "line", "seed"), nruns, {
@@ -482,6 +501,18 @@ def score(cfg: dict, heights: dict, crit: dict, state: dict, n_boot: int = 400,
         "paired": ("variant", np.array([v["paired"] for v in vs], np.int8),
                    {"long_name": "1: lifts the base's pours (paired differences)"}),
     })
+    ends = np.full((V, L, N), "", dtype=object)
+    for c in state["chains"]:
+        if c["variant"] in ids:
+            j = next((j for j, ln in enumerate(lns) if np.isclose(ln["mu"], c["mu"])
+                      and np.isclose(ln["B"], c["B"])), None)
+            if j is not None and c["seed"] in seeds:
+                ends[ids.index(c["variant"]), j, seeds.index(c["seed"])] = (
+                    c["end"] or ("waiting for its start chain" if c["kind"] == "waiting"
+                                 else "open"))
+    ds["chain_end"] = (("variant", "line", "seed"), ends.astype(str), {
+        "long_name": "how the seed's chain ended ('open': still refining)"})
+    ds.attrs["n_chains_open"] = int(np.isin(ends, ("open", "waiting for its start chain")).sum())
     ds.attrs.update({"numerics_reference": refs["numerics"],
                      "protocol_reference": refs["protocol"], "base": base["id"],
                      "level": level, "n_boot": n_boot,
@@ -558,7 +589,8 @@ def table_markdown(ds) -> str:
                 float(y[f"{pre}_hi_over_d"]), str(y[f"{pre}_bound"].values),
                 float(y[f"{pre}_bound_over_d"])))
             c = float(y["core_seconds_per_chain"])
-            cr = float(ds.sel(variant=ref, line=ln)["core_seconds_per_chain"]) / c
+            cr = (float(ds.sel(variant=ref, line=ln)["core_seconds_per_chain"]) / c
+                  if ref in ds["variant"].values else np.nan)
             out.append(f"| `{v}` | {part} | {'yes' if int(x['paired']) else 'no'} | "
                        f"μ = {float(y['mu']):g} | {tr} | {ap} | {dd} | {_num(c / 60, '.1f')} | "
                        f"{_num(cr, '.1f')}× |")
@@ -581,7 +613,14 @@ def table_markdown(ds) -> str:
             out.append(f"| `{v}` | μ = {float(y['mu']):g} | "
                        + (f"[{lo:+.2f}, {hi:+.2f}]" if np.isfinite(lo) else "—")
                        + f" | {_num(float(y['seed_sd_over_d']))} | " + " | ".join(cells) + " |")
-    notes = [f"Numerics reference `{ref}`; protocol reference "
+    notes = []
+    if ds.attrs.get("partial"):
+        notes.append(f"**Partial: the study is still under way** ({ds.attrs['n_chains_open']} "
+                     f"chains open after round {ds.attrs['refine_rounds_run']}; "
+                     f"{ds.attrs.get('n_runs_collected', '?')} runs collected). An open "
+                     "chain's bracket is wider than the tolerance, and a variant whose "
+                     "chains have not started is missing.")
+    notes += [f"Numerics reference `{ref}`; protocol reference "
              f"`{ds.attrs['protocol_reference']}`; base `{ds.attrs['base']}`. Runs per seed's "
              f"chain of the base: {ds.attrs['base_runs_per_chain']:.1f} (a variant's cost "
              "per S_c is that many of its runs and its pour). Refinement rounds run: "

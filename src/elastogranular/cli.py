@@ -14,6 +14,7 @@
   elastogranular collect {repose,ring,pedestal,loop_bending} --records LIST --out FILE
   elastogranular accuracy collect --config-json CFG --records LIST --refine STATE
                                   --out accuracy_cost.nc
+  elastogranular accuracy partial --config-json CFG --results DIR --out accuracy_cost.nc
   elastogranular accuracy table --data accuracy_cost.nc --out TABLE.md
   elastogranular splice --table results/accuracy_cost_table.md --readme README.md
   elastogranular schema           (JSON schema of scene/numerics, from params.py)
@@ -212,39 +213,61 @@ def cmd_collect(a) -> int:
     return 0
 
 
+def _accuracy_collect(cfg: dict, state: dict, paths: list[Path], partial: bool):
+    """Score the accuracy study's records (grouped by variant via the state's runs)."""
+    from . import accuracy, gather
+
+    planned = state["runs"] + (state["next"] if partial else [])
+    variant_of = {r["path"]: r["variant"] for r in planned}
+    groups: dict[str, list[Path]] = {}
+    for path in paths:
+        key = next((k for k in variant_of if path.as_posix().endswith(k + "/record.nc")), None)
+        if key is None:
+            raise params.ParameterError(f"accuracy collect: {path} is not a run of the "
+                                        "refinement state")
+        groups.setdefault(variant_of[key], []).append(path)
+    if not partial and not state["done"]:
+        raise params.ParameterError(f"accuracy collect: the state is round {state['round']}, "
+                                    "not the last (use --partial)")
+    heights, crit = {}, {}
+    for vid, mine in groups.items():
+        heights[vid] = gather.gather(mine, cfg)
+        crit[vid] = gather.fit_all(heights[vid], cfg["gamma"], n_boot=cfg["n_boot"],
+                                   level=cfg["level"])
+    ds = accuracy.score(cfg["study"], heights, crit, state, cfg["n_boot"], cfg["level"])
+    ds.attrs["config"] = json.dumps(cfg, sort_keys=True)
+    ds.attrs["partial"] = int(not state["done"])
+    ds.attrs["n_runs_collected"] = sum(len(p) for p in groups.values())
+    for v in ds["variant"].values:
+        for ln in ds["line"].values:
+            y = ds.sel(variant=v, line=ln)
+            print(f"{v} {ln}: S_c {float(y.S_c_transition_over_d):.3f} d "
+                  f"[{float(y.S_c_transition_lo_over_d):.3f}, "
+                  f"{float(y.S_c_transition_hi_over_d):.3f}] "
+                  f"{str(y.S_c_transition_bound.values)}"
+                  f"{float(y.S_c_transition_bound_over_d):.3g}; dS_c vs numerics ref "
+                  f"{float(y.dS_c_vs_numerics_reference_over_d):+.3f}, vs protocol ref "
+                  f"{float(y.dS_c_vs_protocol_reference_over_d):+.3f}")
+    return ds
+
+
 def cmd_accuracy(a) -> int:
     from . import accuracy, gather
 
-    if a.action == "collect":
+    if a.action in ("collect", "partial"):
         cfg = json.loads(a.config_json)
-        state = json.loads(Path(a.refine).read_text())
-        variant_of = {r["path"]: r["variant"] for r in state["runs"]}
-        groups: dict[str, list[Path]] = {}
-        for path in read_listing(a.records):
-            key = next((k for k in variant_of if path.as_posix().endswith(k + "/record.nc")),
-                       None)
-            if key is None:
-                raise params.ParameterError(f"accuracy collect: {path} is not a run of the "
-                                            "refinement state")
-            groups.setdefault(variant_of[key], []).append(path)
-        heights, crit = {}, {}
-        for vid, paths in groups.items():
-            heights[vid] = gather.gather(paths, cfg)
-            crit[vid] = gather.fit_all(heights[vid], cfg["gamma"], n_boot=cfg["n_boot"],
-                                       level=cfg["level"])
-        ds = accuracy.score(cfg["study"], heights, crit, state, cfg["n_boot"], cfg["level"])
-        ds.attrs["config"] = json.dumps(cfg, sort_keys=True)
-        for v in ds["variant"].values:
-            x = ds.sel(variant=v)
-            for ln in ds["line"].values:
-                y = x.sel(line=ln)
-                print(f"{v} {ln}: S_c {float(y.S_c_transition_over_d):.3f} d "
-                      f"[{float(y.S_c_transition_lo_over_d):.3f}, "
-                      f"{float(y.S_c_transition_hi_over_d):.3f}] "
-                      f"{str(y.S_c_transition_bound.values)}"
-                      f"{float(y.S_c_transition_bound_over_d):.3g}; dS_c vs numerics ref "
-                      f"{float(y.dS_c_vs_numerics_reference_over_d):+.3f}, vs protocol ref "
-                      f"{float(y.dS_c_vs_protocol_reference_over_d):+.3f}")
+        if a.action == "collect":
+            state = json.loads(Path(a.refine).read_text())
+            ds = _accuracy_collect(cfg, state, read_listing(a.records), a.partial)
+        else:  # the latest round's state and the records that exist so far
+            res = Path(a.results)
+            rounds = sorted(res.glob("refine/accuracy_cost/round*.json"),
+                            key=lambda f: int(f.stem[5:]))
+            if not rounds:
+                raise params.ParameterError(f"accuracy partial: no round state in {res}")
+            state = json.loads(rounds[-1].read_text())
+            paths = [res / r["path"] / "record.nc" for r in state["runs"] + state["next"]]
+            ds = _accuracy_collect(cfg, state, [p for p in paths if p.exists()], True)
         gather.write_netcdf(ds, a.out)
         return 0
     import xarray as xr
@@ -378,10 +401,14 @@ def parser() -> argparse.ArgumentParser:
     co.add_argument("--out", required=True)
     co.set_defaults(func=cmd_collect)
     ac = sub.add_parser("accuracy", help="accuracy-cost study: score its runs, write its table")
-    ac.add_argument("action", choices=("collect", "table"))
+    ac.add_argument("action", choices=("collect", "partial", "table"))
     ac.add_argument("--config-json", help="collect: {study, gamma, n_boot, level} as JSON")
     ac.add_argument("--records", help="collect: a file listing the run records")
     ac.add_argument("--refine", help="collect: the study's last refinement state (JSON)")
+    ac.add_argument("--partial", action="store_true", help="collect: a study still under way "
+                    "(--refine names its latest state; the records that exist of its runs)")
+    ac.add_argument("--results", help="partial: the results folder (its latest round state "
+                    "and the records that exist)")
     ac.add_argument("--data", help="table: accuracy_cost.nc")
     ac.add_argument("--out", required=True)
     ac.set_defaults(func=cmd_accuracy)

@@ -131,6 +131,11 @@ POUR_KEYS = ("mu", "seed", "d", "E_g", "nu_g", "e_g", "rho_g", "mu_r_ratio", "k_
              "t_pour_max", "ke_rest", "fill_overfill")
 
 
+# Pour keys added after pours were first recorded, with the value that reproduces what a
+# pour recorded without them did (the knob did not exist: it was off).
+POUR_KEYS_ADDED = {"max_overlap": 0.0}
+
+
 def pour_values(p: dict[str, Any]) -> dict[str, Any]:
     """The complete parameters of the pour behind run ``p``: its POUR_KEYS values, every
     other key at its default (so every run that shares a pour resolves it identically)."""

@@ -38,6 +38,8 @@ SCALARS = {
     "N_S": ("1", "number of loop spacings H_i / S_i"),
     "wall_time": ("s", "wall-clock time of the LAMMPS run"),
     "core_seconds": ("s", "wall time x MPI ranks x threads"),
+    "cpu_seconds": ("s", "CPU time (user + system) of the LAMMPS processes: what the run "
+                    "cost, whatever else the machine ran"),
     "steps": ("1", "timesteps run"),
     "simulated_time": ("s", "simulated time"),
     "dt": ("s", "timestep"),
@@ -50,6 +52,7 @@ SCALARS = {
     "pour_steps": ("1", "timesteps of the shared pour this run started from (NaN: poured "
                    "inline; a shared pour's steps count once per pour)"),
     "pour_wall_time": ("s", "wall-clock time of that pour"),
+    "pour_cpu_seconds": ("s", "CPU time of that pour's LAMMPS processes"),
 }
 # Written only by the scenes that measure them.
 SCENE_SCALARS = {

@@ -83,9 +83,10 @@ def lammps_module(*cmdargs: str):
 
 def _execute(cmd, env, cwd: Path, log: Path, progress: Callable[[str], None], t_total: float,
              timeout: float | None, label: str, starts: dict | None = None
-             ) -> tuple[int, str, float]:
-    """Run LAMMPS, stream progress, return (exit code, last error text, wall seconds).
-    ``starts`` (if given) receives each phase's simulated start time."""
+             ) -> tuple[int, str, float, float]:
+    """Run LAMMPS, stream progress, return (exit code, last error text, wall seconds, CPU
+    seconds of the process tree). ``starts`` (if given) receives each phase's simulated
+    start time."""
     t0 = time.perf_counter()
     err = ""
     phase = "start"
@@ -119,11 +120,14 @@ def _execute(cmd, env, cwd: Path, log: Path, progress: Callable[[str], None], t_
                     if timeout and time.perf_counter() - t0 > timeout:
                         _kill(proc)
                         raise RunFailed(f"timeout after {timeout:.0f} s wall in phase {phase}")
-                rc = proc.wait()
+                # wait4: the exit status and the CPU time of LAMMPS (and, with MPI, of the
+                # ranks mpiexec reaped), which other load on the machine does not inflate
+                _, status, usage = os.wait4(proc.pid, 0)
+                rc = proc.returncode = os.waitstatus_to_exitcode(status)
             except BaseException:
                 _kill(proc)
                 raise
-    return rc, err, time.perf_counter() - t0
+    return rc, err, time.perf_counter() - t0, usage.ru_utime + usage.ru_stime
 
 
 def _kill(proc: subprocess.Popen) -> None:
@@ -148,7 +152,7 @@ def load_pour(path: str | os.PathLike, p: dict) -> tuple[scene.Packing, dict]:
     if ds.attrs.get("scene") != "pour":
         raise params.ParameterError(f"{path} is not a pour record (scene "
                                     f"{ds.attrs.get('scene')!r})")
-    have = record.params_of(ds)
+    have = {**params.POUR_KEYS_ADDED, **record.params_of(ds)}
     diff = [k for k in params.POUR_KEYS if not _same(have.get(k), p[k])]
     if diff:
         raise params.ParameterError(
@@ -163,7 +167,8 @@ def load_pour(path: str | os.PathLike, p: dict) -> tuple[scene.Packing, dict]:
                        velocities=ds["final_velocity"].values,
                        omegas=ds["final_omega"].values, n_poured=int(ds["n_poured"]))
     info.update(packing_sha256=packing_hash(pk.positions), pour_steps=int(ds["steps"]),
-                pour_wall_time=float(ds["wall_time"]))
+                pour_wall_time=float(ds["wall_time"]),
+                pour_cpu_seconds=float(ds["cpu_seconds"]) if "cpu_seconds" in ds else np.nan)
     return pk, info
 
 
@@ -242,8 +247,8 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
     if threads > 1:
         cmd += ["-sf", "omp", "-pk", "omp", str(threads)]
     starts: dict[str, float] = {}
-    rc, err, wall = _execute(cmd, env, work, out / "lammps.log", progress, t_total, timeout,
-                             f"{scene_kind} {label}", starts)
+    rc, err, wall, cpu = _execute(cmd, env, work, out / "lammps.log", progress, t_total,
+                                  timeout, f"{scene_kind} {label}", starts)
     log_text = (out / "lammps.log").read_text()
     steps = out_.log_steps(log_text)
     series = out_.read_series(work / "timeseries.txt")
@@ -271,14 +276,17 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
         "effects": effect_names,
         "all_effects_on": int(everything),
         "phase_start_times": starts,  # simulated time [s] at which each phase began
-        **{k: v for k, v in pour_info.items() if k not in ("pour_steps", "pour_wall_time")},
+        **{k: v for k, v in pour_info.items()
+           if k not in ("pour_steps", "pour_wall_time", "pour_cpu_seconds")},
     }
     scal = {"dt": dt, "wall_time": wall, "core_seconds": wall * ranks * threads,
+            "cpu_seconds": cpu,
             "steps": steps, "n_loops": len(sc.loops.heights),
             "n_beads": len(sc.loops.positions),
             "n_poured": packing.n_poured if packing is not None else len(sc.grains),
             "pour_steps": pour_info.get("pour_steps", np.nan),
-            "pour_wall_time": pour_info.get("pour_wall_time", np.nan)}
+            "pour_wall_time": pour_info.get("pour_wall_time", np.nan),
+            "pour_cpu_seconds": pour_info.get("pour_cpu_seconds", np.nan)}
     if sc.has_loops and scene_kind != "ring_compression":
         scal["N_S"] = p["H_i"] / (p["S_i"] * p["d"])
     if len(series["time"]):
