@@ -10,7 +10,8 @@ same largest overlap under the column's weight as standard glass grains (3e-4 d)
 number. Runs, one after the other on one rank (each with its own pour): a paper-size
 column at mu = 0.3, B = 0.166 J, S_i = 1 d, seed 1, for glass with standard numerics,
 light grains with standard numerics, and light grains with the physical knobs. Prints
-and writes (``--out``) dt, its limiting element, steps, core-seconds and H_f/H_i.
+and writes dt, its limiting element, steps, CPU seconds (robust to other load) and
+H_f/H_i.
 
     python benchmarks/light_grains.py        # writes results/benchmarks/light_grains.json
 """
@@ -44,15 +45,16 @@ def main() -> int:
             rows[name] = {"dt": float(ds["dt"]), "limited_by": ds.attrs.get("dt_limited_by", ""),
                           "E_g_scale": p["E_g_scale"], "bead_mass_scale": p["bead_mass_scale"],
                           "lift_speed": p["lift_speed"], "steps": int(ds["steps"]),
-                          "core_seconds": float(ds["core_seconds"]),
+                          "cpu_seconds": float(ds["cpu_seconds"]),
+                          "wall_seconds": float(ds["wall_time"]),
                           "pour_steps": float(ds["pour_steps"]),
-                          "pour_core_seconds": float(ds["pour_wall_time"]),
+                          "pour_cpu_seconds": float(ds["pour_cpu_seconds"]),
                           "H_f_over_H_i": float(ds["H_f_over_H_i"]), "status": ds.attrs["status"]}
             r = rows[name]
             print(f"{name}: dt {r['dt']:.3g} s ({r['limited_by']}), E_g_scale "
                   f"{r['E_g_scale']:.3g}, bead_mass_scale {r['bead_mass_scale']:.3g}, "
                   f"{r['steps']:,} steps + pour {r['pour_steps']:,.0f}, "
-                  f"{r['core_seconds'] + r['pour_core_seconds']:.0f} core-s with its pour, "
+                  f"{r['cpu_seconds'] + r['pour_cpu_seconds']:.0f} CPU-s with its pour, "
                   f"H_f/H_i {r['H_f_over_H_i']:.3f} ({r['status']})", flush=True)
     print(write("light_grains", [{"case": k, **v, "physical_knobs": PHYSICAL}
                                  for k, v in rows.items()]))

@@ -7,7 +7,7 @@ preset: standard           # numerics preset
 grid:
   mu: [0.5]                # sliding friction [1]
   B: [0.166]               # bending coefficient [J]
-  S_i: [1.5, 2.0, 2.5, 3.0]   # initial loop spacing [d]
+  S_i: [1.0, 1.5, 2.0, 3.0]   # initial loop spacing [d]: stands at 1 d, collapses at 1.5 d
   seeds: [1, 2]            # packing seeds [1]
 
 scene:

@@ -80,12 +80,12 @@ def test_tiny_study_outputs(study):
     h = xr.open_dataset(res / "heights.nc")
     # The refined study: the start grid's 4 spacings plus the bisection spacings.
     assert {k: h.sizes[k] for k in ("mu", "B", "seed")} == {"mu": 1, "B": 1, "seed": 2}
-    assert {1.5, 2.0, 2.5, 3.0} <= set(h["S_i"].values.tolist()) and h.sizes["S_i"] > 4
+    assert {1.0, 1.5, 2.0, 3.0} <= set(h["S_i"].values.tolist()) and h.sizes["S_i"] > 4
     run = h["round"].values >= 0
     assert (h["status"].values[run] == "ok").all()
     assert (h["status"].values[~run] == "not run").all()
     assert h["H_f_over_H_i"].values[run].size and np.isfinite(h["H_f_over_H_i"].values[run]).all()
-    assert (h["round"].sel(S_i=[1.5, 2.0, 2.5, 3.0]) == 0).all() and int(h["round"].max()) >= 1
+    assert (h["round"].sel(S_i=[1.0, 1.5, 2.0, 3.0]) == 0).all() and int(h["round"].max()) >= 1
     assert all(e for e in h["chain_end"].values.ravel())  # every chain says how it ended
     assert float(h["H_f_over_H_i"].min()) < 0.9  # the sparsest loops lose grains
     assert h["H_f"].attrs["units"] == "m" and h["S_i"].attrs["units"] == "d"
@@ -262,7 +262,7 @@ def test_accuracy_cost_study_runs_and_writes_the_readme_table(study):
     assert ds.attrs["early_stop_step_saving_min"] >= 0.3
     assert ds.attrs["early_stop_max_rel_dH_f"] <= 0.005
     assert ds["core_seconds"].attrs["units"] == "s" and "config" in ds.attrs
-    records = [Path(p) for p in (res / "records/accuracy_cost.txt").read_text().split()]
+    records = [study / p for p in (res / "records/accuracy_cost.txt").read_text().split()]
     pours = {xr.open_dataset(p).attrs["pour_run_id"] for p in records}
     assert len(records) == int(n.sum()) and len(pours) == 2  # one pour per seed, shared
     table = (res / "accuracy_cost_table.md").read_text()

@@ -7,7 +7,7 @@ checks that refuse a bad config before any run starts. The workflow's common.smk
 looks things up in what ``plan`` returns; nothing here touches files.
 
 A run's folder is ``<study prefix>runs/<preset>/<run id>`` (the accuracy study:
-``accuracy_cost/<size>/<variant>/<run id>``). The run id is the scene's sweep values
+``accuracy_cost/<variant>/<run id>``). The run id is the scene's sweep values
 (readable) and, when any other physical or numerical value differs from the paper's
 defaults and the preset's numerics, a short hash of those values: two studies with
 different overrides never share or overwrite a run, and the default study's ids stay
@@ -17,7 +17,8 @@ Shared pours: a run with ``shared_pour`` names the pour it starts from (``pour``
 ``pours/<pour id>``; the id is the pour's (mu, seed) and a hash of its other non-default
 POUR_KEYS values), and ``runs_table`` lists each pour once beside the runs. Refinement:
 the main study's grid is round 0; ``refine_round`` turns the runs so far into the next
-round's runs (refine.step), which the workflow's checkpoint writes as a state file.
+round's runs (refine.step), which the workflow's checkpoint writes as a state file. The
+accuracy study is refined the same way (``plan_accuracy``, ``accuracy_round``).
 """
 
 from __future__ import annotations
