@@ -215,7 +215,7 @@ def cmd_collect(a) -> int:
 
 def _accuracy_collect(cfg: dict, state: dict, paths: list[Path], partial: bool):
     """Score the accuracy study's records (grouped by variant via the state's runs)."""
-    from . import accuracy, gather
+    from . import __version__, accuracy, gather, provenance
 
     planned = state["runs"] + (state["next"] if partial else [])
     variant_of = {r["path"]: r["variant"] for r in planned}
@@ -235,6 +235,10 @@ def _accuracy_collect(cfg: dict, state: dict, paths: list[Path], partial: bool):
         crit[vid] = gather.fit_all(heights[vid], cfg["gamma"], n_boot=cfg["n_boot"],
                                    level=cfg["level"])
     ds = accuracy.score(cfg["study"], heights, crit, state, cfg["n_boot"], cfg["level"])
+    ds.attrs.update(provenance.attrs())
+    ds.attrs["lammps_version"] = ",".join(sorted({h.attrs.get("lammps_version", "")
+                                                  for h in heights.values()} - {""}))
+    ds.attrs["package_version"] = __version__
     ds.attrs["config"] = json.dumps(cfg, sort_keys=True)
     ds.attrs["partial"] = int(not state["done"])
     ds.attrs["n_runs_collected"] = sum(len(p) for p in groups.values())
