@@ -282,6 +282,14 @@ def difference(x: tuple, r: tuple, paired: bool, n_boot: int = 400, level: float
     return out
 
 
+# score's estimate keys -> the variables of gather.fit_all they are read from
+READ = {"tr": "S_c_transition_over_d", "tr_lo": "S_c_transition_lo_over_d",
+        "tr_hi": "S_c_transition_hi_over_d", "tr_bv": "S_c_transition_bound_over_d",
+        "tr_b": "S_c_transition_bound", "tr_r": "S_c_transition_reason",
+        "A": "S_c_over_d", "A_lo": "S_c_over_d_boot_lo", "A_hi": "S_c_over_d_boot_hi",
+        "A_bv": "S_c_bound_over_d", "A_b": "S_c_bound", "A_r": "fit_reason"}
+
+
 def _line_ids(lns: list[dict]) -> list[str]:
     return [f"mu{ln['mu']:.3f}_B{ln['B']:.3e}" for ln in lns]
 
@@ -356,18 +364,11 @@ def score(cfg: dict, heights: dict, crit: dict, state: dict, n_boot: int = 400,
                 blo[i, j, n] = float(cb["seed_bracket_lo_over_d"])
                 bhi[i, j, n] = float(cb["seed_bracket_hi_over_d"])
                 bkind[i, j, n] = str(cb["seed_bracket_kind"].values)
-            est["tr"][i, j] = float(cs["S_c_transition_over_d"])
-            est["tr_lo"][i, j] = float(cs["S_c_transition_lo_over_d"])
-            est["tr_hi"][i, j] = float(cs["S_c_transition_hi_over_d"])
-            est["tr_bv"][i, j] = float(cs["S_c_transition_bound_over_d"])
-            est_t["tr_b"][i, j] = str(cs["S_c_transition_bound"].values)
-            est_t["tr_r"][i, j] = str(cs["S_c_transition_reason"].values)
-            est["A"][i, j] = float(cs["S_c_over_d"])
-            est["A_lo"][i, j] = float(cs["S_c_over_d_boot_lo"])
-            est["A_hi"][i, j] = float(cs["S_c_over_d_boot_hi"])
-            est["A_bv"][i, j] = float(cs["S_c_bound_over_d"])
-            est_t["A_b"][i, j] = str(cs["S_c_bound"].values)
-            est_t["A_r"][i, j] = str(cs["fit_reason"].values)
+            for key, var in READ.items():  # both estimates, as fit_all names them
+                if key.endswith(("_b", "_r")):
+                    est_t[key][i, j] = str(cs[var].values)
+                else:
+                    est[key][i, j] = float(cs[var])
             # one seed's crossing: the spread of the bracket midpoints and, inside each
             # bracket, a uniform position (width^2/12), so a coarse bracket is not no spread
             mids, width = (blo[i, j] + bhi[i, j]) / 2, bhi[i, j] - blo[i, j]
@@ -449,20 +450,19 @@ def score(cfg: dict, heights: dict, crit: dict, state: dict, n_boot: int = 400,
             "units": "1", "long_name": "timesteps of the seed's chain runs"}),
         "n_runs": (("variant", "line", "seed"), nruns, {
             "units": "1", "long_name": "runs of the seed's chain"}),
-        "S_c_transition_over_d": v_(est["tr"], "1", "transition S_c / d (mean of the seeds' "
-                                    "bracket midpoints)"),
-        "S_c_transition_lo_over_d": v_(est["tr_lo"], "1", f"{level:.0%} interval, lower end"),
-        "S_c_transition_hi_over_d": v_(est["tr_hi"], "1", f"{level:.0%} interval, upper end"),
-        "S_c_transition_bound": v_(est_t["tr_b"].astype(str), "", "'<' or '>': only bounded"),
-        "S_c_transition_bound_over_d": v_(est["tr_bv"], "1", "the bound / d"),
-        "S_c_transition_reason": v_(est_t["tr_r"].astype(str), "", "why NaN or no interval"),
-        "S_c_appendix_A_over_d": v_(est["A"], "1", "Appendix-A S_c / d (NaN outside the "
-                                    "sampled spacings)"),
-        "S_c_appendix_A_lo_over_d": v_(est["A_lo"], "1", f"{level:.0%} interval, lower end"),
-        "S_c_appendix_A_hi_over_d": v_(est["A_hi"], "1", f"{level:.0%} interval, upper end"),
-        "S_c_appendix_A_bound": v_(est_t["A_b"].astype(str), "", "'<' or '>': only bounded"),
-        "S_c_appendix_A_bound_over_d": v_(est["A_bv"], "1", "the bound / d"),
-        "S_c_appendix_A_reason": v_(est_t["A_r"].astype(str), "", "why NaN"),
+        **{f"S_c_{name}{sfx}": v_(est[f"{k}{key}"] if kind == "f" else est_t[
+            f"{k}{key}"].astype(str), units, text)
+           for k, name, what in (("tr", "transition", "transition S_c / d (mean of the "
+                                  "seeds' bracket midpoints)"),
+                                 ("A", "appendix_A", "Appendix-A S_c / d (NaN outside the "
+                                  "sampled spacings)"))
+           for sfx, key, kind, units, text in (
+               ("_over_d", "", "f", "1", what),
+               ("_lo_over_d", "_lo", "f", "1", f"{level:.0%} interval, lower end"),
+               ("_hi_over_d", "_hi", "f", "1", f"{level:.0%} interval, upper end"),
+               ("_bound", "_b", "t", "", "'<' or '>': only bounded"),
+               ("_bound_over_d", "_bv", "f", "1", "the bound / d"),
+               ("_reason", "_r", "t", "", "why NaN or no interval"))},
         "seed_sd_over_d": v_(est["sigma"], "1", "sd of one seed's S_c: the spread of the "
                              "bracket midpoints with each crossing uniform in its bracket"),
         **{f"dS_c_vs_{k}_reference_over_d": v_(diff[k]["value"], "1",

@@ -39,14 +39,19 @@ print "RESULT vz $(vz[1]:%.12g)"
 """
 
 
-def hertz(model: str, d: float, rho: float, delta: float) -> str:
+def _pair(model: str, d: float, rho: float, delta: float) -> str:
+    """Two grains on the x axis at overlap delta, with the column's contact model."""
     return _HEAD.format(L=5 * d) + f"""
 create_atoms 1 single 0 0 0 units box
 create_atoms 1 single {d - delta:.15g} 0 0 units box
 set group all diameter {d} density {rho}
 pair_style granular
 pair_coeff * * {model}
-timestep 1e-9
+"""
+
+
+def hertz(model: str, d: float, rho: float, delta: float) -> str:
+    return _pair(model, d, rho, delta) + """timestep 1e-9
 run 0
 print "RESULT fx $(fx[2]:%.12g)"
 """
@@ -59,13 +64,7 @@ def rolling(model: str, d: float, rho: float, delta: float, omega0: float, dt: f
     step of the run's second half to ``omega.txt`` (<= 1 when the spring is integrated
     stably: it only oscillates and damps)."""
     half = steps // 2
-    return _HEAD.format(L=5 * d) + f"""
-create_atoms 1 single 0 0 0 units box
-create_atoms 1 single {d - delta:.15g} 0 0 units box
-set group all diameter {d} density {rho}
-pair_style granular
-pair_coeff * * {model}
-fix hold all setforce 0.0 0.0 0.0
+    return _pair(model, d, rho, delta) + f"""fix hold all setforce 0.0 0.0 0.0
 fix i all nve/sphere
 set atom 1 omega 0 {omega0:.15g} 0
 set atom 2 omega 0 {-omega0:.15g} 0
