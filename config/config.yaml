@@ -106,9 +106,10 @@ accuracy_cost:             # what S_c's accuracy costs (target: accuracy_cost): 
     - {mu: 0.3, B: 0.166, S_i: [1.0, 1.5, 2.0]}
   seeds: [1, 2, 3, 4]      # packings, shared by every variant with the base's grain numerics [1]
   refine:                  # per chain: its bracket width [d] and rounds after its first runs
-    tolerance: 0.1         # (the base's from its start grid; every other variant's from
-    max_rounds: 4          # the base's bracket, which it may first have to step out of)
-    max_rounds_started: 6
+    tolerance: 0.25        # (the base's from its start grid; every other variant's from
+    max_rounds: 4          # the base's bracket, which it may first have to step out of).
+    max_rounds_started: 3  # 0.25 d: the brackets ~8 core-hours buy (see README); a finer
+                           # tolerance refines every chain further on the next run
   min_S_i: 0.35            # a chain stepping down stops here [d] (below: ~50+ loops a column)
   base: standard           # the preset under test: its chains bisect from the start grids;
                            # every other variant starts from its final brackets
@@ -119,15 +120,19 @@ accuracy_cost:             # what S_c's accuracy costs (target: accuracy_cost): 
       lift_speed: 0.2      # the base's lift [m/s]
       ke_rest: 1.0e-6      # the base's at-rest threshold (it also ends the pour) [J]
       rolling_stiffness_scale: 0.1   # the base's rolling spring (a pour key) [1]
-    seeds: [1, 2, 3]       # [1] (~25-40 core-min a column)
-  protocol_reference: {lift_speed: 0.02}   # (b) protocol: the base at the paper's lift [m/s]
+      t_settle_max: 1.5    # the base's settle (the preset's 3 s is protocol, part b) [s]
+    seeds: [1, 2, 3]       # [1] (~25-45 core-min a column)
+  protocol_reference:      # (b) protocol: the base at the paper's lift [m/s], on line 1 only
+    lift_speed: 0.02       # (mu 0.3) with two seeds: ~30 core-min a column, as much as the
+    lines: [1]             # numerics reference (line indices into lines; default: all)
+    seeds: [1, 2]          # (default: seeds)
   presets: [fast]          # other presets, scored in (a)
   knobs:                   # the base with one numerics key moved (units in params.NUMERICS);
                            # lift/settle keys are part (b), the others part (a)
     bead_mass_scale: [1.0, 50.0]        # loop bead inertia (their weight stays true) [1]
-    bead_spacing: [1.0]                 # r0 [h]
-    bond_stiffness_scale: [1.0]         # bonds at the string's EA [1]
-    rolling_stiffness_scale: [1.0]      # the paper's rolling spring (a smaller dt) [1]
+                           # (bead_spacing [1.0], bond_stiffness_scale [1.0] and
+                           # rolling_stiffness_scale [1.0] each cost ~3x the base a run:
+                           # the numerics reference moves all three at once)
     lift_speed: [0.5, 0.0]              # [m/s]; 0 = instant removal
     settle_early_stop: [false]          # settle the full t_settle_max: what the early stop saves
   full_reference: null     # paper numerics and protocol (20 mm/s lift) at the numerics

@@ -54,10 +54,29 @@ def test_variants_parts_pairing_and_the_base_value_skipped():
     assert vs["standard"]["max_rounds"] == 4 and vs["fast"]["max_rounds"] == 6
 
 
+def test_protocol_reference_on_fewer_lines_and_seeds_plans_only_those_chains():
+    block = json.loads(json.dumps(BLOCK))
+    block["protocol_reference"].update(lines=[1], seeds=[1, 2])
+    vs = {v["id"]: v for v in accuracy.variants(block)}
+    pr = vs["standard+lift_speed_0.02"]  # the id carries the moved knob only
+    assert pr["lines"] == [1] and pr["seeds"] == [1, 2] and pr["numerics"] == {
+        "lift_speed": 0.02}
+    assert vs["standard+lift_speed_0"]["lines"] == [0, 1]
+    _, chains = accuracy.step(block, [
+        {"variant": "standard", "mu": mu, "B": 0.166, "seed": s, "S_i": S,
+         "ratio": 0.95 if S < 1.2 else 0.5, "status": "ok", "run_id": f"r{mu}{s}{S}",
+         "round": 0} for mu in (0.1, 0.3) for s in (1, 2, 3, 4) for S in (1.0, 1.25)], 0.9, 0)
+    mine = {(c["mu"], c["seed"]) for c in chains if c["variant"] == pr["id"]}
+    assert mine == {(0.3, 1), (0.3, 2)}
+
+
 @pytest.mark.parametrize("edit, needle", [
     (lambda b: b["knobs"].update(warp=[1]), "accuracy_cost.knobs.warp is not a numerics key"),
     (lambda b: b["knobs"].update(lift_speed=[50.0]), "lift_speed = 50.0 is out of range"),
     (lambda b: b.update(protocol_reference={"bead_spacing": 1.0}), "protocol_reference moves"),
+    (lambda b: b["protocol_reference"].update(lines=[2]), "protocol_reference.lines"),
+    (lambda b: b["protocol_reference"].update(lines=[]), "protocol_reference.lines"),
+    (lambda b: b["protocol_reference"].update(seeds=[]), "protocol_reference.seeds"),
     (lambda b: b.update(base="exact"), "preset = 'exact' is unknown"),
     (lambda b: b.update(seeds=[1, 1]), "accuracy_cost.seeds"),
     (lambda b: b.update(lines=[{"mu": 0.3, "B": 0.166, "S_i": [1.0]}]), "at least two"),

@@ -111,6 +111,17 @@ def test_fit_all_transition_on_refined_spacings():
         truth)
 
 
+def test_appendix_a_maps_the_crossing_back_with_the_h_i_of_n_s():
+    # collapsed branch H_f/H_i = 0.2 + 0.02 N_S crosses 0.9 at N_c = 35, i.e. S_c/d =
+    # (H_i/d)/N_c with the nominal H_i that N_S is made of (13.9/35 = 0.397). The measured
+    # H_i (here 5 % short) must not enter: it would put S_c at 0.377.
+    grid = [[0.3, 0.35, 0.45, 0.5, 0.6, 0.7, 0.8]] * 3
+    h = synthetic_heights([0.4] * 3, grid, collapsed=lambda N: 0.2 + 0.02 * N)
+    h["H_i"] = h["H_i"] * 0.95
+    c = gather.fit_all(h, n_boot=200, min_points=3).sel(mu=0.3, B=0.166)
+    assert float(c["S_c_over_d"]) == pytest.approx(13.9 / 35, abs=2e-3)
+
+
 def test_appendix_a_past_the_data_is_a_bound_not_a_value():
     # Every spacing collapses to a flat heap (the low-friction case): a fit of that branch
     # extrapolates to S_c far below the smallest spacing; it must be NaN with '<' S_min.

@@ -99,3 +99,13 @@ def test_readme_parameter_table_is_current():
     readme = (ROOT / "README.md").read_text()
     block = readme.split("<!-- parameter-table:start")[1].split("<!-- parameter-table:end")[0]
     assert cli.parameter_table() in block
+
+
+def test_every_physical_default_says_where_it_comes_from():
+    assert set(params.SOURCE) == set(params.PHYSICS)
+    assert all(len(s) > 10 for s in params.SOURCE.values())
+    # what the paper gives is attributed to it; what it does not give is a stated choice
+    for k in ("d", "E_g", "nu_g", "e_g", "k_r_ratio", "H_i", "R_mold"):
+        assert params.SOURCE[k].startswith("paper")
+    for k in ("rho_g", "E_l", "h", "rho_l", "mu_mold"):
+        assert params.SOURCE[k].startswith("choice")

@@ -96,13 +96,24 @@ def variants(cfg: dict) -> list[dict]:
            {"id": ref_id, "preset": ref["preset"], "numerics": ref_num, "part": "reference",
             "seeds": _seeds("accuracy_cost.reference.seeds", ref.get("seeds", seeds)),
             "start": base}]
-    proto = _check_numerics("accuracy_cost.protocol_reference", cfg["protocol_reference"])
+    # the protocol reference may run on fewer lines and seeds (the paper's slow lift costs
+    # about as much as the numerics reference); the keys besides those are protocol knobs
+    pr = dict(cfg["protocol_reference"])
+    pr_seeds = _seeds("accuracy_cost.protocol_reference.seeds", pr.pop("seeds", seeds))
+    pr_lines = pr.pop("lines", None)
+    if pr_lines is not None and (not pr_lines or any(
+            not isinstance(i, int) or not 0 <= i < n_lines for i in pr_lines)):
+        raise params.ParameterError(
+            f"accuracy_cost.protocol_reference.lines = {pr_lines!r}: allowed a non-empty "
+            f"list of line indices 0..{n_lines - 1}")
+    proto = _check_numerics("accuracy_cost.protocol_reference", pr)
     bad = sorted(set(proto) - set(PROTOCOL_KNOBS))
     if bad:
         raise params.ParameterError(f"accuracy_cost.protocol_reference moves {bad}: allowed "
                                     f"protocol knobs {list(PROTOCOL_KNOBS)}")
     out.append({"id": variant_id(base, proto), "preset": base, "numerics": proto,
-                "part": "protocol_reference", "seeds": seeds, "start": base})
+                "part": "protocol_reference", "seeds": pr_seeds, "start": base,
+                "lines": sorted(set(pr_lines)) if pr_lines is not None else None})
     for p in cfg.get("presets", []):
         out.append({"id": p, "preset": p, "numerics": {}, "part": "numerics", "seeds": seeds,
                     "start": base})
@@ -116,8 +127,9 @@ def variants(cfg: dict) -> list[dict]:
                         "part": "protocol" if knob in PROTOCOL_KNOBS else "numerics",
                         "seeds": seeds, "start": base})
     for v in out:
-        v.update(lines=list(range(n_lines)),
-                 max_rounds=rounds if v["start"] is None else rounds_started)
+        if v.get("lines") is None:
+            v["lines"] = list(range(n_lines))
+        v["max_rounds"] = rounds if v["start"] is None else rounds_started
     full = cfg.get("full_reference")
     if full:
         where = [i for i, ln in enumerate(lines(cfg))

@@ -303,14 +303,16 @@ def cmd_schema(a) -> int:
 
 def parameter_table() -> str:
     """Markdown table of every run parameter (the README embeds it; a test keeps it current)."""
-    rows = ["| key | default | allowed | units | meaning |", "|---|---|---|---|---|"]
+    rows = ["| key | default | allowed | units | meaning | default's source |",
+            "|---|---|---|---|---|---|"]
     for block, table in (("physics", params.PHYSICS), ("numerics", params.NUMERICS)):
-        rows.append(f"| **{block}** | | | | |")
+        rows.append(f"| **{block}** | | | | | |")
         for k, p in table.items():
             lo = "" if p.lo is None else f"{'>' if p.lo_open else '≥'} {p.lo:g}"
             hi = "" if p.hi is None else f"≤ {p.hi:g}"
             allowed = ", ".join(x for x in (lo, hi) if x) or "true/false"
-            rows.append(f"| `{k}` | {p.default} | {allowed} | {p.units} | {p.doc} |")
+            src = params.SOURCE.get(k, "numerics: the standard preset (presets.py)")
+            rows.append(f"| `{k}` | {p.default} | {allowed} | {p.units} | {p.doc} | {src} |")
     return "\n".join(rows)
 
 

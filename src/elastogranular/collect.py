@@ -163,7 +163,10 @@ def pedestal(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
     return _provenance(out, recs, cfg)
 
 
-MODEL_SLOPES = {"H_i": 1.0, "R_mold": 4.0, "d": 0.0, "h": -1.0}
+# The model's y~ ~ P L^3 / EI with the load per loop P ~ rho g H R S and L ~ R, at fixed B
+# (EI = B h). The study holds S_i in units of d, so S grows with d: slope 1 in d (the
+# paper's 0 is for a spacing fixed in metres).
+MODEL_SLOPES = {"H_i": 1.0, "R_mold": 4.0, "d": 1.0, "h": -1.0}
 
 
 def varied_variable(row: dict, base: dict) -> str:

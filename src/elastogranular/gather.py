@@ -152,8 +152,9 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
             seed_idx = np.broadcast_to(sub["seed"].values, sub["N_S"].shape).ravel()
             s_idx = np.broadcast_to(sub["S_i"].values[:, None], sub["N_S"].shape).ravel()
             ok = np.isfinite(ratio)
-            H_d = float(np.nanmean(sub["H_i"].values)) / geo["d"] if np.isfinite(
-                sub["H_i"].values).any() else np.nan
+            # N_S = H_i/(S_i d) with the nominal H_i (runner), so N_c maps back to a spacing
+            # with that same H_i: S_c/d = (H_i/d)/N_c (the measured H_i differs by ~1-3 %)
+            H_d = geo["H_i"] / geo["d"]
             # Transition estimate and each seed's bracket.
             t = refine.transition(s_idx, ratio, seed_idx, gamma, n_boot, level)
             res["tr"][i, j], res["tr_lo"][i, j], res["tr_hi"][i, j] = t["S_c"], t["lo"], t["hi"]

@@ -36,7 +36,7 @@ def _p(default, lo, hi, units, doc, kind=float, lo_open=False):
     return Param(default, lo, hi, units, doc, kind, lo_open)
 
 
-# Physical parameters of the column scene (paper defaults).
+# Physical parameters of the column scene (where each default comes from: SOURCE).
 PHYSICS: dict[str, Param] = {
     "mu": _p(0.4, 0.0, 2.0, "1", "grain sliding friction coefficient mu_s (also grain-loop)"),
     "B": _p(0.166, 0.0, 100.0, "J", "loop bending coefficient of angle_style cosine at bead "
@@ -66,6 +66,40 @@ PHYSICS: dict[str, Param] = {
                            "F l^2/EI = 1", kind=int),
     "drop_height": _p(0.0, 0.0, 1.0, "m", "the filled mold is lifted by this much and dropped "
                       "onto the floor before the lift (impact scene; 0 = none)"),
+}
+
+PAPER = "paper (simulations, LAMMPS paragraph)"
+PAPER_EXP = "paper (experiments: the mold and column)"
+AUTHORS = "authors' public input (LAMMPSStructures 1d/ColumnWithLoops, Feb 2021)"
+# Where every physical default comes from: the paper, the authors' public simulation input,
+# or a choice of this project (with its reason). The README's parameter table shows it.
+SOURCE: dict[str, str] = {
+    "mu": "choice: inside the paper's simulated range mu_s = 0.1-0.55 (a sweep key)",
+    "B": "choice: E_l pi h^3/64 (the paper's B) at this table's E_l and h (a sweep key)",
+    "S_i": "a sweep key (the paper's S_i/d)",
+    "seed": "a sweep key",
+    "d": PAPER + ": d = 1.15 cm (" + AUTHORS + ": 1.143 cm)",
+    "E_g": PAPER + ": E_g = 1e9 Pa (the authors' input too)",
+    "nu_g": PAPER + ": nu = 0.4 (the authors' input: 0.35)",
+    "e_g": PAPER + ": e = 0.35 (the authors' input: 0.4)",
+    "rho_g": "choice: glass; the paper gives no grain density (the authors' input: 70 kg/m3, "
+             "1/beta_he 36x larger)",
+    "mu_r_ratio": PAPER + ": mu_r = mu_s (the authors' input too)",
+    "k_r_ratio": PAPER + ": K_r = 0.1 K_t (the authors' input: K_r = K_t)",
+    "gamma_r": PAPER + ": gamma_r = 1 (the authors' input too)",
+    "R_mold": PAPER_EXP + ": 8 cm diameter (the authors' input: 4 cm radius too)",
+    "H_i": PAPER_EXP + ": H_i = 16 cm (the authors' input: 0.16 m too)",
+    "mu_mold": "choice: a frictionless mold, so that the lift does not drag the column; the "
+               "paper gives none (the authors' input: the grains' mu_s)",
+    "h": "choice: the authors' input's 1.506 mm, rounded; the paper gives no h",
+    "E_l": "choice: a stiff nylon-like string; the paper gives no E_l (the authors' input: "
+           "0.5 GPa)",
+    "nu_l": "choice: as the grains; the paper gives none (the authors' input: 0.35)",
+    "rho_l": "choice: nylon twine; the paper gives none (the authors' input: 500 kg/m3)",
+    "g": "standard gravity",
+    "ring_load_max": "choice: the ring_compression check (Appendix B's load range)",
+    "ring_load_levels": "choice: the ring_compression check",
+    "drop_height": "choice: the impact scene only (0: off)",
 }
 
 # Numerics: how the physics above is simulated. Not part of a run's physical identity.

@@ -840,7 +840,8 @@ properties:
         description: the numerics reference (part a)
       protocol_reference:
         type: object
-        description: 'the base with these protocol keys moved: the protocol reference (part b)'
+        description: 'the base with these protocol keys moved: the protocol reference (part b);
+          optional lines (indices into lines) and seeds restrict where it runs'
       presets:
         type: array
         items:
