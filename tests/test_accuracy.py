@@ -215,16 +215,18 @@ def test_difference_is_a_bound_when_a_crossing_is_censored():
 
 
 def test_partial_scores_a_study_under_way(scored, tmp_path):
-    """`accuracy partial` scores the latest round's state and the records that exist:
-    here round 2 of the finished synthetic study, with its later states removed."""
+    """`accuracy partial` scores the records that exist, replaying the rounds over them:
+    here the finished synthetic study with the records of its rounds after 2 removed."""
     from elastogranular import cli
 
-    _, _, res = scored
+    state, _, res = scored
     part = tmp_path / "res"
     shutil.copytree(res, part)
-    for f in (part / "refine/accuracy_cost").glob("round*.json"):
-        if int(f.stem[5:]) > 2:
-            f.unlink()
+    shutil.rmtree(part / "refine")  # the round states are not needed
+    late = [r for r in state["runs"] if r["round"] > 2]
+    assert late
+    for r in late:
+        (part / r["path"] / "record.nc").unlink()
     cfg = json.dumps({"study": BLOCK, "gamma": 0.9, "n_boot": 50, "level": 0.9})
     assert cli.main(["accuracy", "partial", "--results", str(part), "--config-json", cfg,
                      "--out", str(tmp_path / "p.nc")]) == 0
@@ -232,3 +234,24 @@ def test_partial_scores_a_study_under_way(scored, tmp_path):
     assert ds.attrs["partial"] == 1 and ds.attrs["n_chains_open"] > 0
     assert "open" in set(ds["chain_end"].values.ravel())
     assert "**Partial" in accuracy.table_markdown(ds)
+    assert ds.attrs["n_runs_collected"] == len(state["runs"]) - len(late)
+
+
+def test_replay_of_finished_runs_recovers_the_rounds_and_what_is_missing(scored):
+    state, _, _ = scored
+    res = {r["path"]: {"ratio": 0.95 if r["S_i"] < truth(r["variant"], r["mu"], r["seed"])
+                       else 0.5, "status": "ok"} for r in state["runs"]}
+    full = study.accuracy_replay(CFG, BLOCK, res, 0.9)
+    assert full["done"] and not full["next"]
+    assert {r["path"] for r in full["runs"]} == {r["path"] for r in state["runs"]}
+    key = lambda c: (c["variant"], c["mu"], c["seed"])  # noqa: E731
+    want = {key(c): (c["lo"], c["hi"]) for c in state["chains"]}
+    assert {key(c): (c["lo"], c["hi"]) for c in full["chains"]} == want
+    # runs made out of round order (a later round's run while an earlier one is missing):
+    # every finished run is scored, the missing one is listed as next
+    gone = next(r for r in state["runs"] if r["variant"] == "standard" and r["round"] == 1)
+    part = study.accuracy_replay(CFG, BLOCK, {p: v for p, v in res.items()
+                                              if p != gone["path"]}, 0.9)
+    assert not part["done"] and gone["path"] in {r["path"] for r in part["next"]}
+    assert len(part["runs"]) >= len(state["runs"]) - 1 - sum(
+        1 for r in state["runs"] if (r["mu"], r["seed"]) == (gone["mu"], gone["seed"]))

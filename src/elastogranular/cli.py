@@ -263,15 +263,21 @@ def cmd_accuracy(a) -> int:
         if a.action == "collect":
             state = json.loads(Path(a.refine).read_text())
             ds = _accuracy_collect(cfg, state, read_listing(a.records), a.partial)
-        else:  # the latest round's state and the records that exist so far
+        else:  # the rounds replayed over the records that exist so far
+            from . import record, study
+
             res = Path(a.results)
-            rounds = sorted(res.glob("refine/accuracy_cost/round*.json"),
-                            key=lambda f: int(f.stem[5:]))
-            if not rounds:
-                raise params.ParameterError(f"accuracy partial: no round state in {res}")
-            state = json.loads(rounds[-1].read_text())
-            paths = [res / r["path"] / "record.nc" for r in state["runs"] + state["next"]]
-            ds = _accuracy_collect(cfg, state, [p for p in paths if p.exists()], True)
+            finished = {}
+            for f in res.glob("accuracy_cost/*/*/record.nc"):
+                ds = record.read(f)
+                finished[f.parent.relative_to(res).as_posix()] = {
+                    "ratio": float(ds["H_f_over_H_i"]), "status": ds.attrs["status"]}
+            # the top-level scene and run blocks, if the study was planned with any
+            scfg = {"scene": cfg.get("scene", {}),
+                    "run": cfg.get("run", {"ranks": 1, "timeout_s": 3600})}
+            state = study.accuracy_replay(scfg, cfg["study"], finished, float(cfg["gamma"]))
+            paths = [res / r["path"] / "record.nc" for r in state["runs"]]
+            ds = _accuracy_collect(cfg, state, paths, True)
         gather.write_netcdf(ds, a.out)
         return 0
     import xarray as xr
@@ -413,8 +419,8 @@ def parser() -> argparse.ArgumentParser:
     ac.add_argument("--refine", help="collect: the study's last refinement state (JSON)")
     ac.add_argument("--partial", action="store_true", help="collect: a study still under way "
                     "(--refine names its latest state; the records that exist of its runs)")
-    ac.add_argument("--results", help="partial: the results folder (its latest round state "
-                    "and the records that exist)")
+    ac.add_argument("--results", help="partial: the results folder (the rounds are replayed "
+                    "over the records that exist there)")
     ac.add_argument("--data", help="table: accuracy_cost.nc")
     ac.add_argument("--out", required=True)
     ac.set_defaults(func=cmd_accuracy)

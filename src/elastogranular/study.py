@@ -322,6 +322,34 @@ def accuracy_round(cfg: dict, block: dict, runs: list[dict], results: dict[str, 
             "max_rounds": int(block["refine"]["max_rounds"])}
 
 
+def accuracy_replay(cfg: dict, block: dict, results: dict[str, dict], gamma: float,
+                    max_rounds: int = 50) -> dict:
+    """The accuracy study's state from whatever runs have finished, wherever they ran:
+    the rounds are replayed from the start grid, each round taking the planned runs that
+    have a result (``results``: path -> ratio, status) and planning the next, until a
+    round adds no finished run. The state's ``runs`` are the finished planned runs, its
+    ``next`` the planned runs still missing (a chain with a missing run plans from the
+    runs it has). For scoring a study under way (accuracy partial)."""
+    runs = list(plan_accuracy(cfg, block))
+    seen = {r["path"] for r in runs}
+    missing = {r["path"]: r for r in runs if r["path"] not in results}
+    for k in range(max_rounds):
+        done = [r for r in runs if r["path"] in results]
+        state = accuracy_round(cfg, block, done, results, k, gamma)
+        # the first round that plans a missing run is the one it belongs to
+        for r in state["next"]:
+            if r["path"] not in results:
+                missing.setdefault(r["path"], r)
+        new = [r for r in state["next"] if r["path"] not in seen and r["path"] in results]
+        if not new:
+            break
+        runs += new
+        seen |= {r["path"] for r in new}
+    state["next"] = list(missing.values())
+    state["done"] = not missing
+    return state
+
+
 def plan(cfg: dict) -> dict[str, list[dict]]:
     """Study name -> its runs, for every study the config switches on.
 
