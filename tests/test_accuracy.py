@@ -255,3 +255,13 @@ def test_replay_of_finished_runs_recovers_the_rounds_and_what_is_missing(scored)
     assert not part["done"] and gone["path"] in {r["path"] for r in part["next"]}
     assert len(part["runs"]) >= len(state["runs"]) - 1 - sum(
         1 for r in state["runs"] if (r["mu"], r["seed"]) == (gone["mu"], gone["seed"]))
+
+
+def test_cpu_spent_counts_every_run_and_each_shared_pour_once(scored):
+    state, ds, _ = scored
+    cost = {"reference_loops": 1200.0, "standard+lift_speed_0": 30.0}
+    runs = sum(cost.get(r["variant"], 60.0) for r in state["runs"])
+    # 20 s a pour (fake): one per (line, seed) for the paired variants, and fast's own
+    pours = 20.0 * (2 * 4 + 2 * 4)
+    assert ds.attrs["cpu_hours_spent"] * 3600 == pytest.approx(runs + pours)
+    assert "CPU spent on the runs scored here" in accuracy.table_markdown(ds)

@@ -347,6 +347,7 @@ def score(cfg: dict, heights: dict, crit: dict, state: dict, n_boot: int = 400,
     est = {k: np.full((V, L), np.nan) for k in (
         "tr", "tr_lo", "tr_hi", "tr_bv", "A", "A_lo", "A_hi", "A_bv", "sigma")}
     est_t = {k: np.full((V, L), "", dtype=object) for k in ("tr_b", "tr_r", "A_b", "A_r")}
+    spent_runs, spent_pours = 0.0, {}
     for i, v in enumerate(vs):
         h, c = heights[v["id"]], crit[v["id"]]
         for j, ln in enumerate(lns):
@@ -370,6 +371,10 @@ def score(cfg: dict, heights: dict, crit: dict, state: dict, n_boot: int = 400,
                 pour = _cost(x, "pour_cpu_seconds", "pour_wall_time")[ran]
                 pour = pour[np.isfinite(pour)]
                 core[i, j, n] = float(np.nansum(cost)) + (float(pour.max()) if len(pour) else 0.0)
+                spent_runs += float(np.nansum(cost))
+                if len(pour):  # a pour is shared by every paired variant: count it once
+                    pk = ("paired" if v["paired"] else v["id"], ln["mu"], s)
+                    spent_pours[pk] = max(spent_pours.get(pk, 0.0), float(pour.max()))
                 steps[i, j, n] = float(np.nansum(x["steps"].values[ran]))
                 nruns[i, j, n] = int(ran.sum())
                 cb = cs.sel(seed=s)
@@ -529,6 +534,7 @@ def score(cfg: dict, heights: dict, crit: dict, state: dict, n_boot: int = 400,
                      "protocol_reference": refs["protocol"], "base": base["id"],
                      "level": level, "n_boot": n_boot,
                      "base_runs_per_chain": runs_per_chain,
+                     "cpu_hours_spent": (spent_runs + sum(spent_pours.values())) / 3600,
                      "refine_rounds_run": int(state["round"]),
                      "refine_tolerance_d": float(state["tolerance"])})
     ds.attrs.update(early_stop(ds))
@@ -636,7 +642,10 @@ def table_markdown(ds) -> str:
              f"`{ds.attrs['protocol_reference']}`; base `{ds.attrs['base']}`. Runs per seed's "
              f"chain of the base: {ds.attrs['base_runs_per_chain']:.1f} (a variant's cost "
              "per S_c is that many of its runs and its pour). Refinement rounds run: "
-             f"{ds.attrs['refine_rounds_run']}; tolerance {ds.attrs['refine_tolerance_d']:g} d."]
+             f"{ds.attrs['refine_rounds_run']}; tolerance {ds.attrs['refine_tolerance_d']:g} d."
+             + (f" CPU spent on the runs scored here, each pour once: "
+                f"{ds.attrs['cpu_hours_spent']:.1f} core-hours."
+                if "cpu_hours_spent" in ds.attrs else "")]
     if "early_stop_step_saving_min" in ds.attrs:
         notes.append(f"Early stop after the lift on {ds.attrs['early_stop_n_standing']} "
                      f"standing columns: {100 * ds.attrs['early_stop_step_saving_min']:.0f}–"
