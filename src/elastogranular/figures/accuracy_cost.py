@@ -45,5 +45,10 @@ def render(out, style, data):
         ax.set_xlabel("core-hours per S_c (n seeds)")
         ax.set_title(f"μ = {float(ds.sel(line=ln)['mu']):g}", fontsize=s["font_size"])
     axes[0].set_ylabel("|S_c error| / d at 90 %: bias -- , sampling ··, sum —")
-    axes[0].legend(loc="best", frameon=False, fontsize=s["font_size"] - 3)
+    drawn = [ax for ax in axes if ax.get_legend_handles_labels()[0]]
+    if drawn:
+        drawn[0].legend(loc="best", frameon=False, fontsize=s["font_size"] - 3)
+    for ax in set(axes) - set(drawn):  # a line with no variant's bias known (yet)
+        ax.text(0.5, 0.5, "no bias known", transform=ax.transAxes, ha="center",
+                fontsize=s["font_size"] - 2)
     st.save(fig, out, s)
