@@ -136,10 +136,18 @@ def cmd_table(a) -> int:
     return 0
 
 
+def _outcome(path: Path) -> dict:
+    """What refinement reads of a run: its H_f/H_i and status."""
+    from . import record
+
+    ds = record.read(path)
+    return {"ratio": float(ds["H_f_over_H_i"]), "status": ds.attrs["status"]}
+
+
 def cmd_refine(a) -> int:
     """One refinement round of a study (main or accuracy_cost): read the runs so far, plan
     the next."""
-    from . import record, study
+    from . import study
 
     cfg = json.loads(a.config_json)
     if a.round == 0:
@@ -150,10 +158,7 @@ def cmd_refine(a) -> int:
         if prev["round"] != a.round - 1:
             raise params.ParameterError(f"--previous is round {prev['round']}, not {a.round - 1}")
         runs = prev["runs"] + prev["next"]
-    results = {}
-    for r in runs:
-        ds = record.read(Path(a.results) / r["path"] / "record.nc")
-        results[r["path"]] = {"ratio": float(ds["H_f_over_H_i"]), "status": ds.attrs["status"]}
+    results = {r["path"]: _outcome(Path(a.results) / r["path"] / "record.nc") for r in runs}
     if a.study == "main":
         state = study.refine_round(cfg, runs, results, a.round)
     else:
@@ -264,14 +269,11 @@ def cmd_accuracy(a) -> int:
             state = json.loads(Path(a.refine).read_text())
             ds = _accuracy_collect(cfg, state, read_listing(a.records), a.partial)
         else:  # the rounds replayed over the records that exist so far
-            from . import record, study
+            from . import study
 
             res = Path(a.results)
-            finished = {}
-            for f in res.glob("accuracy_cost/*/*/record.nc"):
-                ds = record.read(f)
-                finished[f.parent.relative_to(res).as_posix()] = {
-                    "ratio": float(ds["H_f_over_H_i"]), "status": ds.attrs["status"]}
+            finished = {f.parent.relative_to(res).as_posix(): _outcome(f)
+                        for f in res.glob("accuracy_cost/*/*/record.nc")}
             # the top-level scene and run blocks, if the study was planned with any
             scfg = {"scene": cfg.get("scene", {}),
                     "run": cfg.get("run", {"ranks": 1, "timeout_s": 3600})}

@@ -153,7 +153,7 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
             s_idx = np.broadcast_to(sub["S_i"].values[:, None], sub["N_S"].shape).ravel()
             ok = np.isfinite(ratio)
             # N_S = H_i/(S_i d) with the nominal H_i (runner), so N_c maps back to a spacing
-            # with that same H_i: S_c/d = (H_i/d)/N_c (the measured H_i differs by ~1-3 %)
+            # with that same H_i: S_c/d = (H_i/d)/N_c (the measured H_i is 1-4 % lower)
             H_d = geo["H_i"] / geo["d"]
             # Transition estimate and each seed's bracket.
             t = refine.transition(s_idx, ratio, seed_idx, gamma, n_boot, level)
