@@ -133,11 +133,12 @@ accuracy_cost:             # what S_c's accuracy costs (target: accuracy_cost): 
                            # (bead_spacing [1.0], bond_stiffness_scale [1.0] and
                            # rolling_stiffness_scale [1.0] each cost ~3x the base a run:
                            # the numerics reference moves all three at once)
-    lift_speed: [0.5, 0.0]              # [m/s]; 0 = instant removal
+    lift_speed: [0.5, 0.05, 0.0]        # [m/s]; 0 = instant removal; 0.05: between the
+                           # base's 0.2 and the paper's 0.02 (Froude 0.15 against 0.6)
     settle_early_stop: [false]          # settle the full t_settle_max: what the early stop saves
   full_reference: null     # paper numerics and protocol (20 mm/s lift) at the numerics
                            # reference's brackets, to check that (a) and (b) add up, e.g.
-                           # {preset: reference, mu: 0.3, B: 0.166, seeds: [1, 2]}: ~3.5
+                           # {preset: reference, mu: 0.3, B: 0.166, seeds: [1, 2]}: 1.8-2.7
                            # core-hours a column here (estimated), so not in the default
   scene: {}                # physical overrides for this study only [SI]
   timeout_s: 10800         # wall-time limit per run [s]

@@ -185,6 +185,24 @@ def test_paired_differences_recover_the_injected_shifts(scored):
     assert np.nanmax(np.abs(dH.values)) == 0.0
 
 
+def test_a_reference_differs_from_itself_by_exactly_nothing(scored):
+    # its crossings are one unknown per seed, not two drawn apart inside a bracket: the
+    # protocol reference's total error is the base's numerics part alone, and vice versa
+    _, ds, _ = scored
+    for ln in ds["line"].values:
+        y = ds.sel(line=ln)
+        for ref, part in (("reference_loops", "numerics"),
+                          ("standard+lift_speed_0.02", "protocol")):
+            own = y.sel(variant=ref)
+            for f in ("", "_lo", "_hi"):
+                assert float(own[f"dS_c_vs_{part}_reference{f}_over_d"]) == 0.0
+        base, pref = y.sel(variant="standard"), y.sel(variant="standard+lift_speed_0.02")
+        assert float(pref.bias_lo_over_d) == float(base.dS_c_vs_numerics_reference_lo_over_d)
+        assert float(pref.bias_hi_over_d) == float(base.dS_c_vs_numerics_reference_hi_over_d)
+        ref = y.sel(variant="reference_loops")
+        assert float(ref.bias_hi_over_d) == float(base.dS_c_vs_protocol_reference_hi_over_d)
+
+
 def test_budget_costs_and_seeds(scored):
     _, ds, _ = scored
     y = ds.sel(line=ds["line"].values[1])

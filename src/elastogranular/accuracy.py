@@ -410,9 +410,18 @@ def score(cfg: dict, heights: dict, crit: dict, state: dict, n_boot: int = 400,
         for i, v in enumerate(vs):
             paired = v["paired"] and vs[r]["paired"]
             for j in range(L):
-                d = difference((blo[i, j], bhi[i, j], bkind[i, j]),
-                               (blo[r, j], bhi[r, j], bkind[r, j]), paired, n_boot, level,
-                               rng_seed=i * 31 + j)
+                if i == r:  # the same crossings: not two unknowns drawn apart in a bracket
+                    n_self = int(np.isfinite(crossing_limits(blo[i, j], bhi[i, j],
+                                                             bkind[i, j])[0]).sum())
+                    d = {"value": 0.0, "lo": 0.0, "hi": 0.0, "bound": "",
+                         "bound_value": np.nan, "n": n_self, "reason": "itself"}
+                    if n_self == 0:
+                        d = {**d, "value": np.nan, "lo": np.nan, "hi": np.nan,
+                             "reason": "no seed with finished runs"}
+                else:
+                    d = difference((blo[i, j], bhi[i, j], bkind[i, j]),
+                                   (blo[r, j], bhi[r, j], bkind[r, j]), paired, n_boot,
+                                   level, rng_seed=i * 31 + j)
                 for f in diff[k]:
                     diff[k][f][i, j] = d[f]
                 for f in diff_t[k]:

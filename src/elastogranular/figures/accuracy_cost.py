@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 import xarray as xr
+from matplotlib.lines import Line2D
 
 from . import style as st
 
@@ -44,10 +45,14 @@ def render(out, style, data):
         ax.set_yscale("log")
         ax.set_xlabel("core-hours per S_c (n seeds)")
         ax.set_title(f"μ = {float(ds.sel(line=ln)['mu']):g}", fontsize=s["font_size"])
-    axes[0].set_ylabel("|S_c error| / d at 90 %: bias -- , sampling ··, sum —")
+    axes[0].set_ylabel("|S_c error| / d at 90 %")
     drawn = [ax for ax in axes if ax.get_legend_handles_labels()[0]]
-    if drawn:
-        drawn[0].legend(loc="best", frameon=False, fontsize=s["font_size"] - 3)
+    if drawn:  # the variants' colours, then what each line style draws
+        h, lab = drawn[0].get_legend_handles_labels()
+        key = [Line2D([], [], color="k", lw=1.2), Line2D([], [], color="k", ls="--", lw=0.7),
+               Line2D([], [], color="k", ls=":", lw=0.7)]
+        drawn[0].legend(h + key, lab + ["sum", "bias", "sampling"], loc="best",
+                        frameon=False, fontsize=s["font_size"] - 3)
     for ax in set(axes) - set(drawn):  # a line with no variant's bias known (yet)
         ax.text(0.5, 0.5, "no bias known", transform=ax.transAxes, ha="center",
                 fontsize=s["font_size"] - 2)
