@@ -123,8 +123,8 @@ accuracy_cost:             # what S_c's accuracy costs (target: accuracy_cost): 
       t_settle_max: 1.5    # the base's settle (the preset's 3 s is protocol, part b) [s]
     seeds: [1, 2, 3]       # [1] (~25-45 core-min a column)
   protocol_reference:      # (b) protocol: the base at the paper's lift [m/s], on line 1 only
-    lift_speed: 0.02       # (mu 0.3) with two seeds: ~30 core-min a column, as much as the
-    lines: [1]             # numerics reference (line indices into lines; default: all)
+    lift_speed: 0.02       # (mu 0.3) with two seeds: 11-15 core-min a column (measured),
+    lines: [1]             # about 4x the base (line indices into lines; default: all)
     seeds: [1, 2]          # (default: seeds)
   presets: [fast]          # other presets, scored in (a)
   knobs:                   # the base with one numerics key moved (units in params.NUMERICS);
