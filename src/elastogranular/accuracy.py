@@ -411,13 +411,11 @@ def score(cfg: dict, heights: dict, crit: dict, state: dict, n_boot: int = 400,
             paired = v["paired"] and vs[r]["paired"]
             for j in range(L):
                 if i == r:  # the same crossings: not two unknowns drawn apart in a bracket
-                    n_self = int(np.isfinite(crossing_limits(blo[i, j], bhi[i, j],
-                                                             bkind[i, j])[0]).sum())
-                    d = {"value": 0.0, "lo": 0.0, "hi": 0.0, "bound": "",
-                         "bound_value": np.nan, "n": n_self, "reason": "itself"}
-                    if n_self == 0:
-                        d = {**d, "value": np.nan, "lo": np.nan, "hi": np.nan,
-                             "reason": "no seed with finished runs"}
+                    n = int(np.isfinite(crossing_limits(blo[i, j], bhi[i, j], bkind[i, j])[0]
+                                        ).sum())
+                    z = 0.0 if n else np.nan
+                    d = {"value": z, "lo": z, "hi": z, "bound": "", "bound_value": np.nan,
+                         "n": n, "reason": "itself" if n else "no seed with finished runs"}
                 else:
                     d = difference((blo[i, j], bhi[i, j], bkind[i, j]),
                                    (blo[r, j], bhi[r, j], bkind[r, j]), paired, n_boot,
