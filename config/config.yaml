@@ -1,5 +1,6 @@
 # Default study: a real, small sweep (54 columns on 9 shared pours, then bisection of each
-# seed's standing/collapsed bracket) sized for one session on 2 cores. Units: SI, except S_i in units of the grain diameter d. Every key is checked
+# seed's standing/collapsed bracket), sized for one session on 2 cores (see README). Units:
+# SI, except S_i in units of the grain diameter d. Every key is checked
 # against workflow/schemas/config.schema.yaml (ranges and defaults live there and in
 # src/elastogranular/params.py).
 
@@ -121,7 +122,10 @@ accuracy_cost:             # what S_c's accuracy costs (target: accuracy_cost): 
       ke_rest: 1.0e-6      # the base's at-rest threshold (it also ends the pour) [J]
       rolling_stiffness_scale: 0.1   # the base's rolling spring (a pour key) [1]
       t_settle_max: 1.5    # the base's settle (the preset's 3 s is protocol, part b) [s]
-    seeds: [1, 2, 3]       # [1] (~25-45 core-min a column)
+    seeds: [1, 2, 3]       # [1] (19-22 core-min a column at mu 0.3, measured)
+    lines: [1]             # mu 0.3 only: at mu 0.1 a column near S_c (27 loops at 0.5 d)
+                           # takes 3300-4400 s a simulated second (two stopped runs' logs),
+                           # 1-3 core-hours a column: ~9-19 for its chains (estimated)
   protocol_reference:      # (b) protocol: the base at the paper's lift [m/s], on line 1 only
     lift_speed: 0.02       # (mu 0.3) with two seeds: 11-15 core-min a column (measured),
     lines: [1]             # about 4x the base (line indices into lines; default: all)

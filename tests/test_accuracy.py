@@ -54,13 +54,15 @@ def test_variants_parts_pairing_and_the_base_value_skipped():
     assert vs["standard"]["max_rounds"] == 4 and vs["fast"]["max_rounds"] == 6
 
 
-def test_protocol_reference_on_fewer_lines_and_seeds_plans_only_those_chains():
+def test_references_on_fewer_lines_and_seeds_plan_only_those_chains():
     block = json.loads(json.dumps(BLOCK))
     block["protocol_reference"].update(lines=[1], seeds=[1, 2])
+    block["reference"].update(lines=[1])
     vs = {v["id"]: v for v in accuracy.variants(block)}
     pr = vs["standard+lift_speed_0.02"]  # the id carries the moved knob only
     assert pr["lines"] == [1] and pr["seeds"] == [1, 2] and pr["numerics"] == {
         "lift_speed": 0.02}
+    assert vs["reference_loops"]["lines"] == [1]
     assert vs["standard+lift_speed_0"]["lines"] == [0, 1]
     _, chains = accuracy.step(block, [
         {"variant": "standard", "mu": mu, "B": 0.166, "seed": s, "S_i": S,
@@ -68,6 +70,8 @@ def test_protocol_reference_on_fewer_lines_and_seeds_plans_only_those_chains():
          "round": 0} for mu in (0.1, 0.3) for s in (1, 2, 3, 4) for S in (1.0, 1.25)], 0.9, 0)
     mine = {(c["mu"], c["seed"]) for c in chains if c["variant"] == pr["id"]}
     assert mine == {(0.3, 1), (0.3, 2)}
+    ref = {(c["mu"], c["seed"]) for c in chains if c["variant"] == "reference_loops"}
+    assert ref == {(0.3, 1), (0.3, 2), (0.3, 3)}
 
 
 @pytest.mark.parametrize("edit, needle", [
@@ -77,6 +81,10 @@ def test_protocol_reference_on_fewer_lines_and_seeds_plans_only_those_chains():
     (lambda b: b["protocol_reference"].update(lines=[2]), "protocol_reference.lines"),
     (lambda b: b["protocol_reference"].update(lines=[]), "protocol_reference.lines"),
     (lambda b: b["protocol_reference"].update(seeds=[]), "protocol_reference.seeds"),
+    (lambda b: b["reference"].update(lines=[0, 5]), "accuracy_cost.reference.lines ="),
+    (lambda b: b.update(reference={**b["reference"], "lines": [1]}, full_reference={
+        "preset": "reference", "mu": 0.1, "B": 0.166, "seeds": [1]}),
+     "is not one of accuracy_cost.reference.lines"),
     (lambda b: b.update(base="exact"), "preset = 'exact' is unknown"),
     (lambda b: b.update(seeds=[1, 1]), "accuracy_cost.seeds"),
     (lambda b: b.update(lines=[{"mu": 0.3, "B": 0.166, "S_i": [1.0]}]), "at least two"),
@@ -183,6 +191,24 @@ def test_paired_differences_recover_the_injected_shifts(scored):
     # paired H_f differences: zero where the knob changes nothing
     dH = ds["dH_f_over_H_i_vs_numerics_reference"].sel(variant="standard+lift_speed_0")
     assert np.nanmax(np.abs(dH.values)) == 0.0
+
+
+def test_a_knob_is_also_measured_against_the_base(scored):
+    # where no reference ran, a knob's own effect on S_c is its difference from the base
+    _, ds, _ = scored
+    for ln in ds["line"].values:
+        y = ds.sel(line=ln)
+        for v, shift in [("standard+bead_mass_scale_1", 0.3), ("standard+lift_speed_0", 0.0),
+                         ("standard+lift_speed_0.02", -0.12)]:
+            d = y.sel(variant=v)
+            assert float(d.dS_c_vs_base_over_d) == pytest.approx(shift, abs=0.06)
+            assert float(d.dS_c_vs_base_lo_over_d) <= shift + 0.02
+            assert float(d.dS_c_vs_base_hi_over_d) >= shift - 0.02
+        assert float(y.sel(variant="standard").dS_c_vs_base_hi_over_d) == 0.0
+    table = accuracy.table_markdown(ds)
+    row = next(r for r in table.splitlines() if r.startswith("| `standard+lift_speed_0.02`"))
+    cells = row.split(" | ")  # against its reference (itself), then against the base
+    assert cells[6] == "(itself)" and cells[7].startswith(("-0.1", "-0.0")), row
 
 
 def test_a_reference_differs_from_itself_by_exactly_nothing(scored):

@@ -322,13 +322,14 @@ def test_paper_config_plans(tmp_path):
          "lift_speed = 50.0 is out of range"),
         (lambda c: c.update(accuracy_cost={"lines": [{"mu": 0.3, "B": 0.166,
                                                        "S_i": [0.1, 1.0]}],
+                                           "reference": {"lines": [0]},
                                            "protocol_reference": {"lines": [0]}}),
          "invalid accuracy_cost run"),
         (lambda c: c.update(accuracy_cost={"protocol_reference": {"bead_spacing": 1.0}}),
          "protocol_reference moves"),
         (lambda c: c.update(accuracy_cost={"lines": [{"mu": 0.3, "B": 0.166,
                                                        "S_i": [1.0, 2.0]}]}),
-         "accuracy_cost.protocol_reference.lines = [1]"),
+         "accuracy_cost.reference.lines = [1]"),
     ],
 )
 def test_invalid_config_rejected_before_any_run(tmp_path, edit, needle):

@@ -61,6 +61,16 @@ def _seeds(where: str, seeds) -> list[int]:
     return out
 
 
+def _line_indices(key: str, value, n_lines: int) -> list[int] | None:
+    """A reference's lines (indices into ``lines``, sorted), or None for every line."""
+    if value is None:
+        return None
+    if not value or any(not isinstance(i, int) or not 0 <= i < n_lines for i in value):
+        raise params.ParameterError(f"{key} = {value!r}: allowed a non-empty list of line "
+                                    f"indices 0..{n_lines - 1}")
+    return sorted(set(value))
+
+
 def lines(cfg: dict) -> list[dict]:
     """The study's (mu, B) lines with their start grids S_i [d] (sorted)."""
     out = []
@@ -91,21 +101,19 @@ def variants(cfg: dict) -> list[dict]:
     ref = cfg["reference"]
     ref_num = _check_numerics("accuracy_cost.reference.numerics", ref.get("numerics", {}))
     ref_id = ref.get("name") or variant_id(ref["preset"], ref_num)
+    # both references may run on fewer lines and seeds than the base: each costs several
+    # base runs a column (the numerics reference's beads at h, the paper's slow lift)
     out = [{"id": base, "preset": base, "numerics": {}, "part": "base", "seeds": seeds,
             "start": None},
            {"id": ref_id, "preset": ref["preset"], "numerics": ref_num, "part": "reference",
             "seeds": _seeds("accuracy_cost.reference.seeds", ref.get("seeds", seeds)),
-            "start": base}]
-    # the protocol reference may run on fewer lines and seeds (the paper's slow lift costs
-    # about as much as the numerics reference); the keys besides those are protocol knobs
+            "start": base, "lines": _line_indices("accuracy_cost.reference.lines",
+                                                  ref.get("lines"), n_lines)}]
+    # the protocol reference's keys besides lines and seeds are protocol knobs
     pr = dict(cfg["protocol_reference"])
     pr_seeds = _seeds("accuracy_cost.protocol_reference.seeds", pr.pop("seeds", seeds))
-    pr_lines = pr.pop("lines", None)
-    if pr_lines is not None and (not pr_lines or any(
-            not isinstance(i, int) or not 0 <= i < n_lines for i in pr_lines)):
-        raise params.ParameterError(
-            f"accuracy_cost.protocol_reference.lines = {pr_lines!r}: allowed a non-empty "
-            f"list of line indices 0..{n_lines - 1}")
+    pr_lines = _line_indices("accuracy_cost.protocol_reference.lines", pr.pop("lines", None),
+                             n_lines)
     proto = _check_numerics("accuracy_cost.protocol_reference", pr)
     bad = sorted(set(proto) - set(PROTOCOL_KNOBS))
     if bad:
@@ -113,7 +121,7 @@ def variants(cfg: dict) -> list[dict]:
                                     f"protocol knobs {list(PROTOCOL_KNOBS)}")
     out.append({"id": variant_id(base, proto), "preset": base, "numerics": proto,
                 "part": "protocol_reference", "seeds": pr_seeds, "start": base,
-                "lines": sorted(set(pr_lines)) if pr_lines is not None else None})
+                "lines": pr_lines})
     for p in cfg.get("presets", []):
         out.append({"id": p, "preset": p, "numerics": {}, "part": "numerics", "seeds": seeds,
                     "start": base})
@@ -137,6 +145,10 @@ def variants(cfg: dict) -> list[dict]:
         if not where:
             raise params.ParameterError(f"accuracy_cost.full_reference (mu {full['mu']}, B "
                                         f"{full['B']}) is not one of accuracy_cost.lines")
+        if not set(where) <= set(out[1]["lines"] or range(n_lines)):
+            raise params.ParameterError(f"accuracy_cost.full_reference (mu {full['mu']}, B "
+                                        f"{full['B']}) is not one of accuracy_cost.reference."
+                                        "lines (it starts from the reference's brackets)")
         fseeds = _seeds("accuracy_cost.full_reference.seeds", full["seeds"])
         missing = sorted(set(fseeds) - set(out[1]["seeds"]))
         if missing:
@@ -325,6 +337,10 @@ def seeds_needed(bias_max: float, sigma: float, target: float) -> float:
     return float(max(2, int(np.ceil((Z90 * sigma / room) ** 2))))
 
 
+# the dataset's name of what a difference is against (dS_c_vs_<name>_over_d)
+VS = {"numerics": "numerics_reference", "protocol": "protocol_reference", "base": "base"}
+
+
 def score(cfg: dict, heights: dict, crit: dict, state: dict, n_boot: int = 400,
           level: float = 0.9) -> xr.Dataset:
     """The study's dataset from each variant's gathered heights and fitted S_c
@@ -393,9 +409,12 @@ def score(cfg: dict, heights: dict, crit: dict, state: dict, n_boot: int = 400,
             est["sigma"][i, j] = float(np.sqrt(np.var(mids[okm], ddof=1) + np.mean(
                 width[okm] ** 2) / 12)) if okm.sum() > 1 else np.nan
     every = variants(cfg)  # the references' ids, whether or not they have runs yet
-    refs = {"numerics": next(v["id"] for v in every if v["part"] == "reference"),
-            "protocol": next(v["id"] for v in every if v["part"] == "protocol_reference")}
     base = next(v for v in vs if v["part"] == "base")
+    # what each variant's S_c is measured against: the two references, and the base (a
+    # knob's own effect, where no reference ran)
+    refs = {"numerics": next(v["id"] for v in every if v["part"] == "reference"),
+            "protocol": next(v["id"] for v in every if v["part"] == "protocol_reference"),
+            "base": base["id"]}
     diff = {k: {f: np.full((V, L), np.nan) for f in ("value", "lo", "hi", "bound_value", "n")}
             for k in refs}
     diff_t = {k: {f: np.full((V, L), "", dtype=object) for f in ("bound", "reason")}
@@ -404,7 +423,8 @@ def score(cfg: dict, heights: dict, crit: dict, state: dict, n_boot: int = 400,
     for k, rid in refs.items():
         if rid not in ids:  # a study under way: the reference has no runs yet
             for i in range(V):
-                diff_t[k]["reason"][i, :] = f"the {k} reference ({rid}) has no runs yet"
+                diff_t[k]["reason"][i, :] = (f"the {VS[k].replace('_', ' ')} ({rid}) has "
+                                             "no runs yet")
             continue
         r = ids.index(rid)
         for i, v in enumerate(vs):
@@ -456,9 +476,9 @@ def score(cfg: dict, heights: dict, crit: dict, state: dict, n_boot: int = 400,
     ds = xr.Dataset({
         "H_f_over_H_i": (("variant", "line", "S_i", "seed"), ratio, {
             "units": "1", "long_name": "final over initial height (NaN: not run)"}),
-        **{f"dH_f_over_H_i_vs_{k}_reference": (("variant", "line", "S_i", "seed"), dH[k], {
-            "units": "1", "long_name": f"H_f/H_i minus the {k} reference's on the same pour "
-            "and spacing (paired variants only)"}) for k in refs},
+        **{f"dH_f_over_H_i_vs_{VS[k]}": (("variant", "line", "S_i", "seed"), dH[k], {
+            "units": "1", "long_name": f"H_f/H_i minus the {VS[k].replace('_', ' ')}'s on the "
+            "same pour and spacing (paired variants only)"}) for k in refs},
         "run_steps": (("variant", "line", "S_i", "seed"), run_steps, {
             "units": "1", "long_name": "timesteps of the run (NaN: not run)"}),
         "seed_bracket_lo_over_d": (("variant", "line", "seed"), blo, {
@@ -489,16 +509,16 @@ def score(cfg: dict, heights: dict, crit: dict, state: dict, n_boot: int = 400,
                ("_reason", "_r", "t", "", "why NaN or no interval"))},
         "seed_sd_over_d": v_(est["sigma"], "1", "sd of one seed's S_c: the spread of the "
                              "bracket midpoints with each crossing uniform in its bracket"),
-        **{f"dS_c_vs_{k}_reference_over_d": v_(diff[k]["value"], "1",
-           f"S_c minus the {k} reference's ({refs[k]}) / d (paired where both lift the "
-           "same pours)") for k in refs},
-        **{f"dS_c_vs_{k}_reference_{e}_over_d": v_(diff[k][e], "1", f"{level:.0%} "
+        **{f"dS_c_vs_{VS[k]}_over_d": v_(diff[k]["value"], "1",
+           f"S_c minus the {VS[k].replace('_', ' ')}'s ({refs[k]}) / d (paired where both "
+           "lift the same pours)") for k in refs},
+        **{f"dS_c_vs_{VS[k]}_{e}_over_d": v_(diff[k][e], "1", f"{level:.0%} "
            f"interval of that difference, {e} end") for k in refs for e in ("lo", "hi")},
-        **{f"dS_c_vs_{k}_reference_bound": v_(diff_t[k]["bound"].astype(str), "",
+        **{f"dS_c_vs_{VS[k]}_bound": v_(diff_t[k]["bound"].astype(str), "",
            "'<' or '>': the difference is only bounded") for k in refs},
-        **{f"dS_c_vs_{k}_reference_bound_over_d": v_(diff[k]["bound_value"], "1",
+        **{f"dS_c_vs_{VS[k]}_bound_over_d": v_(diff[k]["bound_value"], "1",
            "the bound / d") for k in refs},
-        **{f"dS_c_vs_{k}_reference_reason": v_(diff_t[k]["reason"].astype(str), "",
+        **{f"dS_c_vs_{VS[k]}_reason": v_(diff_t[k]["reason"].astype(str), "",
            "why NaN") for k in refs},
         "bias_lo_over_d": v_(tot_lo, "1", "total S_c error against the paper-faithful "
                              "numerics and protocol, lower end (own part + the base's other "
@@ -592,8 +612,9 @@ def table_markdown(ds) -> str:
     line; then the budget (seeds and core-hours to know S_c within each target)."""
     ref = ds.attrs["numerics_reference"]
     head = ("| variant | part | paired | line | S_c/d transition [90 %] | S_c/d Appendix A | "
-            "ΔS_c/d vs its reference [90 %] | core-min per seed's S_c | times cheaper |")
-    out = [head, "|" + "---|" * 9]
+            "ΔS_c/d vs its reference [90 %] | ΔS_c/d vs the base [90 %] | "
+            "core-min per seed's S_c | times cheaper |")
+    out = [head, "|" + "---|" * 10]
     for v in ds["variant"].values:
         x = ds.sel(variant=v)
         part = str(x["part"].values)
@@ -608,16 +629,18 @@ def table_markdown(ds) -> str:
             ap = _estimate(*(float(y[f"S_c_appendix_A{s}"]) for s in ("_over_d", "_lo_over_d",
                            "_hi_over_d")), str(y["S_c_appendix_A_bound"].values),
                            float(y["S_c_appendix_A_bound_over_d"]))
-            pre = f"dS_c_vs_{k}_reference"
-            dd = ("(itself)" if v == ds.attrs[f"{k}_reference"] else _signed(
-                float(y[f"{pre}_over_d"]), float(y[f"{pre}_lo_over_d"]),
-                float(y[f"{pre}_hi_over_d"]), str(y[f"{pre}_bound"].values),
-                float(y[f"{pre}_bound_over_d"])))
+            dd, db = ("(itself)" if v == ds.attrs[against] else _signed(
+                *(float(y[f"dS_c_vs_{against}{s}"]) for s in ("_over_d", "_lo_over_d",
+                                                             "_hi_over_d")),
+                str(y[f"dS_c_vs_{against}_bound"].values),
+                float(y[f"dS_c_vs_{against}_bound_over_d"])) for against in (
+                    f"{k}_reference", "base"))
             c = float(y["core_seconds_per_chain"])
             cr = (float(ds.sel(variant=ref, line=ln)["core_seconds_per_chain"]) / c
                   if ref in ds["variant"].values else np.nan)
             out.append(f"| `{v}` | {part} | {'yes' if int(x['paired']) else 'no'} | "
-                       f"μ = {float(y['mu']):g} | {tr} | {ap} | {dd} | {_num(c / 60, '.1f')} | "
+                       f"μ = {float(y['mu']):g} | {tr} | {ap} | {dd} | {db} | "
+                       f"{_num(c / 60, '.1f')} | "
                        f"{_num(cr, '.1f')}× |")
     tg = ds["target"].values
     out += ["", "| variant | line | total S_c error [90 %] (own part + the base's other) | "

@@ -837,6 +837,13 @@ properties:
             type: string
             pattern: ^[A-Za-z0-9_.+-]+$
             description: 'its variant id (default: preset+moved keys)'
+          lines:
+            type: array
+            minItems: 1
+            items:
+              type: integer
+              minimum: 0
+            description: 'the lines it runs on (indices into lines; default: all)'
         description: the numerics reference (part a)
       protocol_reference:
         type: object
