@@ -1,32 +1,58 @@
-# Paper-scale study (the paper's Fig. 2c / 4f sweep). Hours on 2 cores; meant for a
-# cluster (see README). Units: SI, except S_i in units of d.
+# The paper's simulation study (its Fig. 2c) at the parameters of the authors' public input
+# (params.AUTHORS_INPUT), with a beta_he sweep at glass density that crosses from the
+# bending branch of the theory to the friction branch. Units: SI, except S_i in units of d.
+#   snakemake --cores 2 --configfile config/paper.yaml                  the authors' regime
+#   snakemake --cores 2 beta_he_sweep --configfile config/paper.yaml    + the sweep and map
+# Cost (README, "The paper's regime"; benchmarks/paper_cost.py): about 67 core-hours, 33 h on
+# 2 cores, measured per column and extrapolated; a cluster profile is in
+# workflow/profiles/slurm. Snakemake deep-merges this file over config/config.yaml, so
+# every block the default config switches on is set here too.
 
 results_dir: results/paper # output folder
-preset: standard           # numerics preset: reference | standard | fast
+preset: standard           # the numerics the accuracy study kept (README, What accuracy costs)
 
-grid:
-  mu: [0.1, 0.19, 0.28, 0.37, 0.46, 0.55]          # sliding friction mu_s [1]
-  B: [0.01, 0.05, 0.166, 0.5, 1.5]                  # bending coefficient [J]: friction- to bending-controlled
-  S_i: [0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.5]   # initial loop spacing [d]
+grid:                      # the authors' regime: 70 kg/m3 grains, 1/beta_he = 50
+  mu: [0.05, 0.15, 0.25, 0.35, 0.45, 0.55]   # [1] on the authors' 0.05-0.55 sweep: alpha
+                           # from 2.9 to 28.8 deg, both ranges the paper simulated
+  B: [0.0838456]           # [J] E_l pi h^3/64 at the authors' E_l = 0.5 GPa, h = 1.506 mm
+  S_i: [0.5, 1.0, 1.5, 2.0, 2.5]   # start spacings [d]: theory 1.06-1.89 d in this regime
   seeds: [1, 2, 3]         # packing seeds [1]
 
-scene: {}                  # physical overrides [SI]
-numerics: {}               # numerics overrides
+refine:                    # per (mu, B, seed) and in the sweep: bisect each seed's bracket
+  tolerance: 0.15          # [d]: two rounds from the 0.5 d start grid
+  max_rounds: 3            # [1]
+
+scene:                     # the authors' input (LAMMPSStructures 1d/ColumnWithLoops, Feb 2021)
+  d: 0.01143               # grain diameter [m]
+  rho_g: 70.0              # grain density [kg/m3]
+  nu_g: 0.35               # grain Poisson ratio [1]
+  e_g: 0.4                 # restitution [1]
+  k_r_ratio: 1.0           # rolling stiffness K_r / K_t [1] (its input: K_r = K_t)
+  h: 0.001506075715629     # loop thickness = bead diameter [m]
+  E_l: 5.0e+8              # loop Young's modulus [Pa]
+  nu_l: 0.35               # loop Poisson ratio [1]
+  rho_l: 500.0             # loop density [kg/m3]
+                           # mu_mold stays 0 (a choice): the authors' mold had the grains'
+                           # friction but vanished at once, while this lift moves it at
+                           # 0.2 m/s, where wall friction would drag the column up with it
+
+numerics: {}               # the preset's
 
 run:
   ranks: 1                 # MPI ranks per run [1]
-  timeout_s: 3600          # wall-time limit per run [s]
+  timeout_s: 5400          # wall-time limit per run [s]: a light column near 0.5 d
 
 fit:
-  gamma: 0.9               # tolerance factor [1]
+  gamma: 0.9               # tolerance factor [1] (paper: 0.9)
   min_points: 3            # collapsed points needed [1]
   n_boot: 400              # bootstrap resamples [1]
+  level: 0.9               # confidence level [1]
 
 snapshots:                 # final columns across S_i (the paper's Fig. 1a), from the grid's runs
-  mu: 0.28                  # which runs: this mu [1], B [J] and seed, every S_i
-  B: 0.166
+  mu: 0.25                 # which runs: this mu [1], B [J] and seed, every S_i
+  B: 0.0838456
   seed: 1
-  renderer: auto           # auto (OVITO if installed, else matplotlib) | ovito | matplotlib
+  renderer: auto
 
 figures:
   common:
@@ -39,27 +65,54 @@ figures:
   critical_vs_alpha: {}
   sim_vs_theory: {}
 
-scenes:                    # the paper's other scenes at the same scale
-  rigid_rings:             # acrylic-like rigid rings (Fig. 2c squares): 6 x 9 x 3 runs
-    mu: [0.1, 0.19, 0.28, 0.37, 0.46, 0.55]          # [1]
-    S_i: [0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.5, 3.0, 4.0]   # [d]
+scenes:                    # the paper's other scenes in the same regime
+  beta_he_sweep:           # glass density, B over two decades: 1/beta_he = 0.14, 1.4, 14
+    mu: [0.05, 0.15, 0.25, 0.35, 0.45, 0.55]   # [1] the grid's
+    B: [0.00838456, 0.0838456, 0.838456]       # [J] the authors' B x 0.1, 1, 10: friction
+                           # branch at every mu, crossing at mu ~ 0.19, bending at every mu
+    S_i: [0.5, 1.0, 1.5, 2.0, 2.5]   # start spacings [d]
+    seeds: [1, 2, 3]       # [1]
+    scene:
+      rho_g: 2500.0        # glass [kg/m3]; every other value is the authors' (scene: above)
+    numerics: {}
+  rigid_rings:             # rigid rings (Fig. 2c squares): do they stand above strings?
+    mu: [0.05, 0.15, 0.25, 0.35, 0.45, 0.55]   # [1]
+    S_i: [1.0, 1.5, 2.0, 2.5, 3.0, 4.0]        # [d]
     seeds: [1, 2, 3]       # [1]
     scene: {}
     numerics: {}
   pedestal:                # Fig. 5b: S -> S_c for S_i > S_c
-    mu: [0.28, 0.55]       # [1] (in grid.mu)
-    B: [0.166]             # [J] (in grid.B)
+    mu: [0.25, 0.55]       # [1] (in grid.mu)
+    B: [0.0838456]         # [J] (in grid.B)
     S_i: [4.0]             # [d]
     seeds: [1, 2, 3]       # [1]
     scene: {}
     numerics: {}
   pile:                    # angle of repose vs mu
-    mu: [0.1, 0.19, 0.28, 0.37, 0.46, 0.55]          # [1]
-    seeds: [1, 2, 3]       # [1]
-    scene: {}
+    mu: [0.05, 0.15, 0.25, 0.35, 0.45, 0.55]   # [1]
+    seeds: [1, 2]          # [1]
+    scene:
+      R_mold: 0.06         # [m] a wider mold, as the default study's
     numerics:
       lift_speed: 0.02     # [m/s] quasi-static lift
-  ring_compression:        # Appendix B
-    B: 0.166               # [J]
+  ring_compression:        # Appendix B, the authors' loop
+    B: 0.0838456           # [J]
     scene: {}
     numerics: {}
+
+loop_bending:              # the paper's Fig. 4a-e (y scaling) in the authors' regime
+  mu: 0.25                 # [1]
+  B: 0.0838456             # [J], fixed while h varies
+  S_i: 0.6                 # [d]: below S_c, so the columns stand
+  seeds: [1, 2]            # [1]
+  base: {H_i: 0.16, R_mold: 0.04, d: 0.01143, h: 0.001506075715629}   # [m]
+  vary:
+    H_i: [0.08, 0.32]
+    R_mold: [0.025, 0.06]
+    d: [0.008, 0.016]
+    h: [0.001, 0.0025]
+  scene: {}
+  numerics: {}
+
+animation: null            # not part of this study
+accuracy_cost: null        # the accuracy study runs from config/config.yaml

@@ -150,3 +150,52 @@ def test_two_records_of_one_point_are_an_error(tmp_path):
     b = fake_record(tmp_path / "b" / "record.nc", 0.3, 0.166, 1.0, 1, 0.8)
     with pytest.raises(ValueError, match="two records at"):
         gather.gather([a, b])
+
+
+def test_versus_theory_states_a_bound_as_what_it_implies():
+    assert gather._versus_theory(np.nan, np.nan, np.nan, "<", 0.5, 0.15) == (
+        "theory inside the bound")
+    assert gather._versus_theory(np.nan, np.nan, np.nan, "<", 0.5, 0.8) == (
+        "below theory by more than 0.30")
+    assert gather._versus_theory(np.nan, np.nan, np.nan, ">", 2.5, 1.9) == (
+        "above theory by more than 0.60")
+    assert gather._versus_theory(1.2, 1.0, 1.5, "", np.nan, 1.1) == "+0.10 [-0.10, +0.40]"
+
+
+def _two_regimes():
+    grid = [0.5, 1.0, 1.5, 2.0, 3.0, 4.0]
+    h = synthetic_heights([1.55, 1.62, 1.71, 1.8], [grid + [1.75, 1.625]] * 4)
+    h["status"] = xr.where(np.isfinite(h["H_f_over_H_i"]), "ok", "not run")
+    light = h.copy()
+    light.attrs = {**h.attrs, "geometry_rho_g": 70.0}
+    return [(gather.fit_all(x, n_boot=300, min_points=3), x) for x in (h, light)]
+
+
+def test_map_table_lists_each_regime_with_its_beta_he_and_gap_to_theory():
+    pairs = _two_regimes()
+    rows = gather.map_table(pairs).splitlines()[2:]
+    assert len(rows) == 2
+    for row, (c, _) in zip(rows, pairs, strict=True):
+        cells = [x.strip() for x in row.split("|")[1:-1]]
+        c = c.sel(mu=0.3, B=0.166)
+        tr, th = float(c["S_c_transition_over_d"]), float(c["theory_S_c_over_d"])
+        assert cells[0] == f"{c.attrs['theory_rho_g']:g}"
+        assert cells[3] == f"{1 / float(c['beta_he']):.3g}"
+        assert cells[9].startswith(f"{tr - th:+.2f} [")
+        assert cells[8] == f"{th:.2f} ({c['theory_branch'].values})"
+    # beta_he scales with rho_g: the light grains' 1/beta_he is 2500/70 times glass's
+    inv = [float(r.split("|")[4]) for r in rows]
+    assert inv[1] / inv[0] == pytest.approx(2500 / 70, rel=2e-3)
+
+
+def test_s_c_map_figures_draw_both_regimes(tmp_path):
+    from elastogranular import figures
+
+    files = {}
+    for name, (c, _) in zip(("critical", "sweep"), _two_regimes(), strict=True):
+        files[name] = str(tmp_path / f"{name}.nc")
+        gather.write_netcdf(c, files[name])
+    for fig in ("s_c_map", "s_c_map_theory"):
+        figures.render(fig, str(tmp_path / fig), {"dpi": 50}, **files)
+        assert (tmp_path / f"{fig}.png").stat().st_size > 1000
+        assert (tmp_path / f"{fig}.pdf").exists()

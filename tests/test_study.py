@@ -3,25 +3,18 @@
 import copy
 from pathlib import Path
 
+import numpy as np
 import pytest
-import yaml
 
-from elastogranular import config, params, study
+from elastogranular import config, params, study, theory
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 def merged(*names, edit=None):
     """config.yaml with each named file deep-merged over it (as snakemake --configfile)."""
-    def merge(a, b):
-        for k, v in b.items():
-            a[k] = merge(a.get(k, {}), v) if isinstance(v, dict) and isinstance(
-                a.get(k), dict) else v
-        return a
-
-    cfg = yaml.safe_load((ROOT / "config/config.yaml").read_text())
-    for n in names:
-        cfg = merge(cfg, yaml.safe_load((ROOT / "config" / n).read_text()))
+    cfg = config.load_workflow_config(ROOT / "config/config.yaml",
+                                      *(ROOT / "config" / n for n in names))
     if edit:
         edit(cfg)
     return cfg
@@ -211,3 +204,73 @@ def test_plan_lists_each_shared_pour_once_and_inline_runs_have_none():
     assert all(r["pour"] is None for r in study.plan(inline)["main"])
     p = pours[main[0]["pour"]]
     assert p["blocks"] == {"preset": "standard", "scene": {}, "numerics": {}}
+
+
+def _resolved(run):
+    return config.resolve(run["blocks"], {k: run[k] for k in params.SWEEP_KEYS})
+
+
+def test_paper_config_is_the_authors_input_and_a_beta_he_sweep_across_both_branches():
+    cfg = merged("paper.yaml")
+    plan = study.plan(cfg)
+    main, sweep = plan["main"], plan["beta_he_sweep"]
+    p, ps = _resolved(main[0]), _resolved(sweep[0])
+    for k, v in params.AUTHORS_INPUT.items():
+        assert p[k] == pytest.approx(v, rel=1e-12), k
+        assert ps[k] == pytest.approx(2500.0 if k == "rho_g" else v, rel=1e-12), k
+        # the provenance table names what the authors used wherever it is not the default
+        if v != params.PHYSICS[k].default:
+            assert f"the authors' input: {v:.4g}" in params.SOURCE[k], k
+    B_authors = params.bending_coefficient(p["E_l"], p["h"])
+    assert cfg["grid"]["B"] == [pytest.approx(B_authors, rel=1e-6)]
+    mus = cfg["grid"]["mu"]
+    assert len(mus) >= 6 and set(mus) <= set(params.AUTHORS_MU)
+    assert min(mus) <= 0.1 and max(mus) >= 0.5  # both alpha ranges the paper simulated
+    assert len(cfg["grid"]["seeds"]) >= 3
+    block = cfg["scenes"]["beta_he_sweep"]
+    assert block["mu"] == mus and max(block["B"]) / min(block["B"]) >= 99
+    th = theory.critical_spacing(np.array(mus)[:, None], np.array(block["B"])[None, :],
+                                 ps["rho_g"], ps["g"], ps["H_i"], ps["R_mold"], ps["h"])
+    assert set(th["branch"].ravel()) == {"friction", "bending"}
+    # the authors' regime is bending-controlled at every mu (1/beta_he ~ 50)
+    th_a = theory.critical_spacing(np.array(mus), B_authors, p["rho_g"], p["g"], p["H_i"],
+                                   p["R_mold"], p["h"])
+    assert set(th_a["branch"]) == {"bending"} and 45 < 1 / th_a["beta_he"] < 55
+    assert study.refined_studies(cfg, plan) == ["main", "beta_he_sweep"]
+    assert not {r["path"] for r in main} & {r["path"] for r in sweep}
+
+
+def test_a_refined_side_study_plans_its_rounds_in_its_own_folder_with_its_scene():
+    cfg = merged("paper.yaml")
+    runs = study.plan_study(cfg, "beta_he_sweep")
+    assert {r["round"] for r in runs} == {0}
+    # every column stands below 1.2 d: each chain's bracket is [1.0, 1.5] d
+    results = {r["path"]: {"ratio": 0.95 if r["S_i"] < 1.2 else 0.5, "status": "ok"}
+               for r in runs}
+    st = study.refine_round(cfg, runs, results, 0, "beta_he_sweep")
+    assert len(st["next"]) == len(st["chains"]) == 6 * 3 * 3
+    assert {r["S_i"] for r in st["next"]} == {1.25} and {r["round"] for r in st["next"]} == {1}
+    assert all(r["path"].startswith("beta_he_sweep/runs/standard/") for r in st["next"])
+    assert {_resolved(r)["rho_g"] for r in st["next"]} == {2500.0}
+    # the main study's rounds stay in its own folder, at its own density
+    main = study.plan_study(cfg, "main")
+    st_main = study.refine_round(cfg, main, {r["path"]: results.get(r["path"]) or {
+        "ratio": 0.95 if r["S_i"] < 1.2 else 0.5, "status": "ok"} for r in main}, 0)
+    assert all(r["path"].startswith("runs/standard/") for r in st_main["next"])
+    assert {_resolved(r)["rho_g"] for r in st_main["next"]} == {70.0}
+    # without a refine: block neither is refined
+    cfg.pop("refine")
+    assert study.refined_studies(cfg, ["main", "beta_he_sweep", "accuracy_cost"]) == [
+        "accuracy_cost"]
+
+
+def test_workflow_configs_merge_block_by_block_as_snakemake_does():
+    base = {"grid": {"mu": [0.1], "B": [0.166]}, "scene": {}, "animation": {"mu": [0.3]}}
+    out = config.deep_merge(base, {"grid": {"mu": [0.2]}, "scene": {"rho_g": 70.0},
+                                   "animation": None})
+    assert out == {"grid": {"mu": [0.2], "B": [0.166]}, "scene": {"rho_g": 70.0},
+                   "animation": None}
+    assert base["grid"]["mu"] == [0.1]  # the base is not changed
+    cfg = merged("paper.yaml")
+    assert cfg["results_dir"] == "results/paper" and cfg["animation"] is None
+    assert cfg["scenes"]["beta_he_sweep"]["scene"] == {"rho_g": 2500.0}

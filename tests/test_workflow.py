@@ -300,7 +300,11 @@ def test_a_study_picks_its_own_preset(tmp_path):
 def test_paper_config_plans(tmp_path):
     shutil.copytree(ROOT / "config", tmp_path / "config")
     jobs = job_counts(smk(tmp_path, "-n", "--configfile", "config/paper.yaml"))
-    assert jobs["simulate"] == 6 * 5 * 9 * 3 + 6 * 3  # the start grid and one pour per mu, seed
+    assert jobs["simulate"] == 6 * 5 * 3 + 6 * 3  # the start grid and one pour per mu, seed
+    # the beta_he sweep: three B at glass density, on pours of its own (rho_g is a pour key)
+    jobs = job_counts(smk(tmp_path, "-n", "beta_he_sweep", "--configfile", "config/paper.yaml"))
+    assert jobs["simulate"] == 6 * 5 * 3 + 6 * 3 + 3 * (6 * 5 * 3) + 6 * 3
+    assert jobs["refine"] == 2 and jobs["s_c_map_table"] == 1 and jobs["figure_s_c_map"] == 1
 
 
 @pytest.mark.parametrize(

@@ -130,7 +130,12 @@ def cmd_table(a) -> int:
 
     from . import gather
 
-    text = gather.critical_table(xr.load_dataset(a.critical), xr.load_dataset(a.heights))
+    if len(a.critical) != len(a.heights):
+        raise params.ParameterError("table: give one --heights per --critical")
+    pairs = [(xr.load_dataset(c), xr.load_dataset(h))
+             for c, h in zip(a.critical, a.heights, strict=True)]
+    text = (gather.map_table(pairs) if a.map or len(pairs) > 1
+            else gather.critical_table(*pairs[0]))
     Path(a.out).write_text(text)
     print(text)
     return 0
@@ -145,22 +150,25 @@ def _outcome(path: Path) -> dict:
 
 
 def cmd_refine(a) -> int:
-    """One refinement round of a study (main or accuracy_cost): read the runs so far, plan
-    the next."""
+    """One refinement round of a study (main, a refined side study or accuracy_cost): read
+    the runs so far, plan the next."""
     from . import study
 
+    allowed = ("main", *study.REFINED_SIDE, "accuracy_cost")
+    if a.study not in allowed:
+        raise params.ParameterError(f"--study {a.study!r}; allowed: {', '.join(allowed)}")
     cfg = json.loads(a.config_json)
     if a.round == 0:
-        runs = (study.plan_study(cfg, "main") if a.study == "main"
-                else study.plan_accuracy(cfg, cfg["accuracy_cost"]))
+        runs = (study.plan_accuracy(cfg, cfg["accuracy_cost"]) if a.study == "accuracy_cost"
+                else study.plan_study(cfg, a.study))
     else:
         prev = json.loads(Path(a.previous).read_text())
         if prev["round"] != a.round - 1:
             raise params.ParameterError(f"--previous is round {prev['round']}, not {a.round - 1}")
         runs = prev["runs"] + prev["next"]
     results = {r["path"]: _outcome(Path(a.results) / r["path"] / "record.nc") for r in runs}
-    if a.study == "main":
-        state = study.refine_round(cfg, runs, results, a.round)
+    if a.study != "accuracy_cost":
+        state = study.refine_round(cfg, runs, results, a.round, a.study)
     else:
         state = study.accuracy_round(cfg, cfg["accuracy_cost"], runs, results, a.round,
                                      float(cfg["fit"]["gamma"]))
@@ -178,7 +186,8 @@ def cmd_plot(a) -> int:
 
     style = json.loads(a.style) if a.style else {}
     figures.render(a.figure, a.out, style, heights=a.heights, critical=a.critical,
-                   data=a.data, rigid=a.rigid, records=a.records, renderer=a.renderer)
+                   data=a.data, rigid=a.rigid, sweep=a.sweep, records=a.records,
+                   renderer=a.renderer)
     return 0
 
 
@@ -379,14 +388,17 @@ def parser() -> argparse.ArgumentParser:
     f.add_argument("--level", type=float, default=0.9, help="confidence level of intervals")
     f.set_defaults(func=cmd_fit)
     tb = sub.add_parser("table", help="critical_spacing.nc -> the README's S_c table (markdown)")
-    tb.add_argument("--critical", required=True)
-    tb.add_argument("--heights", required=True)
+    tb.add_argument("--critical", required=True, nargs="+")
+    tb.add_argument("--heights", required=True, nargs="+")
+    tb.add_argument("--map", action="store_true", help="the S_c map table over (mu, B, "
+                    "rho_g), with 1/beta_he and the difference from the theory (default "
+                    "with more than one --critical)")
     tb.add_argument("--out", required=True)
     tb.set_defaults(func=cmd_table)
 
     rf = sub.add_parser("refine", help="one refinement round: runs so far -> the next round")
-    rf.add_argument("--study", choices=("main", "accuracy_cost"), default="main",
-                    help="the refined study (default: main)")
+    rf.add_argument("--study", default="main", help="the refined study: main, a refined "
+                    "side study (study.REFINED_SIDE) or accuracy_cost (default: main)")
     rf.add_argument("--config-json", required=True, help="grid, preset, scene, numerics, run, "
                     "fit and refine blocks as JSON")
     rf.add_argument("--round", type=int, required=True, help="this round (0: the start grid)")
@@ -401,6 +413,7 @@ def parser() -> argparse.ArgumentParser:
     pl.add_argument("--critical")
     pl.add_argument("--data", help="a side study's netCDF (ring, repose, pedestal)")
     pl.add_argument("--rigid", help="critical_spacing.nc of the rigid-ring study")
+    pl.add_argument("--sweep", help="critical_spacing.nc of the beta_he sweep")
     pl.add_argument("--records", help="comma-separated run records (column_snapshots)")
     pl.add_argument("--renderer", choices=("auto", "ovito", "matplotlib"),
                     help="column_snapshots renderer (default auto: OVITO if installed)")

@@ -55,3 +55,22 @@ def resolve(cfg: dict, sweep: dict, sets: list[str] | None = None, scene: str = 
         vals[k] = yaml.safe_load(v)
     vals.update({k: v for k, v in sweep.items() if v is not None})
     return params.validate(vals, scene)
+
+
+def deep_merge(base: dict, over: dict) -> dict:
+    """``over`` merged into a copy of ``base``, block by block (as snakemake --configfile
+    merges a file over the configfile: directive's)."""
+    out = dict(base)
+    for k, v in over.items():
+        out[k] = deep_merge(out[k], v) if isinstance(v, dict) and isinstance(
+            out.get(k), dict) else v
+    return out
+
+
+def load_workflow_config(*paths: str | Path) -> dict:
+    """The workflow config the files make, each merged over the ones before it (the first
+    is config/config.yaml when Snakemake runs with --configfile the others)."""
+    cfg: dict = {}
+    for p in paths:
+        cfg = deep_merge(cfg, yaml.safe_load(Path(p).read_text()) or {})
+    return cfg

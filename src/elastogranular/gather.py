@@ -325,3 +325,49 @@ def critical_table(crit: xr.Dataset, heights: xr.Dataset) -> str:
                 f"{'yes' if int(c['S_c_in_bracket']) else 'no'} | "
                 f"{f['theory_S_c_over_d']:.2f} ({str(c['theory_branch'].values)}) | {n_ok} |")
     return "\n".join(rows) + "\n"
+
+
+def _versus_theory(v: float, lo: float, hi: float, bound: str, bval: float, th: float) -> str:
+    """The simulated S_c minus the theory's, with its interval; a bound as what it implies."""
+    if bound:
+        gap = th - bval if bound == "<" else bval - th
+        side = "below" if bound == "<" else "above"
+        return ("theory inside the bound" if gap < 0
+                else f"{side} theory by more than {gap:.2f}")
+    if not np.isfinite(v):
+        return "n/a"
+    ends = f" [{lo - th:+.2f}, {hi - th:+.2f}]" if np.isfinite(lo) else ""
+    return f"{v - th:+.2f}{ends}"
+
+
+def map_table(pairs: list[tuple[xr.Dataset, xr.Dataset]]) -> str:
+    """S_c over (mu, B, rho_g) from several (critical_spacing, heights) datasets (the main
+    study and the beta_he sweep): per line its B/rho and 1/beta_he, both estimates with
+    their intervals or bounds, the theory and its branch, and the transition S_c minus the
+    theory's (its interval is the estimate's: the theory has none)."""
+    lev = f"{100 * float(pairs[0][0].attrs.get('level', 0.9)):g} %"
+    rows = [f"| ρ_g (kg/m³) | B (J) | B/ρ (J m³/kg) | 1/β_he | μ | α (°) | transition S_c/d "
+            f"[{lev}] | Appendix A S_c/d [{lev}] | theory S_c/d (branch) | transition − "
+            "theory | runs |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for crit, heights in pairs:
+        rho = float(crit.attrs["theory_rho_g"])
+        for B in crit["B"].values:
+            for mu in crit["mu"].values:
+                c, h = crit.sel(mu=mu, B=B), heights.sel(mu=mu, B=B)
+                f = {k: float(c[k]) for k in (
+                    "S_c_transition_over_d", "S_c_transition_lo_over_d",
+                    "S_c_transition_hi_over_d", "S_c_transition_bound_over_d", "S_c_over_d",
+                    "S_c_over_d_boot_lo", "S_c_over_d_boot_hi", "S_c_bound_over_d",
+                    "theory_S_c_over_d", "beta_he")}
+                tb, fb = str(c["S_c_transition_bound"].values), str(c["S_c_bound"].values)
+                tr = (f["S_c_transition_over_d"], f["S_c_transition_lo_over_d"],
+                      f["S_c_transition_hi_over_d"], tb, f["S_c_transition_bound_over_d"])
+                app = _estimate_cell(f["S_c_over_d"], f["S_c_over_d_boot_lo"],
+                                     f["S_c_over_d_boot_hi"], fb, f["S_c_bound_over_d"])
+                n_ok = int((h["status"].values == "ok").sum())
+                rows.append(
+                    f"| {rho:g} | {B:.3g} | {B / rho:.2g} | {1 / f['beta_he']:.3g} | {mu:g} | "
+                    f"{float(c['alpha']):.1f} | {_estimate_cell(*tr)} | {app} | "
+                    f"{f['theory_S_c_over_d']:.2f} ({str(c['theory_branch'].values)}) | "
+                    f"{_versus_theory(*tr, f['theory_S_c_over_d'])} | {n_ok} |")
+    return "\n".join(rows) + "\n"

@@ -119,8 +119,16 @@ STUDIES: dict[str, Study] = {
     "animation": Study("column", "", (), ("lift_animation",), "animation/"),
     "accuracy_cost": Study("column", "accuracy", ("accuracy_cost.nc", "accuracy_cost_table.md"),
                            ("accuracy_cost",), "accuracy_cost/"),
+    # The main study's columns at other (B, rho_g): its own grid, refined like the main
+    # one; with the main study it maps S_c over (alpha, beta_he) (the s_c_map figures).
+    "beta_he_sweep": Study("column", "gather", ("beta_he_sweep/heights.nc",
+                                                "beta_he_sweep/critical_spacing.nc",
+                                                "s_c_map_table.md"),
+                           ("s_c_map", "s_c_map_theory"), "beta_he_sweep/"),
 }
-SIDE_BLOCKS = ("rigid_rings", "pedestal", "pile", "ring_compression")  # under scenes:
+SIDE_BLOCKS = ("rigid_rings", "pedestal", "pile", "ring_compression", "beta_he_sweep")
+# Side studies whose spacings are refined by the config's refine: block, like the main one.
+REFINED_SIDE = ("beta_he_sweep",)
 TOP_BLOCKS = ("loop_bending", "animation", "accuracy_cost")  # top-level blocks
 
 # Figure -> input files (keyword of the figure module's render -> file below results/).
@@ -136,6 +144,9 @@ FIGURE_INPUTS: dict[str, dict[str, str]] = {
     "accuracy_cost": {"data": "accuracy_cost.nc"},
     "rigid_vs_strings": {"critical": "critical_spacing.nc",
                          "rigid": "rigid_rings/critical_spacing.nc"},
+    "s_c_map": {"critical": "critical_spacing.nc", "sweep": "beta_he_sweep/critical_spacing.nc"},
+    "s_c_map_theory": {"critical": "critical_spacing.nc",
+                       "sweep": "beta_he_sweep/critical_spacing.nc"},
 }
 FIGURE_FORMATS = {"lift_animation": ("gif",)}  # others: png and pdf
 
@@ -241,7 +252,17 @@ def plan_study(cfg: dict, name: str) -> list[dict]:
         sweeps = _sweep_rows(block, keys)
     except params.ParameterError as exc:
         raise params.ParameterError(f"{name}: {exc}") from None
-    return [_run(cfg, name, s.scene, r, b, f"{s.prefix}runs/{b['preset']}") for r in sweeps]
+    extra = {"round": 0} if name in REFINED_SIDE else {}
+    return [_run(cfg, name, s.scene, r, b, f"{s.prefix}runs/{b['preset']}", **extra)
+            for r in sweeps]
+
+
+def refined_studies(cfg: dict, names) -> list[str]:
+    """Which of the studies ``names`` are refined by checkpoint rounds: the main study and
+    REFINED_SIDE when the config has a refine: block; the accuracy study always."""
+    on = refine_settings(cfg) is not None
+    return [n for n in names
+            if n == "accuracy_cost" or (on and (n == "main" or n in REFINED_SIDE))]
 
 
 def refine_settings(cfg: dict) -> dict | None:
@@ -261,18 +282,24 @@ def main_blocks(cfg: dict) -> dict:
             "numerics": cfg.get("numerics", {})}
 
 
-def plan_round(cfg: dict, points: list[dict], round_k: int) -> list[dict]:
-    """The main study's runs of refinement round ``round_k`` at ``points`` (mu, B, seed,
-    S_i): planned and checked like the start grid's (round 0)."""
-    b = main_blocks(cfg)
-    return [_run(cfg, "main", "column", {k: pt[k] for k in params.SWEEP_KEYS}, b,
-                 f"runs/{b['preset']}", round=round_k) for pt in points]
+def plan_round(cfg: dict, points: list[dict], round_k: int, name: str = "main"
+               ) -> list[dict]:
+    """The runs of study ``name`` (main or one of REFINED_SIDE) in refinement round
+    ``round_k`` at ``points`` (mu, B, seed, S_i): planned and checked like its start grid's
+    (round 0), with the same blocks and folder."""
+    if name == "main":
+        b, folder = main_blocks(cfg), ""
+    else:
+        b, folder = _blocks(cfg, study_blocks(cfg)[name]), STUDIES[name].prefix
+    return [_run(cfg, name, "column", {k: pt[k] for k in params.SWEEP_KEYS}, b,
+                 f"{folder}runs/{b['preset']}", round=round_k) for pt in points]
 
 
-def refine_round(cfg: dict, runs: list[dict], results: dict[str, dict], round_k: int
-                 ) -> dict:
-    """The state after round ``round_k``: every run so far (``runs``, each with its round),
-    the chains, and the runs of the next round (``next``; empty when ``done``).
+def refine_round(cfg: dict, runs: list[dict], results: dict[str, dict], round_k: int,
+                 name: str = "main") -> dict:
+    """The state after round ``round_k`` of study ``name`` (main or one of REFINED_SIDE):
+    every run so far (``runs``, each with its round), the chains, and the runs of the next
+    round (``next``; empty when ``done``).
 
     ``results``: run path -> {ratio, status} of the runs so far (from their records)."""
     from . import refine
@@ -282,7 +309,7 @@ def refine_round(cfg: dict, runs: list[dict], results: dict[str, dict], round_k:
              "run_id": r["run_id"], **results[r["path"]]} for r in runs]
     new, chains = refine.step(rows, float(cfg["fit"]["gamma"]), rs["tolerance"], round_k,
                               rs["max_rounds"])
-    nxt = plan_round(cfg, new, round_k + 1)
+    nxt = plan_round(cfg, new, round_k + 1, name)
     return {"round": round_k, "runs": runs, "next": nxt, "chains": chains, "done": not nxt,
             "tolerance": rs["tolerance"], "max_rounds": rs["max_rounds"]}
 

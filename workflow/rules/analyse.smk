@@ -116,3 +116,30 @@ rule critical_spacing_table:
     shell:
         "elastogranular table --critical {input.critical} --heights {input.heights} "
         "--out {output} > {log} 2>&1"
+
+
+# S_c over (mu, B, rho_g): the main study beside the beta_he sweep (markdown).
+if "beta_he_sweep" in STUDIES:
+
+    rule s_c_map_table:
+        input:
+            critical=result_files(
+                ["critical_spacing.nc", "beta_he_sweep/critical_spacing.nc"]
+            ),
+            heights=result_files(["heights.nc", "beta_he_sweep/heights.nc"]),
+        output:
+            f"{RESULTS}/s_c_map_table.md",
+        log:
+            f"{RESULTS}/logs/s_c_map_table/s_c_map_table.log",
+        benchmark:
+            f"{RESULTS}/benchmarks/s_c_map_table/s_c_map_table.tsv"
+        localrule: True
+        threads: 1
+        resources:
+            mem_mb=500,
+            runtime=5,
+        message:
+            "tabulate S_c over (mu, B, rho_g) beside the theory"
+        shell:
+            "elastogranular table --map --critical {input.critical} "
+            "--heights {input.heights} --out {output} > {log} 2>&1"

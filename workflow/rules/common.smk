@@ -10,6 +10,9 @@ import elastogranular.figures as eg_figures
 from elastogranular import params as eg_params
 from elastogranular import study as eg_study
 
+# A block set to null in a --configfile switches off what config/config.yaml turns on.
+for _off in [k for k, v in config.items() if v is None]:
+    del config[_off]
 validate(config, workflow.source_path("../schemas/config.schema.yaml"))
 
 RESULTS = config["results_dir"]
@@ -23,11 +26,8 @@ FIGURES = eg_study.study_figures(config, PLAN)
 FIGURE_CODE = Path(eg_figures.__file__).parent
 
 
-REFINE = eg_study.refine_settings(config)  # None: the fixed grid
 # Studies whose spacings are refined by checkpoint rounds (refine.smk)
-REFINED = [
-    s for s in STUDIES if (s == "main" and REFINE is not None) or s == "accuracy_cost"
-]
+REFINED = eg_study.refined_studies(config, STUDIES)
 
 
 wildcard_constraints:
@@ -58,6 +58,8 @@ def refine_config(study):
     if study == "accuracy_cost":
         keys = ("scene", "run", "accuracy_cost")
     cfg = {k: config[k] for k in keys if k in config}
+    if study in eg_study.REFINED_SIDE:
+        cfg["scenes"] = {study: config["scenes"][study]}
     return json.dumps({**cfg, "fit": {"gamma": config["fit"]["gamma"]}}, sort_keys=True)
 
 

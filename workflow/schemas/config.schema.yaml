@@ -489,6 +489,65 @@ properties:
             type: string
             enum: *id001
             description: 'numerics preset for this study only (default: the top-level preset)'
+      beta_he_sweep:
+        type: object
+        additionalProperties: false
+        required:
+        - mu
+        - B
+        - S_i
+        - seeds
+        description: 'the main study''s columns at other loop stiffness B and grain density
+          (its scene:), refined by refine: like the main study; with it, S_c over (alpha,
+          beta_he)'
+        properties:
+          mu:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              type: number
+              minimum: 0
+              maximum: 2
+            description: sliding friction coefficients [1]
+          B:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              type: number
+              exclusiveMinimum: 0
+              maximum: 100
+            description: loop bending coefficients [J]
+          S_i:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              type: number
+              exclusiveMinimum: 0
+              maximum: 100
+            description: 'initial loop spacings [d] (the start grid when refine is on)'
+          seeds:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              type: integer
+              minimum: 0
+            description: packing seeds
+          scene:
+            type: object
+            default: {}
+            description: 'physical overrides for this study only (keys of scene:) [SI], e.g. rho_g'
+          numerics:
+            type: object
+            default: {}
+            description: numerics overrides for this study only (keys of numerics:)
+          preset:
+            type: string
+            enum: *id001
+            description: 'numerics preset for this study only (default: the top-level preset)'
       pile:
         type: object
         additionalProperties: false

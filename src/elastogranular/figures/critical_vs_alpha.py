@@ -15,35 +15,40 @@ from . import style as st
 
 def render(out, style, heights=None, critical=None):
     s = st.setup(style)
-    c = xr.load_dataset(critical)
-    rho = c.attrs["theory_rho_g"]
-    geo = [c.attrs[f"theory_{k}"] for k in ("rho_g", "g", "H_i", "R_mold", "h")]
     fig, ax = st.figure(s)
-    Bs = c["B"].values
-    lo, hi = Bs.min() / rho, Bs.max() / rho
-    if hi <= lo * 1.5:  # one B: a colour bar spanning a decade around it
+    draw(fig, ax, s, [xr.load_dataset(critical)])
+    st.save(fig, out, s)
+
+
+def draw(fig, ax, s, datasets) -> None:
+    """Every (B, rho_g) line of the critical_spacing datasets, coloured by B/rho, with its
+    bending branch; the friction branch in black (one for all: it has no B)."""
+    lines = [(c, B) for c in datasets for B in c["B"].values]
+    ratio = np.array([B / c.attrs["theory_rho_g"] for c, B in lines])
+    lo, hi = ratio.min(), ratio.max()
+    if hi <= lo * 1.5:  # one B/rho: a colour bar spanning a decade around it
         lo, hi = lo / 3, hi * 3
     norm = LogNorm(vmin=lo, vmax=hi)
     cmap = st.plt.get_cmap(s["cmap"])
-    mu_line = np.linspace(0, max(0.6, float(c["mu"].max()) * 1.1), 200)
+    mu_max = max(float(c["mu"].max()) for c in datasets)
+    mu_line = np.linspace(0, max(0.6, mu_max * 1.1), 200)
     a_line = np.degrees(np.arctan(mu_line))
     ax.plot(a_line, 3 * np.sin(np.arctan(mu_line)), "k-", lw=1.6, label="$S_c^f$")
-    for B in Bs:
-        col = cmap(norm(B / rho))
+    for n, ((c, B), r) in enumerate(zip(lines, ratio, strict=True)):
+        col = cmap(norm(r))
+        geo = [c.attrs[f"theory_{k}"] for k in ("rho_g", "g", "H_i", "R_mold", "h")]
         th = theory.critical_spacing(mu_line, B, *geo)
         ax.plot(a_line, th["S_c_B_over_d"], "-", lw=0.8, color=col,
-                label=f"$S_c^B$, B = {B:.3g} J" if len(Bs) <= 3 else None)
+                label=f"$S_c^B$, B/ρ = {r:.2g}" if len(lines) <= 3 else None)
         sub = c.sel(B=B)
         a = sub["alpha"].values
-        first = B == Bs[0]
         st.draw_estimate(ax, a - 0.4, st.estimate(sub, "transition"), color=col, marker="D",
-                         label="transition" if first else None)
+                         label="transition" if n == 0 else None)
         st.draw_estimate(ax, a + 0.4, st.estimate(sub, "fit"), color=col, marker="o",
-                         filled=False, label="Appendix A" if first else None)
+                         filled=False, label="Appendix A" if n == 0 else None)
     sm = st.plt.cm.ScalarMappable(norm=norm, cmap=cmap)
     fig.colorbar(sm, ax=ax, label=r"$B/\rho$ (J m$^3$ kg$^{-1}$)")
     ax.set_xlabel(r"$\alpha = \arctan\mu$ (degrees)")
     ax.set_ylabel("$S_c/d$")
     ax.set_ylim(bottom=0)
     ax.legend(loc="upper left", frameon=False)
-    st.save(fig, out, s)

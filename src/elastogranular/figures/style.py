@@ -57,7 +57,9 @@ def draw_estimate(ax, x, e: dict, *, color, marker="o", filled=True, label=None,
     v, lo, hi = (np.ravel(e[k]) for k in ("value", "lo", "hi"))
     bound, bval = np.ravel(e["bound"]), np.ravel(e["bound_value"])
     ok = np.isfinite(v)
+    # a bootstrap interval need not hold its point estimate: an end past it draws no bar
     err = np.vstack([np.where(np.isfinite(lo), v - lo, 0), np.where(np.isfinite(hi), hi - v, 0)])
+    err = np.clip(np.nan_to_num(err), 0, None)
     mfc = color if filled else "white"
     if ok.any():
         ax.errorbar(x[ok], v[ok], yerr=err[:, ok], fmt=marker, ms=ms, color=color, mfc=mfc,
