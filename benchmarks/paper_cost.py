@@ -41,6 +41,13 @@ def dt_at(p: dict, **change) -> tuple[float, str]:
     return ch["dt"], ch["limited_by"]
 
 
+def _stats(cpu: list[float]) -> dict:
+    """Mean, min and max of CPU seconds (None each when nothing was measured)."""
+    a = np.array(cpu)
+    return {k: (float(f(a)) if a.size else None)
+            for k, f in (("mean", np.mean), ("min", np.min), ("max", np.max))}
+
+
 def main() -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--results", default=str(ROOT / "results/paper"))
@@ -53,66 +60,71 @@ def main() -> int:
     plan = study.plan(cfg)
     rounds = int(cfg["refine"]["max_rounds"])
     groups: dict[tuple, dict] = {}
+    pours: dict[str, float] = {}  # pour -> rho_g (a pour serves every B of its density)
     for name in STUDIES:
         for r in plan[name]:
             p = config.resolve(r["blocks"], {k: r[k] for k in ("mu", "B", "S_i", "seed")})
             g = groups.setdefault((name, p["rho_g"], r["B"]), {
-                "runs": 0, "chains": set(), "pours": set(), "cost": [], "pour_cost": [],
+                "runs": 0, "chains": set(), "cpu": [],
                 "dt": dt_at(p), "dt_paper_k_r": dt_at(p, k_r_ratio=0.1)})
             g["runs"] += 1
             g["chains"].add((r["mu"], r["seed"]))
-            g["pours"].add(r["pour"])
+            pours[r["pour"]] = p["rho_g"]
             here = Path(a.results) / r["path"] / "record.nc"
             c = _cost(here if here.exists() else elsewhere.get(r["run_id"]))
             if c and c["status"] == "ok":
-                g["cost"].append(c)
-    for g in groups.values():
-        for pour in g["pours"]:
-            c = _cost(Path(a.results) / pour / "record.nc")
-            if c:
-                g["pour_cost"].append(c)
-    rows, total_s, known = [], 0.0, True
+                g["cpu"].append(c["cpu_s"])
+    pour_cpu: dict[float, list[float]] = {}
+    for pour, rho in pours.items():
+        c = _cost(Path(a.results) / pour / "record.nc")
+        pour_cpu.setdefault(rho, []).extend([c["cpu_s"]] if c else [])
+    rows, total_s, total_paper_k_r_s, known = [], 0.0, 0.0, True
     print(f"{'study':14s} {'rho_g':>6s} {'B [J]':>8s} {'measured':>9s} {'CPU-s a column':>24s} "
           f"{'dt [s]':>9s} {'runs (start + refine)':>22s} {'core-h':>7s}")
     for (name, rho, B), g in sorted(groups.items()):
-        cpu = np.array([c["cpu_s"] for c in g["cost"]])
-        pours = np.array([c["cpu_s"] for c in g["pour_cost"]])
+        st = _stats(g["cpu"])
         n_refine = len(g["chains"]) * rounds
-        if cpu.size:
-            mean = float(cpu.mean())
-            est = (g["runs"] + n_refine) * mean + len(g["pours"]) * (
-                float(pours.mean()) if pours.size else 0.0)
-            total_s += est
-            span = f"{mean:7.0f} ({cpu.min():.0f}-{cpu.max():.0f})"
-            dt = f"{g['cost'][0]['dt']:.3g}"
+        dt, dt1 = g["dt"][0], g["dt_paper_k_r"][0]
+        if st["mean"] is None:
+            est, span, known = math.nan, "not yet run", False
         else:
-            est, span, dt, known = math.nan, "not yet run", "", False
-        print(f"{name:14s} {rho:6g} {B:8.3g} {cpu.size:9d} {span:>24s} {dt:>9s} "
+            est = (g["runs"] + n_refine) * st["mean"]
+            total_s += est
+            total_paper_k_r_s += est * dt / dt1  # the same runs in fewer, equal-cost steps
+            span = f"{st['mean']:7.0f} ({st['min']:.0f}-{st['max']:.0f})"
+        print(f"{name:14s} {rho:6g} {B:8.3g} {len(g['cpu']):9d} {span:>24s} {dt:9.3g} "
               f"{g['runs']:>12d} + {n_refine:<8d} {est / 3600:7.1f}")
-        rows.append({"study": name, "rho_g": rho, "B": B, "n_measured": int(cpu.size),
-                     "cpu_s_mean": float(cpu.mean()) if cpu.size else None,
-                     "cpu_s_min": float(cpu.min()) if cpu.size else None,
-                     "cpu_s_max": float(cpu.max()) if cpu.size else None,
-                     "dt": g["cost"][0]["dt"] if cpu.size else None,
-                     "dt_planned": g["dt"][0], "dt_limited_by": g["dt"][1],
-                     "dt_with_paper_k_r": g["dt_paper_k_r"][0],
+        rows.append({"study": name, "rho_g": rho, "B": B, "n_measured": len(g["cpu"]),
+                     **{f"cpu_s_{k}": v for k, v in st.items()},
+                     "dt": dt, "dt_limited_by": g["dt"][1], "dt_with_paper_k_r": dt1,
                      "dt_with_paper_k_r_limited_by": g["dt_paper_k_r"][1],
                      "n_start_runs": g["runs"], "n_refine_runs_max": n_refine,
-                     "n_pours": len(g["pours"]), "n_pours_measured": int(pours.size),
-                     "pour_cpu_s_mean": float(pours.mean()) if pours.size else None,
                      "est_core_hours": est / 3600 if math.isfinite(est) else None})
+    for rho, cpu in sorted(pour_cpu.items()):
+        st = _stats(cpu)
+        n = sum(1 for r in pours.values() if r == rho)
+        print(f"pours at rho_g {rho:g}: {len(cpu)} of {n} measured"
+              + (f", {st['mean']:.0f} ({st['min']:.0f}-{st['max']:.0f}) CPU-s each"
+                 if cpu else ""))
+        mean = st["mean"] or 0.0
+        total_s += n * mean
+        total_paper_k_r_s += n * mean  # left as measured: a pour is a small share
+        rows.append({"pours_rho_g": rho, "n_pours": n, "n_measured": len(cpu),
+                     **{f"cpu_s_{k}": v for k, v in st.items()}})
     print("the timestep, and what sets it, at the authors' K_r = K_t and at the paper's "
           "K_r = 0.1 K_t (computed, the same scene otherwise):")
     for (name, rho, B), g in sorted(groups.items()):
         (dt, by), (dt1, by1) = g["dt"], g["dt_paper_k_r"]
         print(f"  {name:14s} rho_g {rho:6g} B {B:8.3g}: {dt:.3g} s ({by}) against "
               f"{dt1:.3g} s ({by1}): {dt1 / dt:.2f}x fewer steps")
-    wall_min = total_s / 2 / 60
     note = "" if known else " (groups not yet run are left out: a lower bound)"
-    print(f"estimated {total_s / 3600:.1f} core-hours, {wall_min:.0f} min on 2 cores: "
-          f"{wall_min / 90:.1f}x the 90-minute target{note}")
+    for what, t in (("estimated", total_s),
+                    ("at the paper's K_r, scaled by the step counts", total_paper_k_r_s)):
+        print(f"{what}: {t / 3600:.1f} core-hours, {t / 120:.0f} min on 2 cores: "
+              f"{t / 120 / 90:.1f}x the 90-minute target{note}")
     out = write("paper_cost", rows + [{"est_core_hours_total": total_s / 3600,
-                                       "est_wall_min_2_cores": wall_min,
+                                       "est_wall_min_2_cores": total_s / 120,
+                                       "est_core_hours_at_paper_k_r": total_paper_k_r_s / 3600,
                                        "complete": known}])
     print(f"wrote {out}")
     return 0

@@ -245,17 +245,18 @@ def test_a_refined_side_study_plans_its_rounds_in_its_own_folder_with_its_scene(
     runs = study.plan_study(cfg, "beta_he_sweep")
     assert {r["round"] for r in runs} == {0}
     # every column stands below 1.2 d: each chain's bracket is [1.0, 1.5] d
-    results = {r["path"]: {"ratio": 0.95 if r["S_i"] < 1.2 else 0.5, "status": "ok"}
-               for r in runs}
-    st = study.refine_round(cfg, runs, results, 0, "beta_he_sweep")
+    def outcomes(rs):
+        return {r["path"]: {"ratio": 0.95 if r["S_i"] < 1.2 else 0.5, "status": "ok"}
+                for r in rs}
+
+    st = study.refine_round(cfg, runs, outcomes(runs), 0, "beta_he_sweep")
     assert len(st["next"]) == len(st["chains"]) == 6 * 3 * 3
     assert {r["S_i"] for r in st["next"]} == {1.25} and {r["round"] for r in st["next"]} == {1}
     assert all(r["path"].startswith("beta_he_sweep/runs/standard/") for r in st["next"])
     assert {_resolved(r)["rho_g"] for r in st["next"]} == {2500.0}
     # the main study's rounds stay in its own folder, at its own density
     main = study.plan_study(cfg, "main")
-    st_main = study.refine_round(cfg, main, {r["path"]: results.get(r["path"]) or {
-        "ratio": 0.95 if r["S_i"] < 1.2 else 0.5, "status": "ok"} for r in main}, 0)
+    st_main = study.refine_round(cfg, main, outcomes(main), 0)
     assert all(r["path"].startswith("runs/standard/") for r in st_main["next"])
     assert {_resolved(r)["rho_g"] for r in st_main["next"]} == {70.0}
     # without a refine: block neither is refined

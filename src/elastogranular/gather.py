@@ -292,6 +292,25 @@ def _estimate_cell(v: float, lo: float, hi: float, bound: str, bval: float) -> s
     return f"{v:.2f} [{lo:.2f}, {hi:.2f}]" if np.isfinite(lo) else f"{v:.2f}"
 
 
+def _row(c: xr.Dataset, h: xr.Dataset) -> dict:
+    """One (mu, B) of critical_spacing.nc and heights.nc as the tables' cells: both
+    estimates (value [interval] or bound), the transition's parts, the theory, the runs."""
+    f = {k: float(c[k]) for k in ("S_c_transition_over_d", "S_c_transition_lo_over_d",
+                                  "S_c_transition_hi_over_d", "S_c_transition_bound_over_d",
+                                  "S_c_over_d", "S_c_over_d_boot_lo", "S_c_over_d_boot_hi",
+                                  "S_c_bound_over_d", "theory_S_c_over_d")}
+    tr = (f["S_c_transition_over_d"], f["S_c_transition_lo_over_d"],
+          f["S_c_transition_hi_over_d"], str(c["S_c_transition_bound"].values),
+          f["S_c_transition_bound_over_d"])
+    return {"transition": tr, "tr": _estimate_cell(*tr),
+            "app": _estimate_cell(f["S_c_over_d"], f["S_c_over_d_boot_lo"],
+                                  f["S_c_over_d_boot_hi"], str(c["S_c_bound"].values),
+                                  f["S_c_bound_over_d"]),
+            "half": (tr[2] - tr[1]) / 2, "theory": f["theory_S_c_over_d"],
+            "theory_cell": f"{f['theory_S_c_over_d']:.2f} ({str(c['theory_branch'].values)})",
+            "alpha": float(c["alpha"]), "n_ok": int((h["status"].values == "ok").sum())}
+
+
 def critical_table(crit: xr.Dataset, heights: xr.Dataset) -> str:
     """critical_spacing.nc as a markdown table (the README's): per (mu, B) both estimates
     with their intervals or bounds, the theory and its branch, and the runs behind them."""
@@ -302,28 +321,16 @@ def critical_table(crit: xr.Dataset, heights: xr.Dataset) -> str:
     for mu in crit["mu"].values:
         for B in crit["B"].values:
             c = crit.sel(mu=mu, B=B)
-            h = heights.sel(mu=mu, B=B)
-            f = {k: float(c[k]) for k in ("S_c_transition_over_d", "S_c_transition_lo_over_d",
-                                          "S_c_transition_hi_over_d",
-                                          "S_c_transition_bound_over_d", "S_c_over_d",
-                                          "S_c_over_d_boot_lo", "S_c_over_d_boot_hi",
-                                          "S_c_bound_over_d", "theory_S_c_over_d")}
-            tb, fb = str(c["S_c_transition_bound"].values), str(c["S_c_bound"].values)
-            tr = _estimate_cell(f["S_c_transition_over_d"], f["S_c_transition_lo_over_d"],
-                                f["S_c_transition_hi_over_d"], tb,
-                                f["S_c_transition_bound_over_d"])
-            half = (f["S_c_transition_hi_over_d"] - f["S_c_transition_lo_over_d"]) / 2
-            app = _estimate_cell(f["S_c_over_d"], f["S_c_over_d_boot_lo"],
-                                 f["S_c_over_d_boot_hi"], fb, f["S_c_bound_over_d"])
-            n_ok = int((h["status"].values == "ok").sum())
+            r = _row(c, heights.sel(mu=mu, B=B))
+            half = r["half"]
             label = f"{mu:g}" if len(crit["B"]) == 1 else f"{mu:g}, B = {B:g} J"
             rows.append(
-                f"| {label} | {float(c['alpha']):.1f} | {tr} | "
+                f"| {label} | {r['alpha']:.1f} | {r['tr']} | "
                 f"{f'{half:.3f}' if np.isfinite(half) else '–'} | "
                 f"{int(c['n_seeds_bracketed'])} of {int(c['n_seeds'])} "
-                f"({int(c['n_seeds_non_monotone'])}) | {app} | "
-                f"{'yes' if int(c['S_c_in_bracket']) else 'no'} | "
-                f"{f['theory_S_c_over_d']:.2f} ({str(c['theory_branch'].values)}) | {n_ok} |")
+                f"({int(c['n_seeds_non_monotone'])}) | {r['app']} | "
+                f"{'yes' if int(c['S_c_in_bracket']) else 'no'} | {r['theory_cell']} | "
+                f"{r['n_ok']} |")
     return "\n".join(rows) + "\n"
 
 
@@ -353,21 +360,11 @@ def map_table(pairs: list[tuple[xr.Dataset, xr.Dataset]]) -> str:
         rho = float(crit.attrs["theory_rho_g"])
         for B in crit["B"].values:
             for mu in crit["mu"].values:
-                c, h = crit.sel(mu=mu, B=B), heights.sel(mu=mu, B=B)
-                f = {k: float(c[k]) for k in (
-                    "S_c_transition_over_d", "S_c_transition_lo_over_d",
-                    "S_c_transition_hi_over_d", "S_c_transition_bound_over_d", "S_c_over_d",
-                    "S_c_over_d_boot_lo", "S_c_over_d_boot_hi", "S_c_bound_over_d",
-                    "theory_S_c_over_d", "beta_he")}
-                tb, fb = str(c["S_c_transition_bound"].values), str(c["S_c_bound"].values)
-                tr = (f["S_c_transition_over_d"], f["S_c_transition_lo_over_d"],
-                      f["S_c_transition_hi_over_d"], tb, f["S_c_transition_bound_over_d"])
-                app = _estimate_cell(f["S_c_over_d"], f["S_c_over_d_boot_lo"],
-                                     f["S_c_over_d_boot_hi"], fb, f["S_c_bound_over_d"])
-                n_ok = int((h["status"].values == "ok").sum())
+                c = crit.sel(mu=mu, B=B)
+                r = _row(c, heights.sel(mu=mu, B=B))
                 rows.append(
-                    f"| {rho:g} | {B:.3g} | {B / rho:.2g} | {1 / f['beta_he']:.3g} | {mu:g} | "
-                    f"{float(c['alpha']):.1f} | {_estimate_cell(*tr)} | {app} | "
-                    f"{f['theory_S_c_over_d']:.2f} ({str(c['theory_branch'].values)}) | "
-                    f"{_versus_theory(*tr, f['theory_S_c_over_d'])} | {n_ok} |")
+                    f"| {rho:g} | {B:.3g} | {B / rho:.2g} | {1 / float(c['beta_he']):.3g} | "
+                    f"{mu:g} | {r['alpha']:.1f} | {r['tr']} | {r['app']} | "
+                    f"{r['theory_cell']} | {_versus_theory(*r['transition'], r['theory'])} | "
+                    f"{r['n_ok']} |")
     return "\n".join(rows) + "\n"

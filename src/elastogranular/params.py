@@ -87,7 +87,6 @@ def bending_coefficient(E_l: float, h: float) -> float:
 
 PAPER = "paper (simulations, LAMMPS paragraph)"
 PAPER_EXP = "paper (experiments: the mold and column)"
-AUTHORS = "authors' public input (LAMMPSStructures 1d/ColumnWithLoops, Feb 2021)"
 
 
 def _authors(key: str) -> str:

@@ -287,12 +287,9 @@ def plan_round(cfg: dict, points: list[dict], round_k: int, name: str = "main"
     """The runs of study ``name`` (main or one of REFINED_SIDE) in refinement round
     ``round_k`` at ``points`` (mu, B, seed, S_i): planned and checked like its start grid's
     (round 0), with the same blocks and folder."""
-    if name == "main":
-        b, folder = main_blocks(cfg), ""
-    else:
-        b, folder = _blocks(cfg, study_blocks(cfg)[name]), STUDIES[name].prefix
+    b = main_blocks(cfg) if name == "main" else _blocks(cfg, study_blocks(cfg)[name])
     return [_run(cfg, name, "column", {k: pt[k] for k in params.SWEEP_KEYS}, b,
-                 f"{folder}runs/{b['preset']}", round=round_k) for pt in points]
+                 f"{STUDIES[name].prefix}runs/{b['preset']}", round=round_k) for pt in points]
 
 
 def refine_round(cfg: dict, runs: list[dict], results: dict[str, dict], round_k: int,
