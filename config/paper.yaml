@@ -36,7 +36,13 @@ scene:                     # the authors' input (LAMMPSStructures 1d/ColumnWithL
                            # friction but vanished at once, while this lift moves it at
                            # 0.2 m/s, where wall friction would drag the column up with it
 
-numerics: {}               # the preset's
+numerics:                  # the preset's, and one knob for the light grains:
+  max_overlap: 3.0e-4      # [d] grains no stiffer than the glass runs' under their own weight:
+                           # E_g x 0.029 at 70 kg/m3 (dt 4.2e-6 s, not 7.0e-7 s: 6x fewer steps),
+                           # E_g x 1 at 2500 kg/m3 (glass at 1 GPa already overlaps 3.08e-4 d).
+                           # Scaling E_g with rho_g leaves the grains' own mechanics unchanged
+                           # (tests/test_physics.py); what differs is only the grain-bead
+                           # contact, stiffer relative to the load here than in the glass runs
 
 run:
   ranks: 1                 # MPI ranks per run [1]
