@@ -38,8 +38,8 @@ scene:                     # the authors' input (LAMMPSStructures 1d/ColumnWithL
 
 numerics:                  # the preset's, and one knob for the light grains:
   max_overlap: 3.0e-4      # [d] grains no stiffer than the glass runs' under their own weight:
-                           # E_g x 0.029 at 70 kg/m3 (dt 4.2e-6 s, not 7.0e-7 s: 6x fewer steps),
-                           # E_g x 1 at 2500 kg/m3 (glass at 1 GPa already overlaps 3.08e-4 d).
+                           # E_g x 0.029 at 70 kg/m3 (dt 4.1e-6 s, not 7.0e-7 s: 6x fewer steps);
+                           # glass at 1 GPa already overlaps 3.08e-4 d (the sweep sets 0).
                            # Scaling E_g with rho_g leaves the grains' own mechanics unchanged
                            # (tests/test_physics.py); what differs is only the grain-bead
                            # contact, stiffer relative to the load here than in the glass runs
@@ -80,7 +80,8 @@ scenes:                    # the paper's other scenes in the same regime
     seeds: [1, 2, 3]       # [1]
     scene:
       rho_g: 2500.0        # glass [kg/m3]; every other value is the authors' (scene: above)
-    numerics: {}
+    numerics:
+      max_overlap: 0.0     # glass at 1 GPa already overlaps 3.08e-4 d: not softened
   rigid_rings:             # rigid rings (Fig. 2c squares): do they stand above strings?
     mu: [0.05, 0.15, 0.25, 0.35, 0.45, 0.55]   # [1]
     S_i: [1.0, 1.5, 2.0, 2.5, 3.0, 4.0]        # [d]

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from elastogranular import collect, config, params, probes, ring_theory, runner, timestep
+from elastogranular import collect, config, params, probes, record, ring_theory, runner, timestep
 from elastogranular.scene import build_column, build_loops
 
 pytestmark = pytest.mark.lammps
@@ -31,6 +31,40 @@ def test_hertz_force_overlap_law(tmp_path):
     s = params.validate({"E_g_scale": 0.01})
     assert probes.hertz_force(s, 1e-5, tmp_path) == pytest.approx(
         0.01 * probes.hertz_force(p, 1e-5, tmp_path), rel=1e-6)
+
+
+def test_grains_move_alike_when_their_modulus_scales_with_their_density(tmp_path):
+    """max_overlap's premise (config/paper.yaml): with E_g scaled like rho_g, every force
+    on a grain (gravity, Hertz, damping at fixed e, friction, the rolling spring) scales
+    like its mass, so light softened grains retrace glass grains. Only a dimensional
+    damping breaks it: gamma_r, switched off here and measured as the control."""
+    base = {"mu": 0.3, "seed": 1, "H_i": 0.1, "R_mold": 0.015, "gamma_r": 0.0,
+            "t_pour_max": 0.12, "ke_rest": 0.0}
+    glass = params.validate({**base, "rho_g": 2500.0})
+    light = params.validate({**base, "rho_g": 70.0, "E_g_scale": 70.0 / 2500.0})
+    stiff = params.validate({**base, "rho_g": 70.0})
+    grain = ("grain_rayleigh", "hertz_grain_grain", "rolling_spring")  # (no loops here)
+    crit = {k: timestep.choose(build_column(p))["critical_steps"] for k, p in
+            {"glass": glass, "light": light, "stiff": stiff}.items()}
+    for e in grain:
+        assert crit["light"][e] == pytest.approx(crit["glass"][e], rel=1e-9), e
+    dt = {k: 0.5 * min(c[e] for e in grain) for k, c in crit.items()}
+    assert dt["stiff"] < 0.2 * dt["glass"]  # the unsoftened light grains: 6x the steps
+
+    def pour(p, name):
+        path = runner.run_scene({**p, "dt": dt["stiff"]}, tmp_path / name, "pour",
+                                progress=lambda s: None)
+        return record.read(path)["final_position"].values
+
+    x = {"glass": pour(glass, "glass"), "light": pour(light, "light"),
+         "stiff": pour(stiff, "stiff")}
+    d = glass["d"]
+    assert x["light"].shape == x["glass"].shape and len(x["glass"]) >= 5
+    assert np.abs(x["light"] - x["glass"]).max() < 1e-3 * d  # 2e-5 d measured: rounding
+    # controls: the unsoftened light grains and glass with the paper's gamma_r move apart
+    assert x["stiff"].shape != x["glass"].shape or np.abs(x["stiff"] - x["glass"]).max() > 1e-2 * d
+    damped = pour({**glass, "gamma_r": 1.0}, "damped")
+    assert np.abs(damped - x["glass"]).max() > 1e-4 * d
 
 
 def ring(tmp_path, name, **kw):

@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from elastogranular import config, params, study, theory
+from elastogranular import config, params, scene, study, theory, timestep
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -238,6 +238,39 @@ def test_paper_config_is_the_authors_input_and_a_beta_he_sweep_across_both_branc
     assert set(th_a["branch"]) == {"bending"} and 45 < 1 / th_a["beta_he"] < 55
     assert study.refined_studies(cfg, plan) == ["main", "beta_he_sweep"]
     assert not {r["path"] for r in main} & {r["path"] for r in sweep}
+    # the light grains are no stiffer than glass under their own weight; glass is unsoftened
+    def overlap(q):  # Hertz overlap / d under the weight of a stack of H_i/d grains
+        E_star = q["E_g"] * q["E_g_scale"] / (2 * (1 - q["nu_g"] ** 2))
+        F = params.column_weight_force(q)
+        return (3 * F / (4 * E_star * np.sqrt(q["d"] / 4))) ** (2 / 3) / q["d"]
+
+    assert ps["E_g_scale"] == 1.0 and overlap(ps) == pytest.approx(3.08e-4, rel=0.01)
+    assert p["E_g_scale"] < 0.03 and overlap(p) == pytest.approx(p["max_overlap"], rel=1e-9)
+    dt_light = timestep.choose(scene.build_column(p))["dt"]
+    dt_glass = timestep.choose(scene.build_column(ps))["dt"]
+    assert dt_light == pytest.approx(dt_glass, rel=0.05)
+
+
+def test_paper_first_pass_runs_are_the_full_studys_own():
+    """config/paper_first_lines.yaml runs three mu lines of the paper study: its runs,
+    pours and refinement rounds are the full study's (same folders), so the full study
+    reuses every one of them."""
+    full, first = merged("paper.yaml"), merged("paper.yaml", "paper_first_lines.yaml")
+    pf, p1 = study.plan(full), study.plan(first)
+    lines = set(first["grid"]["mu"])
+    assert len(lines) == 3 and lines < set(full["grid"]["mu"])
+    assert {r["path"] for r in p1["main"]} == {r["path"] for r in pf["main"]
+                                               if r["mu"] in lines}
+    assert {r["pour"] for r in p1["main"]} <= {r["pour"] for r in pf["main"]}
+
+    def outcomes(rs):  # every column stands below 1.2 d
+        return {r["path"]: {"ratio": 0.95 if r["S_i"] < 1.2 else 0.5, "status": "ok"}
+                for r in rs}
+
+    nxt_full = study.refine_round(full, pf["main"], outcomes(pf["main"]), 0)["next"]
+    nxt_first = study.refine_round(first, p1["main"], outcomes(p1["main"]), 0)["next"]
+    assert {r["path"] for r in nxt_first} == {r["path"] for r in nxt_full
+                                              if r["mu"] in lines}
 
 
 def test_a_refined_side_study_plans_its_rounds_in_its_own_folder_with_its_scene():
