@@ -3,9 +3,9 @@
 # bending branch of the theory to the friction branch. Units: SI, except S_i in units of d.
 #   snakemake --cores 2 --configfile config/paper.yaml                  the authors' regime
 #   snakemake --cores 2 beta_he_sweep --configfile config/paper.yaml    + the sweep and map
-# Cost (README, "The paper's regime"; benchmarks/paper_cost.py): about 63 core-hours, 31 h on
-# 2 cores, measured per column and extrapolated; a cluster profile is in
-# workflow/profiles/slurm. Snakemake deep-merges this file over config/config.yaml, so
+# Cost (README, "The paper's regime"; benchmarks/paper_cost.py): at most about 32 core-hours, 16 h
+# on 2 cores, measured per column and extrapolated; a cluster profile is in
+# workflow/profiles/slurm; config/paper_first_lines.yaml runs three of its mu lines. Snakemake deep-merges this file over config/config.yaml, so
 # every block the default config switches on is set here too.
 
 results_dir: results/paper # output folder
