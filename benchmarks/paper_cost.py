@@ -7,7 +7,9 @@ takes how many start runs and pours each group has, and bounds the refinement by
 per chain and round (refine.max_rounds; a chain that converges or is censored earlier
 costs less). Prints, per group, the measured CPU seconds a column (mean, range, how many
 runs) and dt, and the study's estimated core-hours and its wall time on 2 cores, against
-the 90-minute target. Writes results/benchmarks/paper_cost.json.
+the 90-minute target; and, computed, the timestep at the paper's K_r and without the
+grains' softening (max_overlap), and the rolling damping ratio with and without it.
+Writes results/benchmarks/paper_cost.json.
 
     python benchmarks/paper_cost.py [--results results/paper] [--also DIR ...]
 """
@@ -41,6 +43,15 @@ def dt_at(p: dict, **change) -> tuple[float, str]:
     return ch["dt"], ch["limited_by"]
 
 
+def rolling_damping_ratio(p: dict) -> float:
+    """gamma_r R* / (2 sqrt(K_r I*)) of a grain pair's rolling spring (timestep.py's
+    omega^2 = K_r R*^2 / I*): gamma_r is dimensional, so it damps light grains more."""
+    _, _, K_r = scene.grain_stiffness(p)
+    m = p["rho_g"] * math.pi / 6 * p["d"] ** 3
+    I_red = 0.5 * (0.4 * m * (p["d"] / 2) ** 2)
+    return p["gamma_r"] * (p["d"] / 4) / (2 * math.sqrt(K_r * I_red))
+
+
 def _stats(cpu: list[float]) -> dict:
     """Mean, min and max of CPU seconds (None each when nothing was measured)."""
     a = np.array(cpu)
@@ -61,12 +72,17 @@ def main() -> int:
     rounds = int(cfg["refine"]["max_rounds"])
     groups: dict[tuple, dict] = {}
     pours: dict[str, float] = {}  # pour -> rho_g (a pour serves every B of its density)
+    p_of: dict[tuple, dict] = {}  # a group's resolved parameters (its first run's)
     for name in STUDIES:
         for r in plan[name]:
             p = config.resolve(r["blocks"], {k: r[k] for k in ("mu", "B", "S_i", "seed")})
             g = groups.setdefault((name, p["rho_g"], r["B"]), {
                 "runs": 0, "chains": set(), "cpu": [],
-                "dt": dt_at(p), "dt_paper_k_r": dt_at(p, k_r_ratio=0.1)})
+                "dt": dt_at(p), "dt_paper_k_r": dt_at(p, k_r_ratio=0.1),
+                "dt_unsoftened": dt_at(p, E_g_scale=1.0),
+                "zeta_r": (rolling_damping_ratio(p),
+                           rolling_damping_ratio({**p, "E_g_scale": 1.0}))})
+            p_of.setdefault((name, p["rho_g"], r["B"]), p)
             g["runs"] += 1
             g["chains"].add((r["mu"], r["seed"]))
             pours[r["pour"]] = p["rho_g"]
@@ -98,6 +114,10 @@ def main() -> int:
                      **{f"cpu_s_{k}": v for k, v in st.items()},
                      "dt": dt, "dt_limited_by": g["dt"][1], "dt_with_paper_k_r": dt1,
                      "dt_with_paper_k_r_limited_by": g["dt_paper_k_r"][1],
+                     "E_g_scale": p_of[(name, rho, B)]["E_g_scale"],
+                     "dt_unsoftened": g["dt_unsoftened"][0],
+                     "rolling_damping_ratio": g["zeta_r"][0],
+                     "rolling_damping_ratio_unsoftened": g["zeta_r"][1],
                      "n_start_runs": g["runs"], "n_refine_runs_max": n_refine,
                      "est_core_hours": est / 3600 if math.isfinite(est) else None})
     for rho, cpu in sorted(pour_cpu.items()):
@@ -117,6 +137,14 @@ def main() -> int:
         (dt, by), (dt1, by1) = g["dt"], g["dt_paper_k_r"]
         print(f"  {name:14s} rho_g {rho:6g} B {B:8.3g}: {dt:.3g} s ({by}) against "
               f"{dt1:.3g} s ({by1}): {dt1 / dt:.2f}x fewer steps")
+    print("the grains' softening (max_overlap) and what it changes (computed):")
+    for (name, rho, B), g in sorted(groups.items()):
+        dt, dt0 = g["dt"][0], g["dt_unsoftened"][0]
+        z, z0 = g["zeta_r"]
+        print(f"  {name:14s} rho_g {rho:6g} B {B:8.3g}: E_g x "
+              f"{p_of[(name, rho, B)]['E_g_scale']:.3g}; dt {dt:.3g} s against {dt0:.3g} s "
+              f"unsoftened ({dt / dt0:.2f}x fewer steps); rolling damping ratio {z:.2g} "
+              f"against {z0:.2g}")
     note = "" if known else " (groups not yet run are left out: a lower bound)"
     for what, t in (("estimated", total_s),
                     ("at the paper's K_r, scaled by the step counts", total_paper_k_r_s)):

@@ -3,10 +3,11 @@
 # bending branch of the theory to the friction branch. Units: SI, except S_i in units of d.
 #   snakemake --cores 2 --configfile config/paper.yaml                  the authors' regime
 #   snakemake --cores 2 beta_he_sweep --configfile config/paper.yaml    + the sweep and map
-# Cost (README, "The paper's regime"; benchmarks/paper_cost.py): at most about 32 core-hours, 16 h
-# on 2 cores, measured per column and extrapolated; a cluster profile is in
-# workflow/profiles/slurm; config/paper_first_lines.yaml runs three of its mu lines. Snakemake deep-merges this file over config/config.yaml, so
-# every block the default config switches on is set here too.
+# Cost (README, "The paper's regime"; benchmarks/paper_cost.py): at most about 32
+# core-hours, 16 h on 2 cores, measured per column and extrapolated; a cluster profile is
+# in workflow/profiles/slurm, and config/paper_first_lines.yaml runs three of its mu lines.
+# Snakemake deep-merges this file over config/config.yaml, so every block the default
+# config switches on is set here too.
 
 results_dir: results/paper # output folder
 preset: standard           # the numerics the accuracy study kept (README, What accuracy costs)
@@ -38,7 +39,8 @@ scene:                     # the authors' input (LAMMPSStructures 1d/ColumnWithL
 
 numerics:                  # the preset's, and one knob for the light grains:
   max_overlap: 3.0e-4      # [d] grains no stiffer than the glass runs' under their own weight:
-                           # E_g x 0.029 at 70 kg/m3 (dt 4.1e-6 s, not 7.0e-7 s: 6x fewer steps);
+                           # E_g x 0.029 at 70 kg/m3 (dt 4.1e-6 s, not 7.0e-7 s: 5.9x fewer steps,
+                           # benchmarks/paper_cost.py);
                            # glass at 1 GPa already overlaps 3.08e-4 d (the sweep sets 0).
                            # Scaling E_g with rho_g leaves the grains' own mechanics unchanged
                            # (tests/test_physics.py); what differs is only the grain-bead

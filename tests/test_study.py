@@ -251,6 +251,12 @@ def test_paper_config_is_the_authors_input_and_a_beta_he_sweep_across_both_branc
     assert dt_light == pytest.approx(dt_glass, rel=0.05)
 
 
+def _stand_below(runs, S=1.2):
+    """Outcomes of ``runs`` where every column stands below S [d] and falls above."""
+    return {r["path"]: {"ratio": 0.95 if r["S_i"] < S else 0.5, "status": "ok"}
+            for r in runs}
+
+
 def test_paper_first_pass_runs_are_the_full_studys_own():
     """config/paper_first_lines.yaml runs three mu lines of the paper study: its runs,
     pours and refinement rounds are the full study's (same folders), so the full study
@@ -263,12 +269,8 @@ def test_paper_first_pass_runs_are_the_full_studys_own():
                                                if r["mu"] in lines}
     assert {r["pour"] for r in p1["main"]} <= {r["pour"] for r in pf["main"]}
 
-    def outcomes(rs):  # every column stands below 1.2 d
-        return {r["path"]: {"ratio": 0.95 if r["S_i"] < 1.2 else 0.5, "status": "ok"}
-                for r in rs}
-
-    nxt_full = study.refine_round(full, pf["main"], outcomes(pf["main"]), 0)["next"]
-    nxt_first = study.refine_round(first, p1["main"], outcomes(p1["main"]), 0)["next"]
+    nxt_full = study.refine_round(full, pf["main"], _stand_below(pf["main"]), 0)["next"]
+    nxt_first = study.refine_round(first, p1["main"], _stand_below(p1["main"]), 0)["next"]
     assert {r["path"] for r in nxt_first} == {r["path"] for r in nxt_full
                                               if r["mu"] in lines}
 
@@ -278,18 +280,14 @@ def test_a_refined_side_study_plans_its_rounds_in_its_own_folder_with_its_scene(
     runs = study.plan_study(cfg, "beta_he_sweep")
     assert {r["round"] for r in runs} == {0}
     # every column stands below 1.2 d: each chain's bracket is [1.0, 1.5] d
-    def outcomes(rs):
-        return {r["path"]: {"ratio": 0.95 if r["S_i"] < 1.2 else 0.5, "status": "ok"}
-                for r in rs}
-
-    st = study.refine_round(cfg, runs, outcomes(runs), 0, "beta_he_sweep")
+    st = study.refine_round(cfg, runs, _stand_below(runs), 0, "beta_he_sweep")
     assert len(st["next"]) == len(st["chains"]) == 6 * 3 * 3
     assert {r["S_i"] for r in st["next"]} == {1.25} and {r["round"] for r in st["next"]} == {1}
     assert all(r["path"].startswith("beta_he_sweep/runs/standard/") for r in st["next"])
     assert {_resolved(r)["rho_g"] for r in st["next"]} == {2500.0}
     # the main study's rounds stay in its own folder, at its own density
     main = study.plan_study(cfg, "main")
-    st_main = study.refine_round(cfg, main, outcomes(main), 0)
+    st_main = study.refine_round(cfg, main, _stand_below(main), 0)
     assert all(r["path"].startswith("runs/standard/") for r in st_main["next"])
     assert {_resolved(r)["rho_g"] for r in st_main["next"]} == {70.0}
     # without a refine: block neither is refined
