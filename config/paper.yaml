@@ -5,7 +5,9 @@
 #   snakemake --cores 2 beta_he_sweep --configfile config/paper.yaml    + the sweep and map
 # Cost (README, "The paper's regime"; benchmarks/paper_cost.py): at most about 32
 # core-hours, 16 h on 2 cores, measured per column and extrapolated; a cluster profile is
-# in workflow/profiles/slurm, and config/paper_first_lines.yaml runs three of its mu lines.
+# in workflow/profiles/slurm. It also runs in passes, a session each:
+# config/paper_first_lines.yaml and paper_second_lines.yaml run three of its mu lines
+# each, config/paper_passes.yaml merges them (README, "The authors' regime in passes").
 # Snakemake deep-merges this file over config/config.yaml, so every block the default
 # config switches on is set here too.
 
@@ -86,7 +88,9 @@ scenes:                    # the paper's other scenes in the same regime
       max_overlap: 0.0     # glass at 1 GPa already overlaps 3.08e-4 d: not softened
   rigid_rings:             # rigid rings (Fig. 2c squares): do they stand above strings?
     mu: [0.05, 0.15, 0.25, 0.35, 0.45, 0.55]   # [1]
-    S_i: [1.0, 1.5, 2.0, 2.5, 3.0, 4.0]        # [d]
+    S_i: [0.5, 1.0, 1.5, 2.0, 2.5, 3.0]        # [d] the strings' start grid and 3 d: the
+                           # same pours at the same spacings, so rings and strings pair
+    refine: true           # refined as the strings (refine: above), to resolve the pair
     seeds: [1, 2, 3]       # [1]
     scene: {}
     numerics: {}

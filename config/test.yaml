@@ -50,7 +50,8 @@ figures:
 scenes:                    # tiny side studies (each its own target)
   rigid_rings:
     mu: [0.5]              # [1]
-    S_i: [1.5, 3.0]        # [d]
+    S_i: [1.0, 3.0]        # [d]: refined between (the main grid stands at 1 d)
+    refine: true           # bisected like the main study
     seeds: [1]             # [1]
     scene: {}
     numerics: {}

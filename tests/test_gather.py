@@ -1,5 +1,7 @@
 """Gather: records in, coordinates from each record's own parameters; then the fit."""
 
+import json
+
 import numpy as np
 import pytest
 import xarray as xr
@@ -143,6 +145,13 @@ def test_rigid_rings_are_gathered_at_infinite_B(tmp_path):
                          scene="rigid_rings") for S in (1.0, 2.0)]
     ds = gather.gather(paths)
     assert ds["B"].values.tolist() == [np.inf]
+    # refined: their chains carry no B (the scene does not sweep it) and land at B = inf
+    state = {"runs": [{"run_id": f"r{S}", "round": k} for k, S in enumerate((1.0, 2.0))],
+             "chains": [{"mu": 0.3, "B": None, "seed": 1, "end": "converged"}],
+             "tolerance": 0.15, "max_rounds": 2, "round": 1}
+    ds = gather.gather(paths, refine_state=state)
+    assert ds["chain_end"].sel(mu=0.3, B=np.inf, seed=1).item() == "converged"
+    assert ds["round"].sel(mu=0.3, B=np.inf, S_i=2.0, seed=1).item() == 1
 
 
 def test_two_records_of_one_point_are_an_error(tmp_path):
@@ -150,6 +159,48 @@ def test_two_records_of_one_point_are_an_error(tmp_path):
     b = fake_record(tmp_path / "b" / "record.nc", 0.3, 0.166, 1.0, 1, 0.8)
     with pytest.raises(ValueError, match="two records at"):
         gather.gather([a, b])
+
+
+def _pass(tmp_path, name, mus, spacings=(1.0, 2.0), skip=()):
+    paths = [fake_record(tmp_path / name / params.run_id(mu, 0.1, S, seed) / "record.nc",
+                         mu, 0.1, S, seed, 1.0 - 0.3 * S + 0.2 * mu + 0.01 * seed)
+             for mu in mus for S in spacings for seed in (1, 2) if (mu, S, seed) not in skip]
+    return paths
+
+
+def test_passes_merge_into_what_one_gather_of_all_their_runs_gives(tmp_path):
+    a = _pass(tmp_path, "a", (0.2, 0.6), skip={(0.6, 2.0, 2)})
+    b = _pass(tmp_path, "b", (0.4,), spacings=(1.0, 1.5, 2.0))
+    whole = gather.gather(a + b)
+    m = gather.merge([gather.gather(a), gather.gather(b)], ["a.nc", "b.nc"])
+    assert dict(m.sizes) == dict(whole.sizes) == {"mu": 3, "B": 1, "S_i": 3, "seed": 2}
+    for v in whole.data_vars:
+        x, y = whole[v].values, m[v].values
+        assert (np.array_equal(x, y, equal_nan=True) if x.dtype.kind == "f"
+                else (x == y).all()), v
+    assert m["status"].sel(mu=0.6, B=0.1, S_i=2.0, seed=2).item() == "not run"
+    assert m["status"].sel(mu=0.2, B=0.1, S_i=1.5, seed=1).item() == "not run"
+    assert m["round"].sel(mu=0.2, B=0.1, S_i=1.5, seed=1).item() == -1
+    assert m["S_i_m"].values.tolist() == whole["S_i_m"].values.tolist()
+    assert m.attrs["n_runs"] == whole.attrs["n_runs"] == len(a) + len(b)
+    assert [p["source"] for p in json.loads(m.attrs["passes"])] == ["a.nc", "b.nc"]
+    # and the fit of the merge is the fit of the whole
+    fa, fw = (gather.fit_all(x, min_points=2, n_boot=20) for x in (m, whole))
+    np.testing.assert_array_equal(fa["S_c_over_d"].values, fw["S_c_over_d"].values)
+    out = tmp_path / "merged.nc"
+    gather.write_netcdf(m, out)
+    assert xr.load_dataset(out)["status"].sel(mu=0.6, B=0.1, S_i=2.0, seed=2).item() == (
+        "not run")
+
+
+def test_passes_of_other_studies_or_overlapping_runs_do_not_merge(tmp_path):
+    a = gather.gather(_pass(tmp_path, "a", (0.2,)))
+    with pytest.raises(ValueError, match="two passes ran the grid point"):
+        gather.merge([a, gather.gather(_pass(tmp_path, "b", (0.2, 0.4)))], ["a", "b"])
+    other = a.copy()
+    other.attrs = {**a.attrs, "geometry_rho_g": 70.0}
+    with pytest.raises(ValueError, match="another study.*geometry_rho_g"):
+        gather.merge([a, other], ["a", "c"])
 
 
 def test_versus_theory_states_a_bound_as_what_it_implies():

@@ -236,7 +236,7 @@ def test_paper_config_is_the_authors_input_and_a_beta_he_sweep_across_both_branc
     th_a = theory.critical_spacing(np.array(mus), B_authors, p["rho_g"], p["g"], p["H_i"],
                                    p["R_mold"], p["h"])
     assert set(th_a["branch"]) == {"bending"} and 45 < 1 / th_a["beta_he"] < 55
-    assert study.refined_studies(cfg, plan) == ["main", "beta_he_sweep"]
+    assert study.refined_studies(cfg, plan) == ["main", "rigid_rings", "beta_he_sweep"]
     assert not {r["path"] for r in main} & {r["path"] for r in sweep}
     # the light grains are no stiffer than glass under their own weight; glass is unsoftened
     def overlap(q):  # Hertz overlap / d under the weight of a stack of H_i/d grains
@@ -257,22 +257,88 @@ def _stand_below(runs, S=1.2):
             for r in runs}
 
 
-def test_paper_first_pass_runs_are_the_full_studys_own():
-    """config/paper_first_lines.yaml runs three mu lines of the paper study: its runs,
-    pours and refinement rounds are the full study's (same folders), so the full study
-    reuses every one of them."""
-    full, first = merged("paper.yaml"), merged("paper.yaml", "paper_first_lines.yaml")
-    pf, p1 = study.plan(full), study.plan(first)
-    lines = set(first["grid"]["mu"])
-    assert len(lines) == 3 and lines < set(full["grid"]["mu"])
-    assert {r["path"] for r in p1["main"]} == {r["path"] for r in pf["main"]
-                                               if r["mu"] in lines}
-    assert {r["pour"] for r in p1["main"]} <= {r["pour"] for r in pf["main"]}
-
+def test_paper_passes_split_the_full_studys_runs_and_merge_back():
+    """config/passes/first_lines.yaml and second_lines.yaml run the paper study's mu lines
+    in two passes: together their runs, pours and refinement rounds are the full study's
+    (same folders below their results folders, none twice), and config/paper_passes.yaml
+    merges exactly these two passes."""
+    full = merged("paper.yaml")
+    pf = study.plan(full)
+    names = ("passes/first_lines.yaml", "passes/second_lines.yaml")
+    cfgs = [merged("paper.yaml", n) for n in names]
+    lines = [set(c["grid"]["mu"]) for c in cfgs]
+    assert lines[0].isdisjoint(lines[1]) and lines[0] | lines[1] == set(full["grid"]["mu"])
+    paths, nxt = [], []
+    for cfg in cfgs:
+        p = study.plan(cfg)
+        paths += [r["path"] for r in p["main"]]
+        assert {r["pour"] for r in p["main"]} <= {r["pour"] for r in pf["main"]}
+        nxt += [r["path"] for r in study.refine_round(cfg, p["main"], _stand_below(p["main"]),
+                                                      0)["next"]]
+    assert sorted(paths) == sorted(r["path"] for r in pf["main"])
     nxt_full = study.refine_round(full, pf["main"], _stand_below(pf["main"]), 0)["next"]
-    nxt_first = study.refine_round(first, p1["main"], _stand_below(p1["main"]), 0)["next"]
-    assert {r["path"] for r in nxt_first} == {r["path"] for r in nxt_full
-                                              if r["mu"] in lines}
+    assert sorted(nxt) == sorted(r["path"] for r in nxt_full)
+
+    merge = merged("paper.yaml", "paper_passes.yaml")
+    merge = {k: v for k, v in merge.items() if v is not None}  # as common.smk drops nulls
+    dirs = [c["results_dir"] for c in cfgs]
+    assert len(set(dirs + [merge["results_dir"]])) == 3
+    assert study.passes(merge, study.plan(merge)) == {
+        "main": [f"{d}/heights.nc" for d in dirs]}
+
+
+@pytest.mark.parametrize("name, glob, n", [("beta_he_sweep", "sweep_*", 6),
+                                            ("rigid_rings", "rigid_*", 2)])
+def test_the_side_passes_run_every_line_of_their_study_once(name, glob, n):
+    """config/passes/sweep_*.yaml split the beta_he sweep into six passes, rigid_*.yaml
+    the rigid rings into two, of three (mu, B) lines each: together their start runs are
+    the full study's, each pass in a folder of its own, none twice."""
+    full = study.plan_study(merged("paper.yaml"), name)
+    files = sorted((ROOT / "config/passes").glob(f"{glob}.yaml"))
+    assert len(files) == n
+    paths, dirs = [], set()
+    for f in files:
+        cfg = merged("paper.yaml", f"passes/{f.name}")
+        runs = study.plan_study(cfg, name)
+        assert len({(r["mu"], r["B"]) for r in runs}) == 3
+        assert {r["round"] for r in runs} == {0}  # refined
+        paths += [r["path"] for r in runs]
+        dirs.add(cfg["results_dir"])
+        assert cfg["results_dir"] == f"results/paper/passes/{f.stem}"
+    assert sorted(paths) == sorted(r["path"] for r in full) and len(dirs) == n
+
+
+def test_rigid_rings_are_refined_only_when_their_block_asks():
+    cfg = merged("paper.yaml")
+    cfg["scenes"]["rigid_rings"]["refine"] = False
+    assert "rigid_rings" not in study.refined_studies(cfg, study.plan(cfg))
+    cfg["scenes"]["rigid_rings"]["refine"] = True
+    runs = study.plan(cfg)["rigid_rings"]
+    assert "rigid_rings" in study.refined_studies(cfg, study.plan(cfg))
+    assert {r["round"] for r in runs} == {0} and {r["B"] for r in runs} == {None}
+    st = study.refine_round(cfg, runs, _stand_below(runs, S=1.7), 0, "rigid_rings")
+    # every chain's start bracket [1.5, 2.0] d is bisected with rigid rings, in their folder
+    assert {r["S_i"] for r in runs} == {0.5, 1.0, 1.5, 2.0, 2.5, 3.0}
+    assert len(st["next"]) == 6 * 3 and {r["S_i"] for r in st["next"]} == {1.75}
+    assert {r["scene"] for r in st["next"]} == {"rigid_rings"}
+    assert all(r["path"].startswith("rigid_rings/runs/standard/") for r in st["next"])
+    del cfg["refine"]  # no refine block: a fixed grid, whatever the block says
+    assert "rigid_rings" not in study.refined_studies(cfg, study.plan(cfg))
+
+
+def test_passes_are_checked_before_anything_runs():
+    cfg = merged("paper.yaml", "paper_passes.yaml")
+    cfg = {k: v for k, v in cfg.items() if v is not None}
+    plan = study.plan(cfg)
+    for edit, match in (
+            (lambda c: c["passes"].update(pile=["x"]), "passes.pile: not a gathered study"),
+            (lambda c: c["passes"].update(main=[]), "passes.main: list at least one"),
+            (lambda c: c["passes"].update(main=[c["results_dir"] + "/"]), "own results_dir"),
+            (lambda c: c.update(snapshots={"mu": 0.25}), "snapshots: null with passes.main")):
+        bad = copy.deepcopy(cfg)
+        edit(bad)
+        with pytest.raises(params.ParameterError, match=match):
+            study.passes(bad, plan)
 
 
 def test_a_refined_side_study_plans_its_rounds_in_its_own_folder_with_its_scene():

@@ -214,8 +214,12 @@ def test_side_studies_run_from_config(study):
 
     with Image.open(res / "figures/lift_animation.gif") as gif:
         assert gif.n_frames > 5
+    # the rigid rings are refined (refine: true): rounds past the start grid, chain ended
+    rh = xr.open_dataset(res / "rigid_rings/heights.nc")
+    assert rh.attrs["refined"] == 1 and rh["chain_end"].item() != ""
+    assert set(rh["round"].values[rh["round"].values >= 0].tolist()) >= {0, 1}
     recs = list((res / "rigid_rings/runs/standard").glob("*/record.nc"))
-    assert len(recs) == 2
+    assert len(recs) == rh.attrs["n_runs"] > 2
     assert "rigid_rings" in xr.open_dataset(recs[0]).attrs["effects"]
     assert job_counts(smk(study, "-n", *targets, "--configfile", "study.yaml")) == {}
 
@@ -305,6 +309,28 @@ def test_paper_config_plans(tmp_path):
     jobs = job_counts(smk(tmp_path, "-n", "beta_he_sweep", "--configfile", "config/paper.yaml"))
     assert jobs["simulate"] == 6 * 5 * 3 + 6 * 3 + 3 * (6 * 5 * 3) + 6 * 3
     assert jobs["refine"] == 2 and jobs["s_c_map_table"] == 1 and jobs["figure_s_c_map"] == 1
+
+
+def test_paper_passes_merge_into_the_committed_study_without_a_run(tmp_path):
+    """config/paper_passes.yaml builds the paper study's heights, S_c and table from its
+    committed passes alone: no column runs, every mu line of each pass comes back with
+    the pass's own S_c, and the table is the committed one (the README's numbers)."""
+    shutil.copytree(ROOT / "config", tmp_path / "config")
+    shutil.copytree(ROOT / "results/paper/passes", tmp_path / "results/paper/passes")
+    args = ("--configfile", "config/paper.yaml", "config/paper_passes.yaml")
+    jobs = job_counts(smk(tmp_path, "-n", *args))
+    assert "simulate" not in jobs and "refine" not in jobs and jobs["gather"] == 1
+    smk(tmp_path, "--cores", "1", *args)
+    out = tmp_path / "results/paper"
+    merged = xr.load_dataset(out / "critical_spacing.nc")
+    cfg = yaml.safe_load((ROOT / "config/paper.yaml").read_text())
+    assert merged["mu"].values.tolist() == cfg["grid"]["mu"]
+    for d in sorted((ROOT / "results/paper/passes").iterdir()):
+        own = xr.load_dataset(d / "critical_spacing.nc")
+        for v in ("S_c_transition_over_d", "S_c_transition_lo_over_d", "S_c_over_d"):
+            np.testing.assert_array_equal(merged[v].sel(mu=own["mu"]).values, own[v].values)
+    assert (out / "critical_spacing_table.md").read_text() == (
+        ROOT / "results/paper/critical_spacing_table.md").read_text()
 
 
 @pytest.mark.parametrize(

@@ -89,6 +89,21 @@ def cmd_gather(a) -> int:
     return 0
 
 
+def cmd_merge(a) -> int:
+    import xarray as xr
+
+    from . import gather
+
+    try:
+        ds = gather.merge([xr.load_dataset(h) for h in a.heights], list(a.heights))
+    except ValueError as exc:
+        raise params.ParameterError(str(exc)) from None
+    gather.write_netcdf(ds, a.out)
+    print(f"merged {len(a.heights)} passes ({ds.attrs['n_runs_ok']}/{ds.attrs['n_runs']} ok "
+          f"runs) into {a.out}")
+    return 0
+
+
 def cmd_fit(a) -> int:
     import xarray as xr
 
@@ -175,7 +190,8 @@ def cmd_refine(a) -> int:
     Path(a.out).write_text(json.dumps(state, indent=1, sort_keys=True))
     for c in state["chains"]:
         who = f"{c['variant']} " if "variant" in c else ""
-        print(f"{who}mu={c['mu']:.3f} B={c['B']:.3g} seed={c['seed']}: {c['kind']} "
+        B = "rigid" if c["B"] is None else f"{c['B']:.3g}"
+        print(f"{who}mu={c['mu']:.3f} B={B} seed={c['seed']}: {c['kind']} "
               f"[{c['lo']:.3g}, {c['hi']:.3g}] d {c['end'] or 'next'}")
     print(f"round {a.round}: {len(runs)} runs so far, {len(state['next'])} next")
     return 0
@@ -379,6 +395,10 @@ def parser() -> argparse.ArgumentParser:
     g.add_argument("--refine", help="the last refinement round's state (JSON), if refined")
     g.add_argument("--out", required=True)
     g.set_defaults(func=cmd_gather)
+    mg = sub.add_parser("merge", help="several passes' heights.nc -> one heights.nc")
+    mg.add_argument("--heights", required=True, nargs="+", help="each pass's heights.nc")
+    mg.add_argument("--out", required=True)
+    mg.set_defaults(func=cmd_merge)
     f = sub.add_parser("fit", help="heights.nc -> critical_spacing.nc")
     f.add_argument("--heights", required=True)
     f.add_argument("--out", required=True)

@@ -103,8 +103,10 @@ def gather(record_paths: list[str | Path], cfg: dict | None = None,
         ends = np.full((len(coords["mu"]), len(coords["B"]), len(coords["seed"])), "",
                        dtype=object)
         for c in refine_state["chains"]:
+            # a rigid-ring chain has no B (its scene does not sweep it): gathered at B = inf
+            cB = np.inf if c["B"] is None else c["B"]
             i = (int(np.searchsorted(coords["mu"], c["mu"])),
-                 int(np.searchsorted(coords["B"], c["B"])),
+                 int(np.searchsorted(coords["B"], cB)),
                  int(np.searchsorted(coords["seed"], c["seed"])))
             ends[i] = c["end"]
         out["chain_end"] = (("mu", "B", "seed"), ends.astype(str),
@@ -115,6 +117,76 @@ def gather(record_paths: list[str | Path], cfg: dict | None = None,
     out["round"] = (dims, rounds, {"units": "1", "long_name": "refinement round the run came "
                                    "from (0: the start grid; -1: not run)"})
     out.attrs["refined"] = int(refine_state is not None)
+    return out
+
+
+# Fill of each non-float variable where a pass has no run (gather's own fills).
+_MERGE_FILL = {"status": "not run", "run_id": "", "chain_end": "", "round": -1}
+_MERGE_SAME = ("refine_tolerance_d", "refine_max_rounds", "refined")
+
+
+def merge(passes: list[xr.Dataset], sources: list[str]) -> xr.Dataset:
+    """Several passes' heights.nc (one study split into runs of its grid, e.g. a few mu
+    lines per session) -> one dataset, as if gathered at once.
+
+    The passes must be one physical study: the same geometry attributes and refinement
+    settings; a grid point run in two passes is an error (one would hide the other). Each
+    pass's provenance is kept in the ``passes`` attribute (JSON, with ``sources``)."""
+    if not passes or len(passes) != len(sources):
+        raise ValueError("merge: give one source name per pass, and at least one pass")
+    geo = {k: v for k, v in passes[0].attrs.items() if k.startswith("geometry_")}
+    for ds, src in zip(passes[1:], sources[1:], strict=True):
+        other = {k: v for k, v in ds.attrs.items() if k.startswith("geometry_")}
+        if other != geo:
+            diff = sorted(k for k in geo.keys() | other.keys() if geo.get(k) != other.get(k))
+            raise ValueError(f"merge: {src} is another study than {sources[0]}: "
+                             f"{', '.join(diff)} differ")
+        for k in _MERGE_SAME:
+            if ds.attrs.get(k) != passes[0].attrs.get(k):
+                raise ValueError(f"merge: {src} has {k} = {ds.attrs.get(k)}, "
+                                 f"{sources[0]} {passes[0].attrs.get(k)}")
+    dims = ("mu", "B", "S_i", "seed")
+    coords = {k: np.unique(np.concatenate([ds[k].values for ds in passes])) for k in dims}
+    full = [ds.reindex(coords, fill_value={**_MERGE_FILL, **{v: np.nan for v in ds.data_vars
+                                                             if v not in _MERGE_FILL}})
+            for ds in passes]
+    ran = [ds["run_id"].values != "" for ds in full]
+    both = np.sum(ran, axis=0) > 1
+    if both.any():
+        idx = tuple(int(i[0]) for i in np.nonzero(both))
+        where = {k: coords[k][i].item() for k, i in zip(dims, idx, strict=True)}
+        raise ValueError(f"merge: two passes ran the grid point {where}")
+    out = full[0].copy(deep=True)
+    for ds, mask in zip(full[1:], ran[1:], strict=True):
+        for v in out.data_vars:
+            if v == "chain_end":
+                take = ds[v].values != ""
+            else:
+                take = mask
+            out[v].values[take] = ds[v].values[take]
+    if "d" in {k.removeprefix("geometry_") for k in geo}:
+        out = out.assign_coords(S_i_m=("S_i", coords["S_i"] * geo["geometry_d"],
+                                       passes[0]["S_i_m"].attrs))
+    out.attrs = dict(passes[0].attrs)
+    out.attrs["n_runs"] = int((out["run_id"].values != "").sum())
+    out.attrs["n_runs_ok"] = int((out["status"].values == "ok").sum())
+    if "refine_rounds_run" in out.attrs:
+        out.attrs["refine_rounds_run"] = int(max(ds.attrs["refine_rounds_run"]
+                                                 for ds in passes))
+    # the runs' LAMMPS; the merging code's own version and commit (each pass's are in
+    # ``passes``)
+    out.attrs["lammps_version"] = ",".join(sorted(
+        {v for ds in passes for v in str(ds.attrs.get("lammps_version", "")).split(",") if v}))
+    out.attrs["package_version"] = __version__
+    out.attrs["config_hash"] = config_hash([ds.attrs.get("config_hash", "") for ds in passes])
+    out.attrs["passes"] = json.dumps([
+        {"source": src, **{k: ds.attrs.get(k, "") for k in (
+            "config_hash", "git_commit", "package_version", "lammps_version", "n_runs")},
+         "mu": ds["mu"].values.tolist(), "B": ds["B"].values.tolist()}
+        for ds, src in zip(passes, sources, strict=True)], default=int)
+    out.attrs["config"] = json.dumps([json.loads(ds.attrs.get("config", "{}"))
+                                      for ds in passes], sort_keys=True)
+    out.attrs.update({k: v for k, v in provenance.attrs().items() if k != "lammps_version"})
     return out
 
 

@@ -127,8 +127,10 @@ STUDIES: dict[str, Study] = {
                            ("s_c_map", "s_c_map_theory"), "beta_he_sweep/"),
 }
 SIDE_BLOCKS = ("rigid_rings", "pedestal", "pile", "ring_compression", "beta_he_sweep")
-# Side studies whose spacings are refined by the config's refine: block, like the main one.
-REFINED_SIDE = ("beta_he_sweep",)
+# Side studies whose spacings can be refined by the config's refine: block, like the main
+# one: the sweep always, the rigid rings with their block's refine: true.
+REFINED_SIDE = ("beta_he_sweep", "rigid_rings")
+OPT_IN_REFINED = ("rigid_rings",)
 TOP_BLOCKS = ("loop_bending", "animation", "accuracy_cost")  # top-level blocks
 
 # Figure -> input files (keyword of the figure module's render -> file below results/).
@@ -252,7 +254,7 @@ def plan_study(cfg: dict, name: str) -> list[dict]:
         sweeps = _sweep_rows(block, keys)
     except params.ParameterError as exc:
         raise params.ParameterError(f"{name}: {exc}") from None
-    extra = {"round": 0} if name in REFINED_SIDE else {}
+    extra = {"round": 0} if _side_refined(cfg, name) else {}
     return [_run(cfg, name, s.scene, r, b, f"{s.prefix}runs/{b['preset']}", **extra)
             for r in sweeps]
 
@@ -262,7 +264,15 @@ def refined_studies(cfg: dict, names) -> list[str]:
     REFINED_SIDE when the config has a refine: block; the accuracy study always."""
     on = refine_settings(cfg) is not None
     return [n for n in names
-            if n == "accuracy_cost" or (on and (n == "main" or n in REFINED_SIDE))]
+            if n == "accuracy_cost" or (on and (n == "main" or _side_refined(cfg, n)))]
+
+
+def _side_refined(cfg: dict, name: str) -> bool:
+    """A side study refined when the config refines (REFINED_SIDE; the opt-in ones with
+    their block's refine: true)."""
+    if name not in REFINED_SIDE or refine_settings(cfg) is None:
+        return False
+    return name not in OPT_IN_REFINED or bool(study_blocks(cfg)[name].get("refine"))
 
 
 def refine_settings(cfg: dict) -> dict | None:
@@ -288,7 +298,7 @@ def plan_round(cfg: dict, points: list[dict], round_k: int, name: str = "main"
     ``round_k`` at ``points`` (mu, B, seed, S_i): planned and checked like its start grid's
     (round 0), with the same blocks and folder."""
     b = main_blocks(cfg) if name == "main" else _blocks(cfg, study_blocks(cfg)[name])
-    return [_run(cfg, name, "column", {k: pt[k] for k in params.SWEEP_KEYS}, b,
+    return [_run(cfg, name, STUDIES[name].scene, {k: pt[k] for k in params.SWEEP_KEYS}, b,
                  f"{STUDIES[name].prefix}runs/{b['preset']}", round=round_k) for pt in points]
 
 
@@ -392,6 +402,32 @@ def plan(cfg: dict) -> dict[str, list[dict]]:
             raise params.ParameterError(f"{name}: runs collide after rounding the run id "
                                         f"(mu, S_i: 3 decimals; B: 4 significant digits): {dup}")
     _check_pedestal(cfg, out)
+    return out
+
+
+def passes(cfg: dict, studies) -> dict[str, list[str]]:
+    """Study -> the heights.nc of the passes its heights.nc merges (config ``passes``), for
+    a gathered study split into passes (each a results folder of its own, e.g. a few mu
+    lines per session). Such a study runs nothing itself: its heights.nc is the passes'
+    merge (gather.merge), then fitted and drawn as usual."""
+    out = {}
+    for name, dirs in (cfg.get("passes") or {}).items():
+        if name not in studies or STUDIES[name].collect != "gather":
+            ok = [s for s in studies if STUDIES[s].collect == "gather"]
+            raise params.ParameterError(f"passes.{name}: not a gathered study this config "
+                                        f"switches on (allowed: {', '.join(ok)})")
+        if not dirs:
+            raise params.ParameterError(f"passes.{name}: list at least one pass folder")
+        root = str(cfg["results_dir"]).rstrip("/")
+        for d in dirs:
+            if str(d).rstrip("/") == root:
+                raise params.ParameterError(f"passes.{name}: {d} is this study's own "
+                                            "results_dir; a pass writes to a folder of its own")
+        if name == "main" and cfg.get("snapshots"):
+            raise params.ParameterError("snapshots: draws the main study's runs, which a "
+                                        "study merged from passes does not have; set "
+                                        "snapshots: null with passes.main")
+        out[name] = [f"{str(d).rstrip('/')}/{STUDIES[name].outputs[0]}" for d in dirs]
     return out
 
 

@@ -8,7 +8,30 @@ for _study in STUDIES:
         continue
     _sfx = "" if _study == "main" else f"_{_study}"
     _out = result_files(eg_study.STUDIES[_study].outputs)
-    if _kind == "gather":
+    if _kind == "gather" and _study in PASSES:
+
+        rule:
+            name:
+                f"gather{_sfx}"
+            input:
+                PASSES[_study],
+            output:
+                _out[0],
+            log:
+                f"{RESULTS}/logs/gather{_sfx}/gather{_sfx}.log",
+            benchmark:
+                f"{RESULTS}/benchmarks/gather{_sfx}/gather{_sfx}.tsv"
+            localrule: True
+            threads: 1
+            resources:
+                mem_mb=1000,
+                runtime=10,
+            message:
+                f"merge the {_study} study's passes into {{output}}"
+            shell:
+                "elastogranular merge --heights {input} --out {output} > {log} 2>&1"
+
+    elif _kind == "gather":
 
         rule:
             name:
@@ -37,6 +60,8 @@ for _study in STUDIES:
             shell:
                 "elastogranular gather --records {input.records} {params.refine} "
                 "--config-json '{params.provenance}' --out {output} > {log} 2>&1"
+
+    if _kind == "gather":
 
         rule:
             name:

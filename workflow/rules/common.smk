@@ -18,6 +18,8 @@ validate(config, workflow.source_path("../schemas/config.schema.yaml"))
 RESULTS = config["results_dir"]
 try:
     PLAN = eg_study.plan(config)  # study -> its runs
+    # a study merged from passes -> their heights.nc
+    PASSES = eg_study.passes(config, PLAN)
 except eg_params.ParameterError as exc:
     raise WorkflowError(str(exc)) from None
 RUNS = eg_study.runs_table(PLAN)  # run folder (below RESULTS) -> run

@@ -9,6 +9,22 @@ properties:
     type: string
     default: results
     description: where the study's outputs go
+  passes:
+    type: object
+    additionalProperties: false
+    properties:
+      main:
+        type: array
+        items: {type: string}
+      rigid_rings:
+        type: array
+        items: {type: string}
+      beta_he_sweep:
+        type: array
+        items: {type: string}
+    description: a gathered study split into passes, each run with a results_dir of its own
+      (e.g. a few mu lines per session); this study then runs nothing, and merges the passes'
+      heights.nc (elastogranular merge) before fitting and drawing
   preset:
     type: string
     enum:
@@ -409,6 +425,11 @@ properties:
               exclusiveMinimum: 0
               maximum: 100
             description: initial ring spacings [d]
+          refine:
+            type: boolean
+            default: false
+            description: refine each (mu, seed)'s spacings from S_i by the config's refine
+              block, as the main study's (false - the S_i grid alone)
           seeds:
             type: array
             minItems: 1
