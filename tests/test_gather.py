@@ -170,26 +170,30 @@ def _pass(tmp_path, name, mus, spacings=(1.0, 2.0), skip=()):
 
 def test_passes_merge_into_what_one_gather_of_all_their_runs_gives(tmp_path):
     a = _pass(tmp_path, "a", (0.2, 0.6), skip={(0.6, 2.0, 2)})
+    a.append(fake_record(tmp_path / "a" / "failed" / "record.nc", 0.6, 0.1, 2.0, 2, 0.5,
+                         status="failed: lost atoms after the lift"))
     b = _pass(tmp_path, "b", (0.4,), spacings=(1.0, 1.5, 2.0))
     whole = gather.gather(a + b)
-    m = gather.merge([gather.gather(a), gather.gather(b)], ["a.nc", "b.nc"])
+    m = gather.merge([gather.gather(b), gather.gather(a)], ["b.nc", "a.nc"])
     assert dict(m.sizes) == dict(whole.sizes) == {"mu": 3, "B": 1, "S_i": 3, "seed": 2}
     for v in whole.data_vars:
         x, y = whole[v].values, m[v].values
         assert (np.array_equal(x, y, equal_nan=True) if x.dtype.kind == "f"
                 else (x == y).all()), v
-    assert m["status"].sel(mu=0.6, B=0.1, S_i=2.0, seed=2).item() == "not run"
+    # a pass's longer strings survive the merge whole
+    assert m["status"].sel(mu=0.6, B=0.1, S_i=2.0, seed=2).item() == (
+        "failed: lost atoms after the lift")
     assert m["status"].sel(mu=0.2, B=0.1, S_i=1.5, seed=1).item() == "not run"
     assert m["round"].sel(mu=0.2, B=0.1, S_i=1.5, seed=1).item() == -1
     assert m["S_i_m"].values.tolist() == whole["S_i_m"].values.tolist()
     assert m.attrs["n_runs"] == whole.attrs["n_runs"] == len(a) + len(b)
-    assert [p["source"] for p in json.loads(m.attrs["passes"])] == ["a.nc", "b.nc"]
+    assert [p["source"] for p in json.loads(m.attrs["passes"])] == ["b.nc", "a.nc"]
     # and the fit of the merge is the fit of the whole
     fa, fw = (gather.fit_all(x, min_points=2, n_boot=20) for x in (m, whole))
     np.testing.assert_array_equal(fa["S_c_over_d"].values, fw["S_c_over_d"].values)
     out = tmp_path / "merged.nc"
     gather.write_netcdf(m, out)
-    assert xr.load_dataset(out)["status"].sel(mu=0.6, B=0.1, S_i=2.0, seed=2).item() == (
+    assert xr.load_dataset(out)["status"].sel(mu=0.2, B=0.1, S_i=1.5, seed=1).item() == (
         "not run")
 
 

@@ -157,13 +157,14 @@ def merge(passes: list[xr.Dataset], sources: list[str]) -> xr.Dataset:
         where = {k: coords[k][i].item() for k, i in zip(dims, idx, strict=True)}
         raise ValueError(f"merge: two passes ran the grid point {where}")
     out = full[0].copy(deep=True)
-    for ds, mask in zip(full[1:], ran[1:], strict=True):
-        for v in out.data_vars:
-            if v == "chain_end":
-                take = ds[v].values != ""
-            else:
-                take = mask
-            out[v].values[take] = ds[v].values[take]
+    for v in out.data_vars:
+        # fixed-width strings would cut a longer one of another pass: combine as objects
+        vals = out[v].values.astype(object) if out[v].dtype.kind == "U" else out[v].values
+        for ds, mask in zip(full[1:], ran[1:], strict=True):
+            take = ds[v].values != "" if v == "chain_end" else mask
+            vals[take] = ds[v].values[take]
+        out[v] = (out[v].dims, vals.astype(str) if vals.dtype == object else vals,
+                  out[v].attrs)
     if "d" in {k.removeprefix("geometry_") for k in geo}:
         out = out.assign_coords(S_i_m=("S_i", coords["S_i"] * geo["geometry_d"],
                                        passes[0]["S_i_m"].attrs))
