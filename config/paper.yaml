@@ -39,7 +39,11 @@ scene:                     # the authors' input (LAMMPSStructures 1d/ColumnWithL
                            # friction but vanished at once, while this lift moves it at
                            # 0.2 m/s, where wall friction would drag the column up with it
 
-numerics:                  # the preset's, and one knob for the light grains:
+numerics:                  # the preset's, and two knobs for the light grains:
+  ke_rest: 2.8e-8          # [J] at rest at the glass runs' mean speed: the default 1e-6 J
+                           # x 70/2500 (1e-6 J is 0.19 m/s for these grains, 0.032 m/s for
+                           # glass: their settles stopped while the columns still fell;
+                           # README, "The rest criterion")
   max_overlap: 3.0e-4      # [d] grains no stiffer than the glass runs' under their own weight:
                            # E_g x 0.029 at 70 kg/m3 (dt 4.1e-6 s, not 7.0e-7 s: 5.9x fewer steps,
                            # benchmarks/paper_cost.py);
@@ -86,6 +90,7 @@ scenes:                    # the paper's other scenes in the same regime
       rho_g: 2500.0        # glass [kg/m3]; every other value is the authors' (scene: above)
     numerics:
       max_overlap: 0.0     # glass at 1 GPa already overlaps 3.08e-4 d: not softened
+      ke_rest: 1.0e-6      # [J] the default, which is 0.032 m/s for glass
   rigid_rings:             # rigid rings (Fig. 2c squares): do they stand above strings?
     mu: [0.05, 0.15, 0.25, 0.35, 0.45, 0.55]   # [1]
     S_i: [0.5, 1.0, 1.5, 2.0, 2.5, 3.0]        # [d] the strings' start grid and 3 d: the

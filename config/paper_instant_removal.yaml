@@ -11,6 +11,8 @@ grid:
 
 numerics:
   lift_speed: 0.0          # [m/s] the mold removed at once
+  settle_early_stop: false # settle the full t_settle_max (1.5 s): a column at rest when
+                           # the mold vanishes is not at rest when it starts to fall
 
 refine: null               # one spacing: nothing to refine
 snapshots: null

@@ -246,6 +246,9 @@ def test_paper_config_is_the_authors_input_and_a_beta_he_sweep_across_both_branc
 
     assert ps["E_g_scale"] == 1.0 and overlap(ps) == pytest.approx(3.08e-4, rel=0.01)
     assert p["E_g_scale"] < 0.03 and overlap(p) == pytest.approx(p["max_overlap"], rel=1e-9)
+    # ... and at rest at the same mean speed: ke_rest scales with the grain mass
+    assert ps["ke_rest"] == params.NUMERICS["ke_rest"].default
+    assert p["ke_rest"] / p["rho_g"] == pytest.approx(ps["ke_rest"] / ps["rho_g"], rel=1e-9)
     dt_light = timestep.choose(scene.build_column(p))["dt"]
     dt_glass = timestep.choose(scene.build_column(ps))["dt"]
     assert dt_light == pytest.approx(dt_glass, rel=0.05)

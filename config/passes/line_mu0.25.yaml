@@ -1,0 +1,14 @@
+# A pass of the paper study (config/paper.yaml): its mu = 0.25 line in the authors'
+# regime, all three seeds, refined as in paper.yaml (the same run ids as the full study's),
+# in a results folder of its own; about an hour on 2 cores here. Merged over paper.yaml:
+#   snakemake --cores 2 --configfile config/paper.yaml config/passes/line_mu0.25.yaml
+# config/paper_passes.yaml merges the passes (README, "The authors' regime in passes").
+
+results_dir: results/paper/passes/line_mu0.25
+
+grid:
+  mu: [0.25]               # [1]
+
+scenes:
+  pedestal:
+    mu: [0.25]             # [1] must lie in grid.mu (this pass runs no pedestal)
