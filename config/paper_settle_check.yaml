@@ -12,6 +12,8 @@ grid:
   S_i: [1.5]               # [d] where their seeds stand or fall (first pass)
 
 numerics:
+  ke_rest: 1.0e-6          # [J] the loose-rest pass's criterion: its pours, so these columns
+                           # pair with its runs (results/paper/loose_rest/heights.nc)
   settle_early_stop: false   # settle the full t_settle_max (1.5 s)
 
 refine: null               # one spacing: nothing to refine

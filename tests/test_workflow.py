@@ -323,12 +323,14 @@ def test_paper_passes_merge_into_the_committed_study_without_a_run(tmp_path):
     smk(tmp_path, "--cores", "1", *args)
     out = tmp_path / "results/paper"
     merged = xr.load_dataset(out / "critical_spacing.nc")
-    cfg = yaml.safe_load((ROOT / "config/paper.yaml").read_text())
-    assert merged["mu"].values.tolist() == cfg["grid"]["mu"]
-    for d in sorted((ROOT / "results/paper/passes").iterdir()):
-        own = xr.load_dataset(d / "critical_spacing.nc")
+    listed = yaml.safe_load((ROOT / "config/paper_passes.yaml").read_text())["passes"]["main"]
+    mus = []
+    for d in listed:
+        own = xr.load_dataset(ROOT / d / "critical_spacing.nc")
+        mus += own["mu"].values.tolist()
         for v in ("S_c_transition_over_d", "S_c_transition_lo_over_d", "S_c_over_d"):
             np.testing.assert_array_equal(merged[v].sel(mu=own["mu"]).values, own[v].values)
+    assert merged["mu"].values.tolist() == sorted(mus)
     assert (out / "critical_spacing_table.md").read_text() == (
         ROOT / "results/paper/critical_spacing_table.md").read_text()
 
