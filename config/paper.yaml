@@ -5,9 +5,10 @@
 #   snakemake --cores 2 beta_he_sweep --configfile config/paper.yaml    + the sweep and map
 # Cost (README, "The paper's regime"; benchmarks/paper_cost.py): at most about 32
 # core-hours, 16 h on 2 cores, measured per column and extrapolated; a cluster profile is
-# in workflow/profiles/slurm. It also runs in passes, a session each:
-# config/paper_first_lines.yaml and paper_second_lines.yaml run three of its mu lines
-# each, config/paper_passes.yaml merges them (README, "The authors' regime in passes").
+# in workflow/profiles/slurm. It also runs in passes of about a session each: every file
+# in config/passes/ runs a part of it (one mu line, or three lines of the sweep or the
+# rigid rings), config/paper_passes.yaml merges those run (README, "The authors' regime
+# in passes").
 # Snakemake deep-merges this file over config/config.yaml, so every block the default
 # config switches on is set here too.
 
