@@ -10,6 +10,7 @@ passes:
   main:
   - results/paper/passes/line_mu0.25
   - results/paper/passes/line_mu0.35
+  - results/paper/passes/line_mu0.45
   - results/paper/passes/line_mu0.55
 
 snapshots: null            # the snapshots are each pass's (they draw runs)
