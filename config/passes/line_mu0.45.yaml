@@ -1,6 +1,6 @@
 # A pass of the paper study (config/paper.yaml): its mu = 0.45 line in the authors'
 # regime, all three seeds, refined as in paper.yaml (the same run ids as the full study's),
-# in a results folder of its own; 25-60 min on 2 cores here. Merged over paper.yaml:
+# in a results folder of its own; 20-60 min on 2 cores here. Merged over paper.yaml:
 #   snakemake --cores 2 --configfile config/paper.yaml config/passes/line_mu0.45.yaml
 # config/paper_passes.yaml merges the passes (README, "The authors' regime in passes").
 
