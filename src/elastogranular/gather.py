@@ -165,7 +165,7 @@ def merge(passes: list[xr.Dataset], sources: list[str]) -> xr.Dataset:
             vals[take] = ds[v].values[take]
         out[v] = (out[v].dims, vals.astype(str) if vals.dtype == object else vals,
                   out[v].attrs)
-    if "d" in {k.removeprefix("geometry_") for k in geo}:
+    if "geometry_d" in geo:
         out = out.assign_coords(S_i_m=("S_i", coords["S_i"] * geo["geometry_d"],
                                        passes[0]["S_i_m"].attrs))
     out.attrs = dict(passes[0].attrs)
