@@ -118,6 +118,8 @@ scenes:                    # the paper's other scenes in the same regime
     B: 0.0838456           # [J]
     scene: {}
     numerics: {}
+  compression: null        # the default study's (a plate load does not scale with these
+                           # grains' density: their softening is refused under a plate)
 
 loop_bending:              # the paper's Fig. 4a-e (y scaling) in the authors' regime
   mu: 0.25                 # [1]

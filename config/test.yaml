@@ -71,6 +71,14 @@ scenes:                    # tiny side studies (each its own target)
     B: 0.166               # [J]
     scene: {ring_load_levels: 6}   # load levels [1]
     numerics: {}
+  compression:             # one standing column under a plate, strings and rigid rings
+    mu: [0.5]              # [1] (in grid.mu)
+    B: [0.166]             # [J] (in grid.B)
+    S_i: [1.0]             # [d]
+    rigid_S_i: [1.0]       # [d]
+    seeds: [1]             # [1]
+    scene: {}
+    numerics: {bond_stiffness_scale: 1.0, plate_speed: 0.02, strain_max: 0.05}
 
 loop_bending:              # tiny bending study: H varied only
   mu: 0.5                  # [1]

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from hard_cases import BASE, CASES
 
-from elastogranular import record, runner
+from elastogranular import params, record, runner
 from elastogranular.effects import grains, loops
 
 pytestmark = pytest.mark.lammps
@@ -61,3 +61,16 @@ def test_a_blown_up_shared_pour_fails_its_run_and_says_so(tmp_path):
     status = ds.attrs["status"]
     assert status.startswith("failed: its pour mu") and "health check health_" in status
     assert ds.attrs["pour_protocol"] == "own" and np.isnan(float(ds["H_f"]))
+
+
+def test_rigid_rings_that_reach_the_floor_stay_stable(tmp_path):
+    """Rings 0.5 d apart: the lowest one falls onto the floor against the mold. Each bead
+    then carries its own mass on two wall contacts (timestep candidate ring_on_walls);
+    before that candidate the run blew up at the grains' dt (9.6e-6 s here)."""
+    vals = {**BASE, "mu": 0.5, "S_i": 0.5}
+    p = params.validate(vals, "rigid_rings")
+    ds = record.read(runner.run_scene(p, tmp_path, "rigid_rings", progress=lambda s: None))
+    assert ds.attrs["status"] == "ok", ds.attrs["status"]
+    assert ds.attrs["dt_limited_by"] == "ring_on_walls"
+    assert float(ds["lost_atoms"]) == 0
+    assert float(ds["final_ke_per_grain"]) < 2500 * np.pi / 6 * 0.0115**3 * 9.81 * 0.0115

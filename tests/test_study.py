@@ -55,7 +55,7 @@ def test_default_study_plan():
     assert main[0]["path"] == "runs/standard/mu0.100_B1.660e-01_S0.500_s1"
     assert {r["scene"] for r in main} == {"column"} and main[0]["ranks"] == 1
     assert set(runs) == {"main", "rigid_rings", "pedestal", "pile", "ring_compression",
-                         "loop_bending", "animation", "accuracy_cost"}
+                         "loop_bending", "animation", "accuracy_cost", "compression"}
     assert all(r["path"].startswith("pile/runs/standard/") for r in runs["pile"])
     assert len(runs["rigid_rings"]) == 36 and runs["rigid_rings"][0]["B"] is None
     assert len(runs["ring_compression"]) == 1
@@ -106,6 +106,10 @@ def test_configs_that_differ_in_one_override_share_no_run():
     (lambda c: c["scenes"]["rigid_rings"].pop("S_i"), "rigid_rings: S_i is missing"),
     (lambda c: c["grid"].update(S_i=[1.0, 1.0001]), "runs collide"),
     (lambda c: c["loop_bending"]["vary"].update(h=[0.02]), "invalid loop_bending run"),
+    (lambda c: c["scenes"]["compression"].update(mu=[0.2]), "scenes.compression.mu values"),
+    # the preset's softened strings under a plate: refused, naming the knob, before any run
+    (lambda c: c["scenes"]["compression"]["numerics"].pop("bond_stiffness_scale"),
+     "invalid compression run"),
 ])
 def test_bad_values_are_refused_with_the_study_named(edit, needle):
     cfg = merged()
@@ -373,3 +377,19 @@ def test_workflow_configs_merge_block_by_block_as_snakemake_does():
     cfg = merged("paper.yaml")
     assert cfg["results_dir"] == "results/paper" and cfg["animation"] is None
     assert cfg["scenes"]["beta_he_sweep"]["scene"] == {"rho_g": 2500.0}
+
+
+def test_compression_loads_strings_and_rigid_rings_on_the_same_pours():
+    runs = study.plan(merged())["compression"]
+    strings = [r for r in runs if r["scene"] == "compression"]
+    rigid = [r for r in runs if r["scene"] == "compression_rigid"]
+    block = merged()["scenes"]["compression"]
+    assert len(strings) == len(block["mu"]) * len(block["B"]) * len(block["S_i"]) * len(
+        block["seeds"])
+    assert len(rigid) == len(block["mu"]) * len(block["rigid_S_i"]) * len(block["seeds"])
+    # rings and strings at a spacing start from the very same packing
+    pour = {(r["mu"], r["seed"]): r["pour"] for r in strings}
+    assert all(r["pour"] == pour[(r["mu"], r["seed"])] for r in rigid)
+    # the strings run at their true stretching stiffness, the rings need none
+    assert {_resolved(r)["bond_stiffness_scale"] for r in strings} == {1.0}
+    assert all(r["B"] is None and r["path"].startswith("compression/runs/") for r in rigid)

@@ -188,7 +188,7 @@ def test_rerun_scope_bootstrap_setting(study):
 def test_side_studies_run_from_config(study):
     """Each scene is reachable from the config by its own target, and runs for real."""
     targets = ["ring_compression", "pile", "pedestal", "rigid_rings", "loop_bending",
-               "animation"]
+               "animation", "compression"]
     smk(study, "--cores", "2", *targets, "--configfile", "study.yaml")
     res = study / "results/test"
     ring = xr.open_dataset(res / "ring_compression.nc")
@@ -207,8 +207,14 @@ def test_side_studies_run_from_config(study):
     assert lb.sizes["run"] == 4 and lb["y_tilde"].attrs["units"] == "m"
     assert np.isfinite(float(lb["slope"].sel(variable="H_i")))  # the varied variable
     assert np.isnan(float(lb["slope"].sel(variable="R_mold")))  # not varied: no slope
+    comp = xr.open_dataset(res / "compression.nc")
+    assert sorted(comp["rigid"].values.tolist()) == [0, 1]  # strings and rigid rings
+    assert (comp["status"].values == "ok").all()
+    assert comp["stress"].attrs["units"] == "Pa" and comp["stress"].ndim == 2
+    assert (comp["peak_stress"].values > 0).all()
+    assert np.isinf(comp["B"].values[comp["rigid"].values == 1]).all()
     for fig in ("ring_compression", "repose_angle", "pedestal_spacings", "rigid_vs_strings",
-                "loop_bending"):
+                "loop_bending", "compression_curves", "compression_peak"):
         assert (res / "figures" / f"{fig}.png").stat().st_size > 5000, fig
     from PIL import Image
 

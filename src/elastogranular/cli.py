@@ -11,7 +11,8 @@
   elastogranular table --critical critical_spacing.nc --heights heights.nc --out TABLE.md
   elastogranular refine --config-json CFG --round K [--previous STATE] --results DIR --out S
   elastogranular plot {heights_vs_spacings,critical_vs_alpha,sim_vs_theory,...} ...
-  elastogranular collect {repose,ring,pedestal,loop_bending} --records LIST --out FILE
+  elastogranular collect {repose,ring,pedestal,loop_bending,compression} --records LIST
+                 --out FILE
   elastogranular accuracy collect --config-json CFG --records LIST --refine STATE
                                   --out accuracy_cost.nc
   elastogranular accuracy partial --config-json CFG --results DIR --out accuracy_cost.nc
@@ -232,6 +233,16 @@ def cmd_collect(a) -> int:
         print(f"ring: max |Delta/l sim / elastica - 1| = "
               f"{100 * ds.attrs['max_abs_relative_error']:.2f} % over F l^2/EI "
               f"{float(ds.F_l2_over_EI.min()):.3g}..{float(ds.F_l2_over_EI.max()):.3g}")
+    elif a.study == "compression":
+        ds = collect.compression(paths, cfg)
+        for k in range(ds.sizes["run"]):
+            x = ds.isel(run=k)
+            kind = "rigid rings" if int(x.rigid) else f"B {float(x.B):g} J"
+            mode = str(x.failure_mode.attrs["flag_meanings"]).split()[int(x.failure_mode)] \
+                if int(x.failure_mode) >= 0 else "-"
+            print(f"{str(x.run.values)} ({kind}): peak {float(x.peak_stress):.4g} Pa"
+                  f"{' (bound)' if float(x.peak_is_bound) == 1 else ''} at strain "
+                  f"{float(x.strain_at_peak):.3f}, {mode}, {str(x.status.values)}")
     else:
         ds = collect.pedestal(paths, cfg)
         for k in range(ds.sizes["run"]):
@@ -441,7 +452,8 @@ def parser() -> argparse.ArgumentParser:
     pl.add_argument("--style", help="JSON style options")
     pl.set_defaults(func=cmd_plot)
     co = sub.add_parser("collect", help="side-study records -> one netCDF")
-    co.add_argument("study", choices=("repose", "ring", "pedestal", "loop_bending"))
+    co.add_argument("study", choices=("repose", "ring", "pedestal", "loop_bending",
+                                      "compression"))
     co.add_argument("--records", required=True,
                     help="a file listing the run records, one path per line")
     co.add_argument("--config-json", help="the study config as JSON (provenance)")

@@ -279,3 +279,74 @@ def loop_bending(paths: list[str | Path], cfg: dict | None = None,
                           {"units": "1", "long_name": "the paper's model: y~ ~ H R^4 d^0 / h"})
     out.attrs["gamma_standing"] = gamma
     return _provenance(out, recs, cfg)
+
+
+COMPRESSION_VARS = {
+    "H_f_over_H_i": ("1", "standing column's height / H_i before the plate came"),
+    "H_c": ("m", "column height the strain is measured from"),
+    "peak_stress": ("Pa", "largest plate stress (a lower bound where peak_is_bound)"),
+    "peak_is_bound": ("1", "1: still within 5 % of its peak at the run's limit"),
+    "strain_at_peak": ("1", "plate strain at the peak stress"),
+    "final_strain": ("1", "plate strain at the end"),
+    "grains_escaped": ("1", "grains that left the footprint under the plate"),
+    "max_loop_slip_over_d": ("1", "largest loop displacement from the affine compression / d"),
+    "max_bond_tension": ("N", "largest bond tension while loaded (strings)"),
+    "max_bond_strain_load": ("1", "largest bond strain while loaded (strings)"),
+    "max_loop_tension_final": ("N", "largest mean loop tension at the end (strings)"),
+    "inertial_number_peak": ("1", "(v/H_c) d sqrt(rho_g/stress) at the peak"),
+    "inertial_number_weight": ("1", "the same at the column's own weight stress"),
+    "plate_froude": ("1", "plate_speed / sqrt(g d)"),
+    "cpu_seconds": ("s", "CPU time of the run (its pour not included)"),
+    "wall_time": ("s", "wall time of the run"),
+    "dt": ("s", "timestep"),
+}
+
+
+def compression(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
+    """Per run: the standing column, its peak (or bound), failure mode, loop tensions, and
+    its stress-strain curve (run x sample, NaN past its end). Rigid rings have B = inf."""
+    from .measure import FAILURE_MODES
+
+    recs = [record.read(p) for p in paths]
+    rows = _rows(recs)
+    n = len(rows)
+    rigid = np.array([ds.attrs.get("scene") == "compression_rigid" for ds in recs])
+    ok = np.array([ds.attrs.get("status") == "ok" for ds in recs])
+    data = {}
+    for k, (units, long) in COMPRESSION_VARS.items():
+        v = np.full(n, np.nan)
+        for i, ds in enumerate(recs):
+            if ok[i] and k in ds:
+                v[i] = float(ds[k])
+        data[k] = ("run", v, {"units": units, "long_name": long})
+    mode = np.full(n, -1)
+    for i, ds in enumerate(recs):
+        if ok[i] and "failure_mode" in ds:
+            mode[i] = int(ds["failure_mode"])
+    ns = max((ds.sizes.get("plate_time", 0) for ds in recs), default=0)
+    stress, strain = np.full((n, ns), np.nan), np.full((n, ns), np.nan)
+    for i, ds in enumerate(recs):
+        if ok[i] and "plate_stress" in ds:
+            m = ds.sizes["plate_time"]
+            stress[i, :m] = ds["plate_stress"].values
+            strain[i, :m] = ds["plate_strain"].values
+    out = xr.Dataset(
+        {"mu": ("run", [r["mu"] for r in rows], {"units": "1", "long_name": "mu_s"}),
+         "B": ("run", np.where(rigid, np.inf, [r["B"] for r in rows]),
+               {"units": "J", "long_name": "loop B (inf: rigid rings)"}),
+         "S_i": ("run", [r["S_i"] for r in rows], {"units": "d",
+                                                    "long_name": "initial spacing / d"}),
+         "seed": ("run", [r["seed"] for r in rows], {"units": "1", "long_name": "seed"}),
+         "rigid": ("run", rigid.astype(int), {"units": "1", "long_name": "1: rigid rings"}),
+         "plate_speed": ("run", [float(record.params_of(ds)["plate_speed"]) for ds in recs],
+                         {"units": "m s-1", "long_name": "plate speed"}),
+         "status": ("run", [str(ds.attrs["status"]) for ds in recs], {"long_name": "status"}),
+         "failure_mode": ("run", mode, {
+             "units": "1", "long_name": "what ended the column's load-bearing",
+             "flag_values": np.arange(len(FAILURE_MODES)),
+             "flag_meanings": " ".join(m.replace(" ", "_") for m in FAILURE_MODES)}),
+         **data,
+         "stress": (("run", "sample"), stress, {"units": "Pa", "long_name": "plate stress"}),
+         "strain": (("run", "sample"), strain, {"units": "1", "long_name": "plate strain"})},
+        coords={"run": [r["run_id"] for r in rows]})
+    return _provenance(out, recs, cfg)

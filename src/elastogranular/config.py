@@ -22,6 +22,8 @@ SCENE_KEYS = {
     "pile": ("mu", "seed"),
     "ring_compression": ("B",),
     "pour": ("mu", "seed"),
+    "compression": ("mu", "B", "S_i", "seed"),
+    "compression_rigid": ("mu", "S_i", "seed"),
 }
 
 RUN_BLOCKS = ("preset", "scene", "numerics")

@@ -3,7 +3,8 @@
 Every file a scene's effects make LAMMPS write is read here and nowhere else:
 - ``lammps.log`` (stdout): steps run, LAMMPS date, health halts and blow-ups (``explain``),
   simulated time of thermo lines (``thermo_time``, for progress);
-- ``timeseries.txt`` (fix print, columns named by its title line): ``read_series``;
+- ``timeseries.txt`` and ``plate.txt`` (fix print, columns named by its title line):
+  ``read_series``;
 - custom dumps (``initial.dump``, ``final.dump``, ``traj.dump``): ``read_dumps``,
   ``read_dump``, ``particles``, ``read_trajectory``;
 - ``loops.txt`` (fix ave/time mode vector, loop centres of mass): ``read_loop_com``;

@@ -255,3 +255,90 @@ def ring(p: dict, ring_radius: float, loads: dict) -> tuple[dict, dict]:
            "EI": p["B"] * p["h"], "D0": D0, "final_ke_ring": float(loads["ke"][-1]),
            "max_Delta": float((D0 - loads["D"]).max())}
     return res, {"F": ("load", loads["F"]), "Delta": ("load", D0 - loads["D"])}
+
+
+# Failure modes of a compressed column (compression): what ended its load-bearing.
+SLIP_BOUND = 0.5  # [d] a loop that moved this far from the affine compression slid
+ESCAPE_FRACTION = 0.01  # grains off the footprint (of those on it at load start): squeezed out
+PEAK_DROP = 0.05  # the stress fell this far below its peak: the column yielded
+FAILURE_MODES = ("bound reached", "loops slide", "grains squeeze out", "yield")
+
+
+def loop_tensions(bead_xyz: np.ndarray, loop: np.ndarray, r0: float, EA: float) -> np.ndarray:
+    """Each loop's mean tension [N] from its beads' positions: EA (r - r0)/r0 averaged over
+    its bonds (beads in ring order, as the scene builds them; ordered by loop id)."""
+    out = []
+    for k in np.unique(loop):
+        p = bead_xyz[loop == k]
+        r = np.linalg.norm(p - np.roll(p, -1, axis=0), axis=1)
+        out.append(EA * float(np.mean(r - r0)) / r0)
+    return np.asarray(out)
+
+
+def compression(p: dict, series: dict, settled: dict, final: dict, r0: float, EA: float,
+                rigid: bool) -> tuple[dict, dict]:
+    """A compressed column: stress-strain curve, peak, failure mode, loop tensions.
+
+    ``series``: plate.txt (time, z_plate, F_plate, F_floor, bond_strain, n_footprint, H_c);
+    ``settled``, ``final``: particle sets (lammps_output.particles) of the standing column
+    and of the compressed one; ``r0``, ``EA``: the bonds' rest length and stiffness as
+    simulated. Stress = F_plate / (pi R_mold^2), strain = (H_c - z_plate) / H_c with H_c
+    the column's height (its top grain) when the plate set off (negative before the plate
+    reaches the grains: it may meet a loop lying on them first). The peak is a lower bound
+    ("bound reached") when the stress was still within PEAK_DROP of it at the end."""
+    d, R = p["d"], p["R_mold"]
+    t = np.asarray(series["time"], float)
+    if len(t) < 2:
+        raise ValueError("plate.txt holds fewer than two rows: the plate never moved")
+    H_c = float(series["H_c"][0])
+    area = math.pi * R**2
+    stress = np.asarray(series["F_plate"], float) / area
+    strain = (H_c - np.asarray(series["z_plate"], float)) / H_c
+    k = int(np.argmax(stress))
+    peak = float(stress[k])
+    bead_s, bead_f = settled["type"] == BEAD, final["type"] == BEAD
+    n_fp = np.asarray(series["n_footprint"], float)
+    escaped = int(n_fp[0] - n_fp.min())
+    slip = 0.0
+    if bead_s.any() and bead_f.any():
+        z0 = loop_heights(settled["xyz"][bead_s], settled["mol"][bead_s])
+        z1 = loop_heights(final["xyz"][bead_f], final["mol"][bead_f])
+        if len(z0) == len(z1):
+            slip = float(np.abs(z1 - z0 * (1 - strain[-1])).max() / d)
+    held = stress[-1] >= (1 - PEAK_DROP) * peak
+    if held:
+        mode = "bound reached"
+    elif slip > SLIP_BOUND:
+        mode = "loops slide"
+    elif escaped >= max(1, ESCAPE_FRACTION * n_fp[0]):
+        mode = "grains squeeze out"
+    else:
+        mode = "yield"
+    # weight carried by the floor before the plate touched: the standing column's own
+    F_floor = np.asarray(series["F_floor"], float)
+    res = {"H_c": H_c, "peak_stress": peak, "strain_at_peak": float(strain[k]),
+           "peak_is_bound": int(held), "final_strain": float(strain[-1]),
+           "grains_escaped": escaped, "max_loop_slip_over_d": slip,
+           "floor_force_start": float(F_floor[0]),
+           "inertial_number_peak": inertial_number(p, H_c, peak),
+           "inertial_number_weight": inertial_number(p, H_c, 0.6 * p["rho_g"] * p["g"] * H_c),
+           "plate_froude": p["plate_speed"] / math.sqrt(p["g"] * d)}
+    arrays = {"plate_stress": ("plate_time", stress, t), "plate_strain": ("plate_time", strain),
+              "floor_force": ("plate_time", F_floor),
+              "plate_n_footprint": ("plate_time", n_fp)}
+    if not rigid and bead_f.any():
+        bs = np.asarray(series["bond_strain"], float)
+        res["max_bond_strain_load"] = float(bs.max())
+        res["max_bond_tension"] = float(EA * bs.max())
+        ten = loop_tensions(final["xyz"][bead_f], final["mol"][bead_f], r0, EA)
+        res["max_loop_tension_final"] = float(ten.max())
+        arrays["loop_tension_final"] = ("loop", ten)
+    return {**res, "failure_mode": FAILURE_MODES.index(mode)}, arrays
+
+
+def inertial_number(p: dict, H: float, stress: float) -> float:
+    """I = (plate_speed / H) d sqrt(rho_g / stress): the plate's strain rate against the
+    grains' rearrangement rate at that stress. Quasi-static below about 1e-3."""
+    if stress <= 0:
+        return math.inf
+    return p["plate_speed"] / H * p["d"] * math.sqrt(p["rho_g"] / stress)

@@ -177,13 +177,28 @@ NUMERICS: dict[str, Param] = {
     "output_every": _p(0.01, 1e-5, 1.0, "s", "time-series cadence (not part of identity)"),
     "dump_every": _p(0.0, 0.0, 1.0, "s", "trajectory dump cadence for animations (traj.dump; "
                      "0 = none; not part of identity)"),
+    "plate_speed": _p(0.01, 0.0, 1.0, "m s-1", "compression: the plate's constant downward "
+                      "speed (quasi-static when the inertial number stays below 1e-3: "
+                      "8e-4 at the paper's column's own weight)", lo_open=True),
+    "strain_max": _p(0.15, 0.0, 0.9, "1", "compression: the plate stops at this strain "
+                     "(plate displacement / H_f)", lo_open=True),
+    "stress_max": _p(2e5, 0.0, 1e8, "Pa", "compression: the plate stops once its stress "
+                     "(force / pi R_mold^2) reaches this; with the strings' hoop tension "
+                     "p R_mold S_i it bounds the bond strain (checked before the run)",
+                     lo_open=True),
 }
 
 ALL: dict[str, Param] = {**PHYSICS, **NUMERICS}
-SCENES = ("column", "rigid_rings", "pedestal", "pile", "ring_compression", "pour")
+SCENES = ("column", "rigid_rings", "pedestal", "pile", "ring_compression", "pour", "compression",
+          "compression_rigid")
+# The compression scenes: the column (strings) or the rigid-ring column, loaded by a plate.
+COMPRESSION_SCENES = ("compression", "compression_rigid")
+# Largest bond strain a compression may reach (the run stops there: "bound reached"); half
+# the loops' health bound, so the strings' stretching stays in its linear range.
+COMPRESSION_BOND_STRAIN = 0.1
 SWEEP_KEYS = ("mu", "B", "S_i", "seed")
 # Scenes that can start from a shared pour (their grains fill the loops from inside).
-POURED_SCENES = ("column", "rigid_rings", "pedestal")
+POURED_SCENES = ("column", "rigid_rings", "pedestal", *COMPRESSION_SCENES)
 # What a pour depends on: the grains, their walls (the pour wall sits at R_mold - h), the
 # fill and the grain numerics. Loops, the lift and the settle do not touch it.
 POUR_KEYS = ("mu", "seed", "d", "E_g", "nu_g", "e_g", "rho_g", "mu_r_ratio", "k_r_ratio",
@@ -235,7 +250,35 @@ def validate(values: dict[str, Any], scene: str = "column") -> dict[str, Any]:
         p = ALL[name]
         out[name] = _coerce(name, p, raw)
     _check_cross(out, scene)
-    return physical_knobs(out)
+    out = physical_knobs(out)
+    if scene in COMPRESSION_SCENES:
+        _check_plate_overlap(out)
+    return out
+
+
+PLATE_OVERLAP = 0.02  # [d] largest Hertz overlap a compression may load grains to
+
+
+def plate_overlap(p: dict[str, Any]) -> float:
+    """Hertz overlap / d of a grain on the plate carrying stress_max over its d^2 of plate,
+    at the simulated (softened) modulus E_g E_g_scale."""
+    d = p["d"]
+    F = p["stress_max"] * d**2
+    E_star = p["E_g"] * p["E_g_scale"] / (2 * (1 - p["nu_g"] ** 2))
+    return (3 * F / (4 * E_star * math.sqrt(d / 4))) ** (2 / 3) / d
+
+
+def _check_plate_overlap(p: dict[str, Any]) -> None:
+    """Grains softened for their own weight (max_overlap, E_g_scale) are far too soft for
+    a plate load that does not scale with their density."""
+    ov = plate_overlap(p)
+    if ov > PLATE_OVERLAP:
+        raise ParameterError(
+            f"E_g_scale = {p['E_g_scale']:.3g} (max_overlap = {p['max_overlap']:g}): at "
+            f"stress_max = {p['stress_max']:.3g} Pa a grain under the plate overlaps "
+            f"{ov:.3g} d, above the compression bound {PLATE_OVERLAP:g} d; allowed: "
+            f"E_g_scale >= {p['E_g_scale'] * (ov / PLATE_OVERLAP) ** 1.5:.3g} (max_overlap: 0 "
+            "for unsoftened grains), or a lower stress_max")
 
 
 def column_weight_force(p: dict[str, Any]) -> float:
@@ -328,6 +371,33 @@ def _check_cross(v: dict[str, Any], scene: str = "column") -> None:
         )
     if v["H_i"] < 2 * d:
         raise ParameterError(f"H_i = {v['H_i']:g} m is too short: allowed H_i >= 2 d = {2 * d:g} m")
+    if scene == "compression":
+        _check_hoop_strain(v)
+
+
+def hoop_strain(v: dict[str, Any]) -> float:
+    """The strings' bond strain at the plate stress stress_max if the grains pushed on a
+    loop with the full axial stress: tension p R_mold S_i over the bonds' EA (an upper
+    bound: the grains' lateral stress is a fraction of the axial one)."""
+    tension = v["stress_max"] * v["R_mold"] * v["S_i"] * v["d"]
+    return tension / (v["E_l"] * math.pi * v["h"] ** 2 / 4 * v["bond_stiffness_scale"])
+
+
+def _check_hoop_strain(v: dict[str, Any]) -> None:
+    """Compression loads the strings in tension: softened bonds would stretch past the bound
+    long before a real string does, and the column would fail by a numerics knob."""
+    eps = hoop_strain(v)
+    if eps <= COMPRESSION_BOND_STRAIN:
+        return
+    need = v["bond_stiffness_scale"] * eps / COMPRESSION_BOND_STRAIN
+    stress_ok = v["stress_max"] * COMPRESSION_BOND_STRAIN / eps
+    allowed = (f"bond_stiffness_scale >= {need:.3g}, or " if need <= 1 else "")
+    raise ParameterError(
+        f"bond_stiffness_scale = {v['bond_stiffness_scale']:g}: at stress_max = "
+        f"{v['stress_max']:.3g} Pa a loop at S_i = {v['S_i']:g} d carries up to p R_mold S_i "
+        f"= {v['stress_max'] * v['R_mold'] * v['S_i'] * v['d']:.3g} N, a bond strain of "
+        f"{eps:.3g}, above the compression bound {COMPRESSION_BOND_STRAIN:g}; allowed: "
+        f"{allowed}stress_max <= {stress_ok:.3g} Pa")
 
 
 def run_id(mu: float, B: float, S_i: float, seed: int) -> str:

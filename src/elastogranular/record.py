@@ -70,6 +70,28 @@ SCENE_SCALARS = {
     "D0": ("m", "unloaded diameter between the loaded beads"),
     "final_ke_ring": ("J", "ring kinetic energy at the end of the last load level"),
     "max_Delta": ("m", "largest loaded-diameter shortening"),
+    "H_c": ("m", "compression: column top when the plate set off (strain reference)"),
+    "peak_stress": ("Pa", "compression: largest plate stress (force / pi R_mold^2); a lower "
+                    "bound when peak_is_bound"),
+    "strain_at_peak": ("1", "compression: plate strain at the peak stress"),
+    "peak_is_bound": ("1", "compression: 1 if the stress was still within 5 % of its peak at "
+                      "the end (the column held to the run's limit)"),
+    "final_strain": ("1", "compression: plate strain at the end"),
+    "failure_mode": ("1", "compression: 0 bound reached, 1 loops slide, 2 grains squeeze out, "
+                     "3 yield (measure.FAILURE_MODES)"),
+    "grains_escaped": ("1", "compression: grains that left the footprint under the plate"),
+    "max_loop_slip_over_d": ("1", "compression: largest loop displacement from the affine "
+                             "compression / d"),
+    "floor_force_start": ("N", "compression: the floor's force when the plate set off (the "
+                          "column's weight)"),
+    "inertial_number_peak": ("1", "compression: (v/H_c) d sqrt(rho_g/stress) at the peak"),
+    "inertial_number_weight": ("1", "compression: the same at the column's own weight stress "
+                               "0.6 rho_g g H_c (the largest that matters)"),
+    "plate_froude": ("1", "compression: plate_speed / sqrt(g d)"),
+    "max_bond_strain_load": ("1", "compression: largest bond strain while loaded"),
+    "max_bond_tension": ("N", "compression: largest bond tension, EA x that strain (EA as "
+                         "simulated)"),
+    "max_loop_tension_final": ("N", "compression: largest mean loop tension at the end"),
 }
 ARRAYS = {
     "loop_height_final": ("m", "final mean loop height"),
@@ -86,11 +108,17 @@ ARRAYS = {
     "traj_position": ("m", "particle positions per trajectory frame (NaN past its count)"),
     "traj_radius": ("m", "particle radii per trajectory frame"),
     "traj_type": ("1", "particle types per trajectory frame (0 past its count)"),
+    "plate_stress": ("Pa", "plate stress: force / pi R_mold^2"),
+    "plate_strain": ("1", "plate strain: (H_c - z_plate) / H_c"),
+    "floor_force": ("N", "force the floor carries"),
+    "plate_n_footprint": ("1", "grains on the footprint under the plate"),
+    "loop_tension_final": ("N", "mean tension of each loop at the end (EA as simulated)"),
 }
 COORDS = {
     "r": ("m", "radial distance from the mold axis (bin centre)"),
     "loop_time": ("s", "simulated time of the loop heights"),
     "frame": ("s", "simulated time of the trajectory frame"),
+    "plate_time": ("s", "simulated time of the plate's record"),
 }
 # What a scene's run must measure (finite) to count as ok.
 REQUIRED = {
@@ -100,6 +128,8 @@ REQUIRED = {
     "pile": ("H_i", "final_ke_per_grain", "H_f", "heap_apex"),  # alpha may be NaN: too flat
     "ring_compression": ("D0", "max_Delta"),
     "pour": ("H_i", "n_grains", "final_ke_per_grain"),
+    "compression": ("H_i", "H_f", "H_f_over_H_i", "peak_stress"),
+    "compression_rigid": ("H_i", "H_f", "H_f_over_H_i", "peak_stress"),
 }
 SERIES = {
     "H_top": ("m", "column top on the footprint"),

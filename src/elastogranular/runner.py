@@ -356,11 +356,40 @@ def _measure(sc: scene.Scene, work: Path, dt: float, series: dict) -> tuple[dict
     fin["omega"] = np.column_stack([fin_cols["omegax"], fin_cols["omegay"], fin_cols["omegaz"]])
     gone = series.get("grains_removed", [])
     t, z = out_.read_loop_com(work / "loops.txt")
+    initial = out_.particles(out_.read_dump(work / "initial.dump"))
+    if sc.kind in params.COMPRESSION_SCENES:
+        return _measure_compression(sc, work, initial, fin, arrays)
     res, more = measure.grain_scene(
-        sc.kind, sc.params, sc.grain_mass, sc.rigid_rings,
-        out_.particles(out_.read_dump(work / "initial.dump")), fin,
+        sc.kind, sc.params, sc.grain_mass, sc.rigid_rings, initial, fin,
         removed=int(gone[-1]) if len(gone) else 0, loop_com=(t * dt, z))
     return res, {**arrays, **more}
+
+
+def _with_motion(cols: dict) -> dict:
+    pt = out_.particles(cols)
+    pt["v"] = np.column_stack([cols["vx"], cols["vy"], cols["vz"]])
+    pt["omega"] = np.column_stack([cols["omegax"], cols["omegay"], cols["omegaz"]])
+    return pt
+
+
+def _measure_compression(sc: scene.Scene, work: Path, initial: dict, fin: dict, arrays: dict
+                         ) -> tuple[dict, dict]:
+    """The standing column (settled.dump) measured as a column's end, then its compression
+    (plate.txt and final.dump)."""
+    if not (work / "settled.dump").exists():
+        raise RunFailed("no settled.dump: the run ended before the plate set off")
+    settled = _with_motion(out_.read_dump(work / "settled.dump"))
+    res, more = measure.grain_scene("column", sc.params, sc.grain_mass, sc.rigid_rings,
+                                    initial, settled)
+    lp = sc.loops
+    try:
+        cres, cmore = measure.compression(sc.params, out_.read_series(work / "plate.txt"),
+                                          settled, fin, lp.r0, 2 * lp.bond_k * lp.r0,
+                                          sc.rigid_rings)
+    except ValueError as exc:
+        raise RunFailed(str(exc)) from None
+    res["lost_atoms"] = int(len(initial["type"]) - len(fin["type"]))
+    return {**res, **cres}, {**arrays, **more, **cmore}
 
 
 def _failed_before_start(p: dict, kind: str, preset: str, out: Path, why: str,

@@ -5,7 +5,9 @@ Scenes (SCENES): ``column`` (the paper's column with flexible loops), ``rigid_ri
 of its own diameter), ``pile`` (no loops: the grains collapse into a heap) and
 ``ring_compression`` (one loop, no grains) and ``pour`` (the grains alone, poured inside
 the loops' inner radius and trimmed: the packing a column starts from when
-``shared_pour`` is on). Which effects each simulates is decided in scenes.py.
+``shared_pour`` is on), ``compression`` and ``compression_rigid`` (the column, with
+strings or rigid rings, loaded by a plate once it stands). Which effects each simulates
+is decided in scenes.py.
 
 Geometry (SI): the mold is a cylinder of inner radius R_mold on the floor z = 0. Loops
 are rings of beads of diameter h whose centre line has radius R_mold - h/2 (they lie
@@ -27,7 +29,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .params import SCENES
+from .params import POURED_SCENES, SCENES
 
 GRAIN, BEAD = 1, 2  # LAMMPS atom types of grains and loop beads
 
@@ -192,13 +194,13 @@ def build(kind: str, p: dict, packing: Packing | None = None) -> Scene:
     if kind not in SCENES:
         raise ValueError(f"scene = {kind!r} is unknown; allowed: {list(SCENES)}")
     E, K_t, K_r = grain_stiffness(p)
-    rigid = kind == "rigid_rings"
+    rigid = kind in ("rigid_rings", "compression_rigid")
     extras: dict = {}
     if kind == "ring_compression":
         grains = np.zeros((0, 3))
         loops = build_loops(p, heights=np.zeros(1))
     elif packing is not None:
-        if kind not in ("column", "rigid_rings", "pedestal"):
+        if kind not in POURED_SCENES:
             raise ValueError(f"scene {kind!r} cannot start from a shared pour")
         grains = np.asarray(packing.positions, float)
         loops = build_loops(p, rigid=rigid)

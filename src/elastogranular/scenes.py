@@ -27,6 +27,12 @@ pedestal run with that (mu, seed, geometry, grain numerics) then starts from it
 released with it. Without loops the pour wall at R_mold - h is all that holds the grains,
 as the held loops' inner surface is in the inline pour.
 
+Compression (``compression``, ``compression_rigid``): the column's phases, then
+``compress``: once the free column rests, a rigid plate PLATE_GAP d above its top comes down
+at plate_speed until strain_max, stress_max or the bond-strain bound (walls.plate); the
+floor keeps its contact forces so that force balance can be checked. settled.dump holds
+the standing column, final.dump the compressed one.
+
 Ring compression (Appendix B): one loop, no grains, no gravity, no walls; point loads
 raised level by level (phases ``load0``, ``load1``, ...) under viscous damping.
 """
@@ -39,6 +45,7 @@ import numpy as np
 
 from . import effects as fx
 from .effects import Phase, contact, grains, gravity, loads, loops, removal, settle, walls
+from .params import COMPRESSION_SCENES
 from .scene import Scene
 
 
@@ -58,7 +65,8 @@ def _grain_blocks(sc: Scene, dt: float, everything: bool) -> list:
     p = sc.params
     kind = sc.kind
     lift = p["lift_speed"] > 0
-    post = ("relax", "lift", "settle")
+    compressed = kind in COMPRESSION_SCENES
+    post = ("relax", "lift", "settle") + (("compress",) if compressed else ())  # loops move
     poured = "packing" in sc.extras  # starts from a shared pour: no pour, no trim
     b = []
     if p["g"] > 0 or everything:
@@ -75,7 +83,7 @@ def _grain_blocks(sc: Scene, dt: float, everything: bool) -> list:
         else:
             b.append(removal.fallen_grains(p["d"], output_steps(p, dt), p["seed"]))
     else:
-        b.append(walls.floor(sc, everything))
+        b.append(walls.floor(sc, everything, contacts=compressed))
     if not poured:
         inner = p["R_mold"] - (p["h"] if sc.has_loops else 0.0)
         b.append(walls.pour_wall(sc, inner, everything=everything))
@@ -100,7 +108,12 @@ def _grain_blocks(sc: Scene, dt: float, everything: bool) -> list:
         b.append(loops.bead_motion(post))
     if kind == "pedestal":
         b.append(loops.tracking(output_steps(p, dt)))
-    b.append(grains.snapshots("relax", "settle", mol=sc.has_loops))
+    if compressed:
+        b += [walls.plate(sc, output_steps(p, dt), bond_strain=not sc.rigid_rings),
+              grains.snapshot("settle", "settled.dump"),
+              grains.snapshots("relax", "compress", mol=sc.has_loops)]
+    else:
+        b.append(grains.snapshots("relax", "settle", mol=sc.has_loops))
     if p["dump_every"] > 0:
         b.append(grains.trajectory(fx.steps(p["dump_every"], dt), mol=sc.has_loops))
     return b
@@ -129,6 +142,8 @@ def _grain_phases(sc: Scene) -> list[Phase]:
     if p["lift_speed"] > 0:
         ph.append(Phase("lift", walls.lift_time(p)))
     ph.append(Phase("settle", p["t_settle_max"], "rested" if rest else None))
+    if sc.kind in COMPRESSION_SCENES:
+        ph.append(Phase("compress", walls.compress_time(p), "cstop"))
     return ph
 
 
@@ -181,4 +196,5 @@ def effects_and_phases(sc: Scene, dt: float, everything: bool = False):
 
 def boundary(sc: Scene) -> str:
     # Fixed floor (grains never go below z = 0) unless grains fall off a pedestal.
-    return "m m fm" if sc.kind in ("column", "rigid_rings", "pile", "pour") else "m m m"
+    grounded = ("column", "rigid_rings", "pile", "pour", *COMPRESSION_SCENES)
+    return "m m fm" if sc.kind in grounded else "m m m"

@@ -39,7 +39,7 @@ def _readable(scene: str, mu: float, B: float, S_i: float, seed: int) -> str:
         return f"mu{mu:.3f}_s{int(seed)}"
     if scene == "ring_compression":
         return f"B{B:.3e}"
-    if scene == "rigid_rings":
+    if scene in ("rigid_rings", "compression_rigid"):
         return f"mu{mu:.3f}_S{S_i:.3f}_s{int(seed)}"
     return params.run_id(mu, B, S_i, seed)
 
@@ -119,6 +119,9 @@ STUDIES: dict[str, Study] = {
     "animation": Study("column", "", (), ("lift_animation",), "animation/"),
     "accuracy_cost": Study("column", "accuracy", ("accuracy_cost.nc", "accuracy_cost_table.md"),
                            ("accuracy_cost",), "accuracy_cost/"),
+    # Standing columns under a plate (strings; rigid rings at rigid_S_i, on the same pours)
+    "compression": Study("compression", "compression", ("compression.nc",),
+                         ("compression_curves", "compression_peak"), "compression/"),
     # The main study's columns at other (B, rho_g): its own grid, refined like the main
     # one; with the main study it maps S_c over (alpha, beta_he) (the s_c_map figures).
     "beta_he_sweep": Study("column", "gather", ("beta_he_sweep/heights.nc",
@@ -126,7 +129,8 @@ STUDIES: dict[str, Study] = {
                                                 "s_c_map_table.md"),
                            ("s_c_map", "s_c_map_theory"), "beta_he_sweep/"),
 }
-SIDE_BLOCKS = ("rigid_rings", "pedestal", "pile", "ring_compression", "beta_he_sweep")
+SIDE_BLOCKS = ("rigid_rings", "pedestal", "pile", "ring_compression", "beta_he_sweep",
+               "compression")
 # Side studies whose spacings can be refined by the config's refine: block, like the main
 # one: the sweep always, the rigid rings with their block's refine: true.
 REFINED_SIDE = ("beta_he_sweep", "rigid_rings")
@@ -149,6 +153,8 @@ FIGURE_INPUTS: dict[str, dict[str, str]] = {
     "s_c_map": {"critical": "critical_spacing.nc", "sweep": "beta_he_sweep/critical_spacing.nc"},
     "s_c_map_theory": {"critical": "critical_spacing.nc",
                        "sweep": "beta_he_sweep/critical_spacing.nc"},
+    "compression_curves": {"data": "compression.nc", "critical": "critical_spacing.nc"},
+    "compression_peak": {"data": "compression.nc", "critical": "critical_spacing.nc"},
 }
 FIGURE_FORMATS = {"lift_animation": ("gif",)}  # others: png and pdf
 
@@ -255,8 +261,15 @@ def plan_study(cfg: dict, name: str) -> list[dict]:
     except params.ParameterError as exc:
         raise params.ParameterError(f"{name}: {exc}") from None
     extra = {"round": 0} if _side_refined(cfg, name) else {}
-    return [_run(cfg, name, s.scene, r, b, f"{s.prefix}runs/{b['preset']}", **extra)
+    runs = [_run(cfg, name, s.scene, r, b, f"{s.prefix}runs/{b['preset']}", **extra)
             for r in sweeps]
+    if name == "compression" and block.get("rigid_S_i"):
+        # rigid rings at the same (mu, seed): the same pours, so rings and strings pair
+        rigid = _sweep_rows({**block, "S_i": block["rigid_S_i"]},
+                            config.SCENE_KEYS["compression_rigid"])
+        runs += [_run(cfg, name, "compression_rigid", r, b, f"{s.prefix}runs/{b['preset']}")
+                 for r in rigid]
+    return runs
 
 
 def refined_studies(cfg: dict, names) -> list[str]:
@@ -432,15 +445,17 @@ def passes(cfg: dict, studies) -> dict[str, list[str]]:
 
 
 def _check_pedestal(cfg: dict, runs: dict) -> None:
-    """The pedestal figure normalises by the main study's S_c at the same mu and B."""
-    if "pedestal" not in runs:
-        return
-    for k, g in (("mu", "mu"), ("B", "B")):
-        have = {float(x) for x in cfg["grid"][g]}
-        miss = sorted({r[k] for r in runs["pedestal"]} - have)
-        if miss:
-            raise params.ParameterError(f"scenes.pedestal.{k} values {miss} are not in "
-                                        f"grid.{g} (allowed: {cfg['grid'][g]})")
+    """The pedestal and compression figures normalise by the main study's S_c at the same
+    mu and B (the strings' B: rigid rings have none)."""
+    for name in ("pedestal", "compression"):
+        if name not in runs:
+            continue
+        for k, g in (("mu", "mu"), ("B", "B")):
+            have = {float(x) for x in cfg["grid"][g]}
+            miss = sorted({r[k] for r in runs[name] if r[k] is not None} - have)
+            if miss:
+                raise params.ParameterError(f"scenes.{name}.{k} values {miss} are not in "
+                                            f"grid.{g} (allowed: {cfg['grid'][g]})")
 
 
 def runs_table(studies: dict[str, list[dict]]) -> dict[str, dict]:

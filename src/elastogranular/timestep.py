@@ -16,6 +16,9 @@ Candidates (periods):
 - loop angles (cosine): the zigzag mode, omega^2 = 16 B_angle / (r0^2 m_bead);
 - a bead bent and pinched at once: omega^2 = omega_angle^2 + omega_pinched^2 (both push
   it across the ring; measured on the stiffest loops, angle alone was 15 % optimistic);
+- a rigid ring resting flat on the floor and against the mold: a bead's share of the
+  ring's mass (its own) on two Hertz wall contacts (without it, rings that reach the floor
+  at 0.5 d spacings blew up at dt = 9.6e-6 s and ran at 7e-6 s; tests/test_hard_cases.py);
 - the rolling spring K_r acting on a grain pair (R* = d/4, I* = I/2): omega^2 =
   K_r R*^2 / I*. Its Coulomb cap (mu_r F_n) bounds an unstable spring, but does not
   make it right: above T/pi the rolling torque flips sign every step at the cap
@@ -50,6 +53,12 @@ def _hertz_period(m1, m2, r1, r2, E1, nu1, E2, nu2, v):
     E = 1.0 / ((1 - nu1**2) / E1 + (1 - nu2**2) / E2)
     t_c = 2.87 * (m**2 / (R * E**2 * v)) ** 0.2
     return 2 * t_c
+
+
+def _wall_period(m, r, E, nu, v):
+    """Hertz contact of a sphere (mass m, radius r) with a flat wall of its own material."""
+    E_star = 1.0 / (2 * (1 - nu**2) / E)
+    return 2 * 2.87 * (m**2 / (r * E_star**2 * v)) ** 0.2
 
 
 def _pinched_bead_period(m_grain, m_bead, r_bead, E, nu, v):
@@ -100,6 +109,9 @@ def candidates(scene: Scene) -> dict[str, float]:
         h = p["h"]
         out["hertz_grain_bead"] = _hertz_period(m, mr, d / 2, h / 2, E, nu, p["E_l"], p["nu_l"], v)
         out["bead_pinched"] = _pinched_bead_period(m, mr, h / 2, p["E_l"], p["nu_l"], v)
+        # A ring resting flat on the floor against the mold: each bead carries its share of
+        # the ring's mass (its own) on two wall contacts at once (stiffnesses add)
+        out["ring_on_walls"] = _wall_period(lp.bead_mass, h / 2, E, nu, v) / math.sqrt(2)
     elif len(lp.positions):
         mb, h = lp.bead_mass, p["h"]
         out["hertz_grain_bead"] = _hertz_period(m, mb, d / 2, h / 2, E, nu, p["E_l"], p["nu_l"], v)

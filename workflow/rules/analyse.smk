@@ -4,7 +4,14 @@
 
 for _study in STUDIES:
     _kind = eg_study.STUDIES[_study].collect
-    if _kind not in ("gather", "repose", "ring", "pedestal", "loop_bending"):
+    if _kind not in (
+        "gather",
+        "repose",
+        "ring",
+        "pedestal",
+        "loop_bending",
+        "compression",
+    ):
         continue
     _sfx = "" if _study == "main" else f"_{_study}"
     _out = result_files(eg_study.STUDIES[_study].outputs)

@@ -302,6 +302,25 @@ properties:
           [s] (default 0)
         minimum: 0.0
         maximum: 1.0
+      plate_speed:
+        type: number
+        description: 'compression: the plate''s constant downward speed (quasi-static when the inertial
+          number stays below 1e-3: 8e-4 at the paper''s column''s own weight) [m s-1] (default 0.01)'
+        exclusiveMinimum: 0.0
+        maximum: 1.0
+      strain_max:
+        type: number
+        description: 'compression: the plate stops at this strain (plate displacement / H_f) [1] (default
+          0.15)'
+        exclusiveMinimum: 0.0
+        maximum: 0.9
+      stress_max:
+        type: number
+        description: 'compression: the plate stops once its stress (force / pi R_mold^2) reaches this; with
+          the strings'' hoop tension p R_mold S_i it bounds the bond strain (checked before the run) [Pa]
+          (default 200000)'
+        exclusiveMinimum: 0.0
+        maximum: 100000000.0
   run:
     type: object
     additionalProperties: false
@@ -506,6 +525,77 @@ properties:
             type: object
             default: {}
             description: numerics overrides for this scene only (keys of numerics:)
+          preset:
+            type: string
+            enum: *id001
+            description: 'numerics preset for this study only (default: the top-level preset)'
+      compression:
+        type:
+        - object
+        - 'null'
+        additionalProperties: false
+        required:
+        - mu
+        - B
+        - S_i
+        - seeds
+        description: 'standing columns loaded by a plate (the paper''s Fig. 1b): stress-strain,
+          peak stress, failure mode; the figures normalise S_i by the main study''s S_c'
+        properties:
+          mu:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              type: number
+              minimum: 0
+              maximum: 2
+            description: sliding friction coefficients [1] (each in grid.mu, for S_c)
+          B:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              type: number
+              minimum: 0
+              maximum: 100
+            description: loop bending coefficients [J] (each in grid.B, for S_c)
+          S_i:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              type: number
+              exclusiveMinimum: 0
+              maximum: 100
+            description: initial loop spacings [d] (strings)
+          rigid_S_i:
+            type: array
+            uniqueItems: true
+            items:
+              type: number
+              exclusiveMinimum: 0
+              maximum: 100
+            description: spacings [d] at which rigid rings are loaded too (same mu, seeds and
+              pours as the strings)
+          seeds:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              type: integer
+              minimum: 0
+            description: packing seeds
+          scene:
+            type: object
+            default: {}
+            description: physical overrides for this scene only (keys of scene:) [SI]
+          numerics:
+            type: object
+            default: {}
+            description: numerics overrides for this scene only (keys of numerics:); the
+              strings need their true stretching stiffness (bond_stiffness_scale, checked
+              against stress_max before any run)
           preset:
             type: string
             enum: *id001

@@ -58,6 +58,14 @@ def snapshots(initial_after: str | None, final_after: str, mol: bool = True) -> 
     return Block("snapshots", actions=tuple(acts))
 
 
+def snapshot(after: str, name: str) -> Block:
+    """One more full dump (as final.dump: with velocities) after phase ``after``."""
+    return Block("snapshot_" + after, actions=((f"after:{after}",
+                                                f"write_dump all custom {name} id type mol x "
+                                                "y z radius vx vy vz omegax omegay omegaz "
+                                                "modify sort id"),))
+
+
 def drop(height: float, before: str) -> Block:
     """Impact: the settled, filled column is raised by ``height`` and falls (in its mold)."""
     return Block("drop_impact", actions=((f"before:{before}",

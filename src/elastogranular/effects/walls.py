@@ -4,18 +4,25 @@ All are granular walls with the grains' contact model (the mold with mu_mold). T
 wall (radius R_mold - h, grains only) keeps the poured grains inside the loops, as the
 experiment fills the loops from inside; the static mold (R_mold) holds grains and loops
 while they relax; the lifted mold is an open cylinder (region moving at lift_speed,
-fix wall/gran/region) that rises until its rim clears the column top.
+fix wall/gran/region) that rises until its rim clears the column top. The plate (the
+compression scenes) is a rigid horizontal plane with the grains' contact model that comes
+down on the standing column at a constant speed (plate_speed).
 """
 
 from __future__ import annotations
+
+import math
 
 from . import Block, Span
 from .contact import wall_model
 
 
-def floor(sc, everything: bool = False, z: float = 0.0) -> Block:
+def floor(sc, everything: bool = False, z: float = 0.0, contacts: bool = False) -> Block:
+    """The ground; with ``contacts`` its per-atom contact forces are kept (f_floor[4] is the
+    z force on each particle), so the force it carries can be read."""
     m = wall_model(sc, everything=everything)
-    return Block("floor", setup=(f"fix floor all wall/gran granular {m} zplane {z:.9g} NULL",))
+    return Block("floor", setup=(f"fix floor all wall/gran granular {m} zplane {z:.9g} NULL"
+                                 + (" contacts" if contacts else ""),))
 
 
 def pedestal(sc, everything: bool = False) -> Block:
@@ -60,3 +67,60 @@ def mold_lift(sc, everything: bool = False) -> Block:
 def lift_time(p: dict) -> float:
     """Time for the mold rim to clear the column top (H_i + d) at lift_speed."""
     return (p["H_i"] + p["d"]) / p["lift_speed"] if p["lift_speed"] > 0 else 0.0
+
+
+PLATE_GAP = 0.02  # [d] the plate starts this far above the column top
+
+
+def plate(sc, every: int, bond_strain: bool) -> Block:
+    """The compression plate, held during phase ``compress``: it starts PLATE_GAP d above
+    the highest grain or loop bead and moves down at plate_speed; strain is measured from
+    the column's height H_c (its top grain, read when the phase begins), so it is negative
+    until the plate reaches the grains. It has the grains' contact model with grains and
+    beads alike. Each
+    ``every`` steps plate.txt gets the plate height, the force the grains push it with
+    (the sum of the per-atom contact forces, ``contacts``), the floor's force, the largest
+    bond strain and the grains on the footprint. The phase stops (``cstop``) at strain_max,
+    at stress_max, or once a bond reaches params.COMPRESSION_BOND_STRAIN."""
+    from ..params import COMPRESSION_BOND_STRAIN
+
+    p = sc.params
+    m = wall_model(sc)
+    area = math.pi * p["R_mold"] ** 2
+    strain = "v_strain" if bond_strain else "0"
+    cols = ("time", "z_plate", "F_plate", "F_floor", "bond_strain", "n_footprint", "H_c")
+    vals = ("time", "v_zplate", "v_Fplate", "v_Ffloor", strain, "v_nfp", "v_Hc")
+    line = " ".join(f"$({v}:%.10g)" for v in vals)
+    cmds = (
+        "variable tc0 equal $(time)",
+        # the strain's reference: the standing column's height (its top grain), as H_f
+        "variable Hc equal $(v_Htop)",
+        # the plate starts above whatever is highest, a grain or a loop lying on the grains
+        f"variable Hbead equal bound(beads,zmax)+{p['h'] / 2:.9g}",
+        f"variable zp0 equal $(ternary(v_Htop>v_Hbead,v_Htop,v_Hbead)+{PLATE_GAP * p['d']:.9g})",
+        f"variable pdz equal -{p['plate_speed']:.9g}*(time-v_tc0)",
+        "variable zplate equal v_zp0+v_pdz",
+        # the region starts where the plate does and moves by pdz from there
+        "region plate plane 0 0 ${zp0} 0 0 -1 move NULL NULL v_pdz units box",
+        f"fix plate all wall/gran/region granular {m} region plate contacts",
+        # contact flag x force: atoms off the wall count zero whatever their array holds
+        "variable pfz atom f_plate[1]*f_plate[4]",
+        "variable ffz atom f_floor[1]*f_floor[4]",
+        "compute platef all reduce sum v_pfz",
+        "compute floorf all reduce sum v_ffz",
+        "variable Fplate equal -c_platef",
+        "variable Ffloor equal c_floorf",
+        "variable pstrain equal (v_Hc-v_zplate)/v_Hc",
+        f"variable pstress equal v_Fplate/{area:.9g}",
+        f"variable cstop equal (v_pstrain>={p['strain_max']:.9g})+(v_pstress>="
+        f"{p['stress_max']:.9g})+({strain}>={COMPRESSION_BOND_STRAIN:.9g})",
+        f'fix plateout all print {every} "{line}" file plate.txt screen no title '
+        f'"{" ".join(cols)}"')
+    return Block("plate", spans=(Span(("plate", "plateout"), cmds, frozenset({"compress"})),))
+
+
+def compress_time(p: dict) -> float:
+    """Longest the plate may need: the gap, a loop lying up to 0.1 H_i above the grains,
+    then strain_max of the fill height H_i (the standing column is no taller); the phase
+    normally ends at strain_max (cstop)."""
+    return (PLATE_GAP * p["d"] + (p["strain_max"] + 0.1) * p["H_i"]) / p["plate_speed"]

@@ -6,7 +6,8 @@ import importlib
 
 FIGURES = ("heights_vs_spacings", "critical_vs_alpha", "sim_vs_theory", "ring_compression",
            "repose_angle", "pedestal_spacings", "rigid_vs_strings", "column_snapshots",
-           "loop_bending", "lift_animation", "accuracy_cost", "s_c_map", "s_c_map_theory")
+           "loop_bending", "lift_animation", "accuracy_cost", "s_c_map", "s_c_map_theory",
+           "compression_curves", "compression_peak")
 
 
 def render(name: str, out: str, style: dict, **inputs: str | None) -> None:

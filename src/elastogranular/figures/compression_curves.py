@@ -1,0 +1,41 @@
+"""Stress-strain curves of standing columns under a plate, one panel per mu, coloured by
+S_i / S_c (the main study's transition S_c; compression_peak.spacing_over_s_c). Strings
+solid, rigid rings dashed; the strain is negative while the plate is still above the
+grains."""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+import numpy as np
+import xarray as xr
+
+from . import style as st
+from .compression_peak import spacing_over_s_c
+
+
+def render(out, style, data, critical):
+    s = st.setup(style)
+    ds = xr.load_dataset(data)
+    x = spacing_over_s_c(ds, xr.load_dataset(critical))
+    mus = np.unique(ds["mu"].values)
+    fig, axes = st.figure(s, ncols=len(mus))
+    axes = np.atleast_1d(axes)
+    cmap = plt.get_cmap(s["cmap"])
+    finite = x[np.isfinite(x)]
+    lo, hi = (finite.min(), finite.max()) if len(finite) else (0.0, 1.0)
+    for ax, mu in zip(axes, mus, strict=True):
+        for k in np.flatnonzero(ds["mu"].values == mu):
+            e, sig = ds["strain"].values[k], ds["stress"].values[k]
+            ok = np.isfinite(e) & np.isfinite(sig) & (sig > 0)
+            if not ok.any():
+                continue
+            col = cmap((x[k] - lo) / (hi - lo) if np.isfinite(x[k]) and hi > lo else 0.5)
+            ax.plot(e[ok], sig[ok], "--" if int(ds["rigid"][k]) else "-", color=col, lw=0.8)
+        ax.axhline(1e5, color="k", lw=0.6, ls=":")
+        ax.set_yscale("log")
+        ax.set_title(f"$\\mu$ = {mu:g}")
+        ax.set_xlabel("plate strain")
+    axes[0].set_ylabel("plate stress [Pa]")
+    sm = plt.cm.ScalarMappable(cmap=cmap, norm=plt.Normalize(lo, hi))
+    fig.colorbar(sm, ax=axes, label=r"$S_i/S_c$ (dashed: rigid rings)")
+    st.save(fig, out, s)
