@@ -168,7 +168,7 @@ def test_plate_and_floor_balance_the_column_weight(small_compression):
     imbalance = (F_floor[loaded] - F_plate[loaded] - W) / F_plate[loaded]
     assert np.median(np.abs(imbalance)) < 0.02
     assert float(ds["peak_stress"]) > 0 and float(ds["lost_atoms"]) == 0
-    assert float(ds["final_strain"]) >= 0.08
+    assert float(ds["final_strain"]) >= 0.079  # the stop at 0.08, rows 0.001 s apart
     assert float(ds["max_bond_strain_load"]) < params.COMPRESSION_BOND_STRAIN
 
 

@@ -143,7 +143,7 @@ def _grain_phases(sc: Scene) -> list[Phase]:
         ph.append(Phase("lift", walls.lift_time(p)))
     ph.append(Phase("settle", p["t_settle_max"], "rested" if rest else None))
     if sc.kind in COMPRESSION_SCENES:
-        ph.append(Phase("compress", walls.compress_time(p), "cstop"))
+        ph.append(Phase("compress", walls.compress_time(p)))  # the plate's cstop ends it
     return ph
 
 

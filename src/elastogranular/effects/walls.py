@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 
-from . import Block, Span
+from . import HEALTH_EVERY, Block, Span
 from .contact import wall_model
 
 
@@ -80,8 +80,9 @@ def plate(sc, every: int, bond_strain: bool) -> Block:
     beads alike. Each
     ``every`` steps plate.txt gets the plate height, the force the grains push it with
     (the sum of the per-atom contact forces, ``contacts``), the floor's force, the largest
-    bond strain and the grains on the footprint. The phase stops (``cstop``) at strain_max,
-    at stress_max, or once a bond reaches params.COMPRESSION_BOND_STRAIN."""
+    bond strain and the grains on the footprint (ten times per output interval). The phase
+    stops (``cstop``, checked every HEALTH_EVERY steps) at strain_max, at stress_max, or
+    once a bond reaches params.COMPRESSION_BOND_STRAIN."""
     from ..params import COMPRESSION_BOND_STRAIN
 
     p = sc.params
@@ -114,9 +115,13 @@ def plate(sc, every: int, bond_strain: bool) -> Block:
         f"variable pstress equal v_Fplate/{area:.9g}",
         f"variable cstop equal (v_pstrain>={p['strain_max']:.9g})+(v_pstress>="
         f"{p['stress_max']:.9g})+({strain}>={COMPRESSION_BOND_STRAIN:.9g})",
-        f'fix plateout all print {every} "{line}" file plate.txt screen no title '
-        f'"{" ".join(cols)}"')
-    return Block("plate", spans=(Span(("plate", "plateout"), cmds, frozenset({"compress"})),))
+        # ten rows per output interval, and the stop checked as often as the health: the
+        # stress may climb steeply, and stress_max bounds the strings' strain
+        f'fix plateout all print {max(1, every // 10)} "{line}" file plate.txt screen no '
+        f'title "{" ".join(cols)}"',
+        f"fix cstop all halt {HEALTH_EVERY} v_cstop > 0.5 error continue")
+    return Block("plate", spans=(Span(("plate", "plateout", "cstop"), cmds,
+                                      frozenset({"compress"})),))
 
 
 def compress_time(p: dict) -> float:
