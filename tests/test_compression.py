@@ -118,6 +118,16 @@ def test_measured_curve_peak_bound_and_failure_modes():
     assert res["grains_escaped"] == 3
 
 
+def test_one_slip_near_the_end_does_not_make_a_peak():
+    strain = np.linspace(0, 0.15, 151)
+    stress = strain * 1e6
+    slip = stress.copy()
+    slip[-3:] *= 0.8  # a slip in the last 0.003 of strain: the column may still climb back
+    assert measure.peak_state(strain, slip) == (147, True)
+    slip[-12:] *= 0.8  # below the peak for more than PEAK_WINDOW: passed
+    assert measure.peak_state(strain, slip) == (138, False)
+
+
 def test_loop_tension_of_a_uniformly_stretched_ring():
     n, R, EA = 40, 0.039, 1767.0
     r0 = 2 * R * math.sin(math.pi / n)

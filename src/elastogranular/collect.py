@@ -305,7 +305,7 @@ COMPRESSION_VARS = {
 def compression(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
     """Per run: the standing column, its peak (or bound), failure mode, loop tensions, and
     its stress-strain curve (run x sample, NaN past its end). Rigid rings have B = inf."""
-    from .measure import FAILURE_MODES
+    from .measure import FAILURE_MODES, failure_mode, peak_state
 
     recs = [record.read(p) for p in paths]
     rows = _rows(recs)
@@ -319,10 +319,19 @@ def compression(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
             if ok[i] and k in ds:
                 v[i] = float(ds[k])
         data[k] = ("run", v, {"units": units, "long_name": long})
+    # the peak and the failure mode from each record's curve (analysis, not simulation:
+    # a change to their criteria re-collects, it reruns nothing)
     mode = np.full(n, -1)
     for i, ds in enumerate(recs):
-        if ok[i] and "failure_mode" in ds:
-            mode[i] = int(ds["failure_mode"])
+        if not (ok[i] and "plate_stress" in ds):
+            continue
+        e, sig = ds["plate_strain"].values, ds["plate_stress"].values
+        k, held = peak_state(e, sig)
+        data["peak_stress"][1][i], data["strain_at_peak"][1][i] = sig[k], e[k]
+        data["peak_is_bound"][1][i] = int(held)
+        mode[i] = FAILURE_MODES.index(failure_mode(
+            held, float(ds["max_loop_slip_over_d"]), int(ds["grains_escaped"]),
+            float(ds["plate_n_footprint"].values[0])))
     ns = max((ds.sizes.get("plate_time", 0) for ds in recs), default=0)
     stress, strain = np.full((n, ns), np.nan), np.full((n, ns), np.nan)
     for i, ds in enumerate(recs):

@@ -260,8 +260,32 @@ def ring(p: dict, ring_radius: float, loads: dict) -> tuple[dict, dict]:
 # Failure modes of a compressed column (compression): what ended its load-bearing.
 SLIP_BOUND = 0.5  # [d] a loop that moved this far from the affine compression slid
 ESCAPE_FRACTION = 0.01  # grains off the footprint (of those on it at load start): squeezed out
-PEAK_DROP = 0.05  # the stress fell this far below its peak: the column yielded
+PEAK_DROP = 0.05  # the stress stayed this far below its peak: the column yielded
+PEAK_WINDOW = 0.01  # ... over the last this much strain (one slip does not make a peak)
 FAILURE_MODES = ("bound reached", "loops slide", "grains squeeze out", "yield")
+
+
+def peak_state(strain: np.ndarray, stress: np.ndarray) -> tuple[int, bool]:
+    """(index of the peak stress, whether the column still bore it at the end): held if
+    the stress came back within PEAK_DROP of its peak in the last PEAK_WINDOW of strain
+    (then the peak is only a lower bound on what the column bears)."""
+    strain, stress = np.asarray(strain, float), np.asarray(stress, float)
+    k = int(np.nanargmax(stress))
+    end = strain >= strain[-1] - PEAK_WINDOW
+    return k, bool(np.nanmax(stress[end]) >= (1 - PEAK_DROP) * stress[k])
+
+
+def failure_mode(held: bool, slip_over_d: float, escaped: int, n_start: float) -> str:
+    """What ended a column's load-bearing: the run's bound, a loop that slid SLIP_BOUND d
+    off the affine compression, ESCAPE_FRACTION of the grains off the footprint, or
+    neither (the packing yielded in place)."""
+    if held:
+        return "bound reached"
+    if slip_over_d > SLIP_BOUND:
+        return "loops slide"
+    if escaped >= max(1, ESCAPE_FRACTION * n_start):
+        return "grains squeeze out"
+    return "yield"
 
 
 def loop_tensions(bead_xyz: np.ndarray, loop: np.ndarray, r0: float, EA: float) -> np.ndarray:
@@ -285,7 +309,7 @@ def compression(p: dict, series: dict, settled: dict, final: dict, r0: float, EA
     simulated. Stress = F_plate / (pi R_mold^2), strain = (H_c - z_plate) / H_c with H_c
     the column's height (its top grain) when the plate set off (negative before the plate
     reaches the grains: it may meet a loop lying on them first). The peak is a lower bound
-    ("bound reached") when the stress was still within PEAK_DROP of it at the end."""
+    ("bound reached") when the column still bore it at the end (peak_state)."""
     d, R = p["d"], p["R_mold"]
     t = np.asarray(series["time"], float)
     if len(t) < 2:
@@ -294,7 +318,7 @@ def compression(p: dict, series: dict, settled: dict, final: dict, r0: float, EA
     area = math.pi * R**2
     stress = np.asarray(series["F_plate"], float) / area
     strain = (H_c - np.asarray(series["z_plate"], float)) / H_c
-    k = int(np.argmax(stress))
+    k, held = peak_state(strain, stress)
     peak = float(stress[k])
     bead_s, bead_f = settled["type"] == BEAD, final["type"] == BEAD
     n_fp = np.asarray(series["n_footprint"], float)
@@ -305,15 +329,7 @@ def compression(p: dict, series: dict, settled: dict, final: dict, r0: float, EA
         z1 = loop_heights(final["xyz"][bead_f], final["mol"][bead_f])
         if len(z0) == len(z1):
             slip = float(np.abs(z1 - z0 * (1 - strain[-1])).max() / d)
-    held = stress[-1] >= (1 - PEAK_DROP) * peak
-    if held:
-        mode = "bound reached"
-    elif slip > SLIP_BOUND:
-        mode = "loops slide"
-    elif escaped >= max(1, ESCAPE_FRACTION * n_fp[0]):
-        mode = "grains squeeze out"
-    else:
-        mode = "yield"
+    mode = failure_mode(held, slip, escaped, n_fp[0])
     # weight carried by the floor before the plate touched: the standing column's own
     F_floor = np.asarray(series["F_floor"], float)
     res = {"H_c": H_c, "peak_stress": peak, "strain_at_peak": float(strain[k]),
