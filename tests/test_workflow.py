@@ -211,7 +211,7 @@ def test_side_studies_run_from_config(study):
     assert sorted(comp["rigid"].values.tolist()) == [0, 1]  # strings and rigid rings
     assert (comp["status"].values == "ok").all()
     assert comp["stress"].attrs["units"] == "Pa" and comp["stress"].ndim == 2
-    assert (comp["peak_stress"].values > 0).all()
+    assert (comp["peak_stress"].values > 0).all() and (comp["stood"].values == 1).all()
     assert np.isinf(comp["B"].values[comp["rigid"].values == 1]).all()
     for fig in ("ring_compression", "repose_angle", "pedestal_spacings", "rigid_vs_strings",
                 "loop_bending", "compression_curves", "compression_peak"):

@@ -310,6 +310,7 @@ def compression(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
     recs = [record.read(p) for p in paths]
     rows = _rows(recs)
     n = len(rows)
+    gamma = float(((cfg or {}).get("fit") or {}).get("gamma", 0.9))
     rigid = np.array([ds.attrs.get("scene") == "compression_rigid" for ds in recs])
     ok = np.array([ds.attrs.get("status") == "ok" for ds in recs])
     data = {}
@@ -350,6 +351,9 @@ def compression(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
          "plate_speed": ("run", [float(record.params_of(ds)["plate_speed"]) for ds in recs],
                          {"units": "m s-1", "long_name": "plate speed"}),
          "status": ("run", [str(ds.attrs["status"]) for ds in recs], {"long_name": "status"}),
+         "stood": ("run", (data["H_f_over_H_i"][1] >= gamma).astype(int), {
+             "units": "1", "long_name": f"1: the column stood (H_f/H_i >= gamma = {gamma:g}) "
+             "before the plate came; 0: it had fallen, and the plate pressed a heap"}),
          "failure_mode": ("run", mode, {
              "units": "1", "long_name": "what ended the column's load-bearing",
              "flag_values": np.arange(len(FAILURE_MODES)),

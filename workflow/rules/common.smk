@@ -137,6 +137,8 @@ def provenance(study):
             "block": block,
             "run": config["run"],
             "refine": config.get("refine", False) if study == "main" else False,
+            # gamma: which compressed columns stood before the plate came
+            **({"fit": config["fit"]} if study == "compression" else {}),
         },
         sort_keys=True,
     )

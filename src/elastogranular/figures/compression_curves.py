@@ -1,7 +1,7 @@
 """Stress-strain curves of standing columns under a plate, one panel per mu, coloured by
 S_i / S_c (the main study's transition S_c; compression_peak.spacing_over_s_c). Strings
 solid, rigid rings dashed; the strain is negative while the plate is still above the
-grains."""
+grains. Columns that had fallen before the plate came are left out."""
 
 from __future__ import annotations
 
@@ -29,6 +29,8 @@ def render(out, style, data, critical):
             ok = np.isfinite(e) & np.isfinite(sig) & (sig > 0)
             if not ok.any():
                 continue
+            if not int(ds["stood"][k]):
+                continue  # fell before the plate came: a heap, not a column
             col = cmap((x[k] - lo) / (hi - lo) if np.isfinite(x[k]) and hi > lo else 0.5)
             ax.plot(e[ok], sig[ok], "--" if int(ds["rigid"][k]) else "-", color=col, lw=0.8)
         ax.axhline(1e5, color="k", lw=0.6, ls=":")

@@ -4,7 +4,8 @@ S_c is the main study's transition estimate (critical_spacing.nc) at the run's m
 strings' B (rigid rings are placed by the strings' S_c at their mu). Filled markers are
 peaks the column passed; open markers with an arrow are lower bounds (the run ended at
 its stress or strain limit with the column still bearing). Strings are circles, rigid
-rings squares; the dotted line is the paper's "over 1e5 Pa".
+rings squares; the dotted line is the paper's "over 1e5 Pa". Columns that had fallen
+before the plate came (``stood`` 0) are counted in the legend, not drawn.
 """
 
 from __future__ import annotations
@@ -36,9 +37,13 @@ def render(out, style, data, critical):
     x = spacing_over_s_c(ds, c)
     fig, ax = st.figure(s)
     mus = np.unique(ds["mu"].values)
+    fell = 0
     for k in range(ds.sizes["run"]):
         y = float(ds["peak_stress"][k])
         if not (np.isfinite(x[k]) and np.isfinite(y)):
+            continue
+        if not int(ds["stood"][k]):  # it fell before the plate came: no column to load
+            fell += 1
             continue
         mu = float(ds["mu"][k])
         col = f"C{int(np.searchsorted(mus, mu))}"
@@ -51,6 +56,8 @@ def render(out, style, data, critical):
     for k, mu in enumerate(mus):
         ax.plot([], [], "o", color=f"C{k}", label=f"$\\mu$={mu:g}")
     ax.plot([], [], "s", color="0.4", mfc="none", label="rigid rings")
+    if fell:
+        ax.plot([], [], " ", label=f"{fell} fell before loading (not drawn)")
     ax.axhline(1e5, color="k", lw=0.6, ls=":")
     ax.set_yscale("log")
     ax.set_xlabel(r"$S_i/S_c$ (open: lower bound)")
