@@ -13,6 +13,8 @@ from elastogranular import study as eg_study
 # A block set to null in a --configfile switches off what config/config.yaml turns on.
 for _off in [k for k, v in config.items() if v is None]:
     del config[_off]
+for _off in [k for k, v in (config.get("scenes") or {}).items() if v is None]:
+    del config["scenes"][_off]  # a side study switched off the same way
 validate(config, workflow.source_path("../schemas/config.schema.yaml"))
 
 RESULTS = config["results_dir"]
