@@ -157,6 +157,17 @@ def cmd_table(a) -> int:
     return 0
 
 
+def cmd_compression_table(a) -> int:
+    import xarray as xr
+
+    from . import collect
+
+    text = collect.compression_table(xr.load_dataset(a.data), xr.load_dataset(a.critical))
+    Path(a.out).write_text(text)
+    print(text)
+    return 0
+
+
 def _outcome(path: Path) -> dict:
     """What refinement reads of a run: its H_f/H_i and status."""
     from . import record
@@ -426,6 +437,12 @@ def parser() -> argparse.ArgumentParser:
                     "with more than one --critical)")
     tb.add_argument("--out", required=True)
     tb.set_defaults(func=cmd_table)
+    ct = sub.add_parser("compression-table", help="compression.nc -> the README's "
+                        "compression table (markdown)")
+    ct.add_argument("--data", required=True, help="compression.nc")
+    ct.add_argument("--critical", required=True, help="the main study's critical_spacing.nc")
+    ct.add_argument("--out", required=True)
+    ct.set_defaults(func=cmd_compression_table)
 
     rf = sub.add_parser("refine", help="one refinement round: runs so far -> the next round")
     rf.add_argument("--study", default="main", help="the refined study: main, a refined "

@@ -363,3 +363,39 @@ def compression(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
          "strain": (("run", "sample"), strain, {"units": "1", "long_name": "plate strain"})},
         coords={"run": [r["run_id"] for r in rows]})
     return _provenance(out, recs, cfg)
+
+
+def compression_table(ds: xr.Dataset, critical: xr.Dataset) -> str:
+    """The README's compression table (markdown): per run, by mu, spacing and loops, the
+    standing column, the peak plate stress ('>=' where only a bound), the strain there,
+    the failure mode, grains escaped, the largest bond tension and the run's CPU time."""
+    from .figures.compression_peak import spacing_over_s_c
+
+    x = spacing_over_s_c(ds, critical)
+    modes = str(ds["failure_mode"].attrs["flag_meanings"]).split()
+    head = ("| μ | S_i/d | S_i/S_c | loops | seed | H_f/H_i before | peak stress [kPa] | "
+            "strain at peak | failure | grains escaped | max bond tension [N] | CPU [s] |\n"
+            "|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+    rows = []
+    order = np.lexsort((ds["seed"].values, ds["rigid"].values, ds["S_i"].values,
+                        ds["mu"].values))
+    for k in order:
+        r = ds.isel(run=int(k))
+        loops = "rigid rings" if int(r["rigid"]) else f"strings (B = {float(r['B']):g} J)"
+        if str(r["status"].values) != "ok":
+            rows.append(f"| {float(r['mu']):g} | {float(r['S_i']):g} | {x[k]:.2f} | {loops} | "
+                        f"{int(r['seed'])} | {str(r['status'].values)} | | | | | | |")
+            continue
+        stood = int(r["stood"])
+        peak = float(r["peak_stress"]) / 1e3
+        peak_s = ("fell before loading" if not stood else
+                  (f"≥ {peak:.1f}" if float(r["peak_is_bound"]) == 1 else f"{peak:.1f}"))
+        tension = float(r["max_bond_tension"])
+        rows.append(
+            f"| {float(r['mu']):g} | {float(r['S_i']):g} | {x[k]:.2f} | {loops} | "
+            f"{int(r['seed'])} | {float(r['H_f_over_H_i']):.3f} | {peak_s} | "
+            f"{float(r['strain_at_peak']):.3f} | "
+            f"{modes[int(r['failure_mode'])].replace('_', ' ') if stood else '–'} | "
+            f"{int(r['grains_escaped'])} | {'–' if not np.isfinite(tension) else f'{tension:.1f}'}"
+            f" | {float(r['cpu_seconds']):.0f} |")
+    return head + "\n".join(rows) + "\n"

@@ -120,7 +120,8 @@ STUDIES: dict[str, Study] = {
     "accuracy_cost": Study("column", "accuracy", ("accuracy_cost.nc", "accuracy_cost_table.md"),
                            ("accuracy_cost",), "accuracy_cost/"),
     # Standing columns under a plate (strings; rigid rings at rigid_S_i, on the same pours)
-    "compression": Study("compression", "compression", ("compression.nc",),
+    "compression": Study("compression", "compression", ("compression.nc",
+                                                         "compression_table.md"),
                          ("compression_curves", "compression_peak"), "compression/"),
     # The main study's columns at other (B, rho_g): its own grid, refined like the main
     # one; with the main study it maps S_c over (alpha, beta_he) (the s_c_map figures).

@@ -175,3 +175,29 @@ if "beta_he_sweep" in STUDIES:
         shell:
             "elastogranular table --map --critical {input.critical} "
             "--heights {input.heights} --out {output} > {log} 2>&1"
+
+
+# The compression study's per-run table beside S_i / S_c (markdown; spliced into the README
+# by `elastogranular splice --mark compression-table`).
+if "compression" in STUDIES:
+
+    rule compression_table:
+        input:
+            data=f"{RESULTS}/compression.nc",
+            critical=f"{RESULTS}/critical_spacing.nc",
+        output:
+            f"{RESULTS}/compression_table.md",
+        log:
+            f"{RESULTS}/logs/compression_table/compression_table.log",
+        benchmark:
+            f"{RESULTS}/benchmarks/compression_table/compression_table.tsv"
+        localrule: True
+        threads: 1
+        resources:
+            mem_mb=500,
+            runtime=5,
+        message:
+            "tabulate the compressed columns of {input.data}"
+        shell:
+            "elastogranular compression-table --data {input.data} "
+            "--critical {input.critical} --out {output} > {log} 2>&1"
