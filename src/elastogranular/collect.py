@@ -367,8 +367,9 @@ def compression(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
 
 def compression_table(ds: xr.Dataset, critical: xr.Dataset) -> str:
     """The README's compression table (markdown): per run, by mu, spacing and loops, the
-    standing column, the peak plate stress ('>=' where only a bound), the strain there,
-    the failure mode, grains escaped, the largest bond tension and the run's CPU time."""
+    column's H_f/H_i before the plate came ('collapsed' below gamma: the plate then pressed
+    a partly fallen column), the peak plate stress ('>=' where only a bound), the strain
+    there, the failure mode, grains escaped, the largest bond tension and the CPU time."""
     from .figures.compression_peak import spacing_over_s_c
 
     x = spacing_over_s_c(ds, critical)
@@ -388,14 +389,14 @@ def compression_table(ds: xr.Dataset, critical: xr.Dataset) -> str:
             continue
         stood = int(r["stood"])
         peak = float(r["peak_stress"]) / 1e3
-        peak_s = ("fell before loading" if not stood else
-                  (f"≥ {peak:.1f}" if float(r["peak_is_bound"]) == 1 else f"{peak:.1f}"))
+        peak_s = (f"≥ {peak:.1f}" if float(r["peak_is_bound"]) == 1 else f"{peak:.1f}")
         tension = float(r["max_bond_tension"])
         rows.append(
             f"| {float(r['mu']):g} | {float(r['S_i']):g} | {x[k]:.2f} | {loops} | "
-            f"{int(r['seed'])} | {float(r['H_f_over_H_i']):.3f} | {peak_s} | "
+            f"{int(r['seed'])} | {float(r['H_f_over_H_i']):.3f}"
+            f"{'' if stood else ' (collapsed)'} | {peak_s} | "
             f"{float(r['strain_at_peak']):.3f} | "
-            f"{modes[int(r['failure_mode'])].replace('_', ' ') if stood else '–'} | "
+            f"{modes[int(r['failure_mode'])].replace('_', ' ')} | "
             f"{int(r['grains_escaped'])} | {'–' if not np.isfinite(tension) else f'{tension:.1f}'}"
             f" | {float(r['cpu_seconds']):.0f} |")
     return head + "\n".join(rows) + "\n"
