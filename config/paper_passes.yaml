@@ -9,6 +9,7 @@
 passes:
   main:
   - results/paper/passes/line_mu0.05
+  - results/paper/passes/line_mu0.15
   - results/paper/passes/line_mu0.25
   - results/paper/passes/line_mu0.35
   - results/paper/passes/line_mu0.45
