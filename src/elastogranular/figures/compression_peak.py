@@ -57,7 +57,7 @@ def render(out, style, data, critical):
         ax.plot([], [], "o", color=f"C{k}", label=f"$\\mu$={mu:g}")
     ax.plot([], [], "s", color="0.4", mfc="none", label="rigid rings")
     if fell:
-        ax.plot([], [], " ", label=f"{fell} fell before loading (not drawn)")
+        ax.plot([], [], " ", label=f"{fell} collapsed before loading (not drawn)")
     ax.axhline(1e5, color="k", lw=0.6, ls=":")
     ax.set_yscale("log")
     ax.set_xlabel(r"$S_i/S_c$ (open: lower bound)")
