@@ -281,25 +281,13 @@ def loop_bending(paths: list[str | Path], cfg: dict | None = None,
     return _provenance(out, recs, cfg)
 
 
-COMPRESSION_VARS = {
-    "H_f_over_H_i": ("1", "standing column's height / H_i before the plate came"),
-    "H_c": ("m", "column height the strain is measured from"),
-    "peak_stress": ("Pa", "largest plate stress (a lower bound where peak_is_bound)"),
-    "peak_is_bound": ("1", "1: still within 5 % of its peak at the run's limit"),
-    "strain_at_peak": ("1", "plate strain at the peak stress"),
-    "final_strain": ("1", "plate strain at the end"),
-    "grains_escaped": ("1", "grains that left the footprint under the plate"),
-    "max_loop_slip_over_d": ("1", "largest loop displacement from the affine compression / d"),
-    "max_bond_tension": ("N", "largest bond tension while loaded (strings)"),
-    "max_bond_strain_load": ("1", "largest bond strain while loaded (strings)"),
-    "max_loop_tension_final": ("N", "largest mean loop tension at the end (strings)"),
-    "inertial_number_peak": ("1", "(v/H_c) d sqrt(rho_g/stress) at the peak"),
-    "inertial_number_weight": ("1", "the same at the column's own weight stress"),
-    "plate_froude": ("1", "plate_speed / sqrt(g d)"),
-    "cpu_seconds": ("s", "CPU time of the run (its pour not included)"),
-    "wall_time": ("s", "wall time of the run"),
-    "dt": ("s", "timestep"),
-}
+# The compression dataset's per-run scalars; their units and long names are the record's.
+COMPRESSION_VARS = (
+    "H_f_over_H_i", "H_c", "peak_stress", "peak_is_bound", "strain_at_peak", "final_strain",
+    "grains_escaped", "max_loop_slip_over_d", "max_bond_tension", "max_bond_strain_load",
+    "max_loop_tension_final", "inertial_number_peak", "inertial_number_weight",
+    "plate_froude", "cpu_seconds", "wall_time", "dt",
+)
 
 
 def compression(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
@@ -314,12 +302,13 @@ def compression(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
     rigid = np.array([ds.attrs.get("scene") == "compression_rigid" for ds in recs])
     ok = np.array([ds.attrs.get("status") == "ok" for ds in recs])
     data = {}
-    for k, (units, long) in COMPRESSION_VARS.items():
+    for k in COMPRESSION_VARS:
+        units, long = record.SCALARS.get(k) or record.SCENE_SCALARS[k]
         v = np.full(n, np.nan)
         for i, ds in enumerate(recs):
             if ok[i] and k in ds:
                 v[i] = float(ds[k])
-        data[k] = ("run", v, {"units": units, "long_name": long})
+        data[k] = ("run", v, {"units": units, "long_name": long.removeprefix("compression: ")})
     # the peak and the failure mode from each record's curve (analysis, not simulation:
     # a change to their criteria re-collects, it reruns nothing)
     mode = np.full(n, -1)
