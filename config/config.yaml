@@ -77,11 +77,11 @@ scenes:                    # side studies; each is its own target: snakemake --c
     B: 0.166               # loop bending coefficient [J]
     scene: {}              # e.g. ring_load_max: 150 (largest F l^2/EI [1])
     numerics: {}
-  compression:             # standing columns under a plate (the paper's Fig. 1b): 16 runs
+  compression:             # standing columns under a plate (the paper's Fig. 1b): 24 runs
     mu: [0.3, 0.55]        # [1]; each also in grid.mu (S_i / S_c from the main study)
     B: [0.166]             # [J]; each also in grid.B
     S_i: [0.8, 1.2, 1.5]   # strings [d]: 0.49-0.91 S_c at mu = 0.3, 0.47-0.87 at 0.55
-    rigid_S_i: [1.5]       # rigid rings too [d], on the same pours: do they bear more?
+    rigid_S_i: [0.8, 1.2, 1.5]   # rigid rings too [d], on the same pours: do they bear more?
     seeds: [1, 2]          # [1]
     scene: {}
     numerics:              # the plate: plate_speed, strain_max, stress_max (params.py)

@@ -74,3 +74,19 @@ def test_rigid_rings_that_reach_the_floor_stay_stable(tmp_path):
     assert ds.attrs["dt_limited_by"] == "ring_on_walls"
     assert float(ds["lost_atoms"]) == 0
     assert float(ds["final_ke_per_grain"]) < 2500 * np.pi / 6 * 0.0115**3 * 9.81 * 0.0115
+
+
+def test_rigid_rings_under_the_plate_stay_stable(tmp_path):
+    """A rigid ring on the floor under a plate: the plate's load presses its beads into
+    the floor far harder than any impact (timestep candidate bead_under_plate). Before
+    that candidate this column blew up at 2.5e5 Pa with dt = 6.2e-6 s (ring_on_walls)."""
+    vals = {**BASE, "mu": 0.5, "S_i": 1.0, "seed": 4, "bond_stiffness_scale": 1.0,
+            "plate_speed": 0.01, "strain_max": 0.08, "stress_max": 5e5}
+    p = params.validate(vals, "compression_rigid")
+    ds = record.read(runner.run_scene(p, tmp_path, "compression_rigid",
+                                      progress=lambda s: None))
+    assert ds.attrs["status"] == "ok", ds.attrs["status"]
+    assert ds.attrs["dt_limited_by"] == "bead_under_plate"
+    assert float(ds["lost_atoms"]) == 0
+    assert float(ds["final_strain"]) >= 0.079  # loaded to its strain limit
+    assert float(ds["peak_stress"]) > 1e4  # well past the 2.5e5 N m-2 x d^2 ... load

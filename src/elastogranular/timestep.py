@@ -19,6 +19,11 @@ Candidates (periods):
 - a rigid ring resting flat on the floor and against the mold: a bead's share of the
   ring's mass (its own) on two Hertz wall contacts (without it, rings that reach the floor
   at 0.5 d spacings blew up at dt = 9.6e-6 s and ran at 7e-6 s; tests/test_hard_cases.py);
+- under a plate (compression scenes): a bead pressed between a grain and a wall by the
+  plate's load on one grain, stress_max d^2, oscillating on the two contacts' tangent
+  stiffness at that load (_loaded_bead_period). The plate's load, not an impact, sets
+  the overlap: a rigid ring on the floor under 2.5e5 Pa blew up at dt = 6.2e-6 s, whose
+  bound at impact speed was 1.2e-5 s, and ran at 3e-6 s (tests/test_hard_cases.py);
 - the rolling spring K_r acting on a grain pair (R* = d/4, I* = I/2): omega^2 =
   K_r R*^2 / I*. Its Coulomb cap (mu_r F_n) bounds an unstable spring, but does not
   make it right: above T/pi the rolling torque flips sign every step at the cap
@@ -31,7 +36,7 @@ from __future__ import annotations
 
 import math
 
-from .params import ParameterError
+from .params import COMPRESSION_SCENES, ParameterError
 from .scene import Scene
 
 RAYLEIGH_CRITICAL = 0.38  # critical step / t_R for the grains (measured: 0.39-0.48)
@@ -75,6 +80,14 @@ def _pinched_bead_period(m_grain, m_bead, r_bead, E, nu, v):
     return 2 * math.pi / math.sqrt(2 * k / m_bead)
 
 
+def _loaded_bead_period(F, m_bead, r_bead, E, nu):
+    """A bead pressed by force F between a grain and a wall: Hertz overlap at F,
+    delta = (3 F / (4 E* sqrt(R)))^(2/3), two contacts of tangent stiffness 1.5 F / delta."""
+    E_star = E / (2 * (1 - nu**2))
+    delta = (3 * F / (4 * E_star * math.sqrt(r_bead))) ** (2 / 3)
+    return 2 * math.pi / math.sqrt(2 * 1.5 * F / delta / m_bead)
+
+
 def impact_speed(p: dict) -> float:
     """Worst expected impact: a grain falling the column height (or the pour height)."""
     return max(math.sqrt(2 * p["g"] * 1.5 * p["H_i"]), p["lift_speed"], 0.1)
@@ -112,6 +125,9 @@ def candidates(scene: Scene) -> dict[str, float]:
         # A ring resting flat on the floor against the mold: each bead carries its share of
         # the ring's mass (its own) on two wall contacts at once (stiffnesses add)
         out["ring_on_walls"] = _wall_period(lp.bead_mass, h / 2, E, nu, v) / math.sqrt(2)
+        if scene.kind in COMPRESSION_SCENES:
+            out["bead_under_plate"] = _loaded_bead_period(p["stress_max"] * d**2,
+                                                          lp.bead_mass, h / 2, E, nu)
     elif len(lp.positions):
         mb, h = lp.bead_mass, p["h"]
         out["hertz_grain_bead"] = _hertz_period(m, mb, d / 2, h / 2, E, nu, p["E_l"], p["nu_l"], v)
@@ -122,6 +138,9 @@ def candidates(scene: Scene) -> dict[str, float]:
             # Bending and pinching push the same bead across the ring: their stiffnesses add
             # (a Gershgorin bound on that bead's highest frequency).
             out["bead_transverse"] = 1 / math.sqrt(out["angle"] ** -2 + out["bead_pinched"] ** -2)
+        if scene.kind in COMPRESSION_SCENES:
+            out["bead_under_plate"] = _loaded_bead_period(p["stress_max"] * d**2, mb, h / 2,
+                                                          E, nu)
     return out
 
 
