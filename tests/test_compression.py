@@ -5,8 +5,9 @@ import math
 
 import numpy as np
 import pytest
+import xarray as xr
 
-from elastogranular import lammps_input, measure, params, record, runner, scene, timestep
+from elastogranular import collect, lammps_input, measure, params, record, runner, scene, timestep
 from elastogranular.scene import BEAD
 
 SMALL = {"R_mold": 0.025, "H_i": 0.06}
@@ -139,6 +140,43 @@ def test_inertial_number_is_the_strain_rate_over_the_rearrangement_rate():
     inertial = measure.inertial_number(P, 0.15, 1e4)
     assert inertial == pytest.approx(0.005 / 0.15 * 0.0115 * math.sqrt(2500 / 1e4))
     assert measure.inertial_number(P, 0.15, 0.0) == math.inf
+
+
+def _pairs_dataset():
+    """Three pours, each loaded with rigid rings and with strings: the rings reach the
+    stress bound at 5 % strain (strings: 2 kPa there), the same curve, and rings that slide."""
+    e = np.linspace(0, 0.15, 151)
+    hard = 1e3 * np.exp(e / 0.01)  # 1 kPa at 0, a decade per 2.3 % strain
+    bound = np.where(e <= 0.05, hard, np.nan)  # stopped at the stress bound at 5 %
+    soft = 2e3 * np.ones_like(e)
+    curves = [bound, hard, hard, hard, soft, hard]
+    rigid = [1, 0, 1, 0, 1, 0]
+    seed = [1, 1, 2, 2, 3, 3]
+    return xr.Dataset({
+        "strain": (("run", "sample"), np.array([np.where(np.isfinite(c), e, np.nan)
+                                                for c in curves])),
+        "stress": (("run", "sample"), np.array(curves)),
+        "rigid": ("run", rigid), "seed": ("run", seed), "mu": ("run", [0.3] * 6),
+        "S_i": ("run", [1.5] * 6), "status": ("run", ["ok"] * 6), "stood": ("run", [1] * 6)})
+
+
+def test_rigid_rings_and_strings_compare_on_the_same_pour_at_the_strain_both_reached():
+    pairs = {q["seed"]: q for q in collect.rigid_vs_strings(_pairs_dataset())}
+    assert sorted(pairs) == [1, 2, 3]
+    # seed 1: the rings stopped at 5 %; the strings are read there, not at 15 %
+    assert pairs[1]["strain"] == pytest.approx(0.05)
+    assert pairs[1]["strings"] == pytest.approx(1e3 * math.exp(5), rel=1e-9)
+    assert pairs[1]["verdict"] == "even"
+    assert pairs[2]["verdict"] == "even" and pairs[2]["ratio"] == pytest.approx(1)
+    assert pairs[3]["verdict"] == "strings"
+    assert pairs[3]["ratio"] == pytest.approx(2e3 / (1e3 * math.exp(15)))
+
+
+def test_sign_test_of_the_pairs():
+    assert collect.sign_test(0, 0) == 1.0
+    assert collect.sign_test(6, 0) == pytest.approx(2 / 64)
+    assert collect.sign_test(1, 5) == pytest.approx(2 * 7 / 64)
+    assert collect.sign_test(3, 3) == 1.0
 
 
 @pytest.fixture(scope="module")

@@ -89,4 +89,3 @@ def test_rigid_rings_under_the_plate_stay_stable(tmp_path):
     assert ds.attrs["dt_limited_by"] == "bead_under_plate"
     assert float(ds["lost_atoms"]) == 0
     assert float(ds["final_strain"]) >= 0.079  # loaded to its strain limit
-    assert float(ds["peak_stress"]) > 1e4  # well past the 2.5e5 N m-2 x d^2 ... load

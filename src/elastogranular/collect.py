@@ -7,6 +7,7 @@ xarray Dataset with units, long names and provenance; cli ``collect`` writes the
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import numpy as np
@@ -388,4 +389,63 @@ def compression_table(ds: xr.Dataset, critical: xr.Dataset) -> str:
             f"{modes[int(r['failure_mode'])].replace('_', ' ')} | "
             f"{int(r['grains_escaped'])} | {'–' if not np.isfinite(tension) else f'{tension:.1f}'}"
             f" | {float(r['cpu_seconds']):.0f} |")
-    return head + "\n".join(rows) + "\n"
+    return head + "\n".join(rows) + "\n" + _pairs_table(rigid_vs_strings(ds))
+
+
+PAIR_EVEN = 0.1  # |log10 ratio| below which a pair counts as even (a factor 1.26)
+
+
+def rigid_vs_strings(ds: xr.Dataset) -> list[dict]:
+    """Rigid rings against strings on the same pour (mu, S_i, seed): the largest stress
+    each column bore up to the strain both reached (a peak that is only a bound compares
+    like with like only there), their ratio and the verdict (rigid / even / strings)."""
+    strain, stress = ds["strain"].values, ds["stress"].values
+    rigid = ds["rigid"].values.astype(bool)
+    ok = ds["status"].values == "ok"
+    key = list(zip(ds["mu"].values.round(6), ds["S_i"].values.round(6), ds["seed"].values,
+                   strict=True))
+    out = []
+    for i in np.flatnonzero(rigid & ok):
+        js = [j for j in np.flatnonzero(~rigid & ok) if key[j] == key[i]]
+        if not js:
+            continue
+        j = js[0]
+        e = min(np.nanmax(strain[i]), np.nanmax(strain[j]))
+        s_r = float(np.nanmax(np.where(strain[i] <= e, stress[i], np.nan)))
+        s_s = float(np.nanmax(np.where(strain[j] <= e, stress[j], np.nan)))
+        lr = math.log10(max(s_r, 1e-9) / max(s_s, 1e-9))
+        out.append({"mu": float(key[i][0]), "S_i": float(key[i][1]), "seed": int(key[i][2]),
+                    "strain": float(e), "rigid": s_r, "strings": s_s, "ratio": 10**lr,
+                    "stood": (int(ds["stood"].values[i]), int(ds["stood"].values[j])),
+                    "verdict": ("even" if abs(lr) < PAIR_EVEN else
+                                "rigid" if lr > 0 else "strings")})
+    return out
+
+
+def sign_test(wins: int, losses: int) -> float:
+    """Two-sided binomial sign test: the chance of a split at least this uneven if either
+    side were as likely to bear more (ties left out)."""
+    n, k = wins + losses, max(wins, losses)
+    if n == 0:
+        return 1.0
+    tail = sum(math.comb(n, m) for m in range(k, n + 1)) / 2**n
+    return min(1.0, 2 * tail)
+
+
+def _pairs_table(pairs: list[dict]) -> str:
+    if not pairs:
+        return ""
+    head = ("\n| μ | S_i/d | seed | strain compared | rigid rings [kPa] | strings [kPa] | "
+            "rigid / strings | bears more |\n|---|---|---|---|---|---|---|---|\n")
+    rows = []
+    for q in sorted(pairs, key=lambda q: (q["mu"], q["S_i"], q["seed"])):
+        fell = {(1, 1): "", (1, 0): " (strings had collapsed)",
+                (0, 1): " (rings had collapsed)", (0, 0): " (both had collapsed)"}[q["stood"]]
+        rows.append(f"| {q['mu']:g} | {q['S_i']:g} | {q['seed']} | {q['strain']:.3f} | "
+                    f"{q['rigid'] / 1e3:.1f} | {q['strings'] / 1e3:.1f} | {q['ratio']:.2g} | "
+                    f"{q['verdict']}{fell} |")
+    n = {v: sum(q["verdict"] == v for q in pairs) for v in ("rigid", "even", "strings")}
+    foot = (f"\nRigid rings bear more in {n['rigid']} of {len(pairs)} pairs, strings in "
+            f"{n['strings']}, {n['even']} even (within a factor {10**PAIR_EVEN:.2f}); "
+            f"two-sided sign test p = {sign_test(n['rigid'], n['strings']):.2g}.\n")
+    return head + "\n".join(rows) + "\n" + foot
