@@ -214,7 +214,10 @@ def test_side_studies_run_from_config(study):
     assert (comp["peak_stress"].values > 0).all() and (comp["stood"].values == 1).all()
     assert np.isinf(comp["B"].values[comp["rigid"].values == 1]).all()
     table = (res / "compression_table.md").read_text()
-    assert "rigid rings" in table and table.count("\n") == 2 + comp.sizes["run"]
+    runs, pairs, foot = table.strip().split("\n\n")
+    assert "rigid rings" in runs and runs.count("\n") == 1 + comp.sizes["run"]
+    assert pairs.count("\n") == 2  # the header, its rule and the one pair
+    assert foot.startswith("Rigid rings bear more in") and "of 1 pairs" in foot
     for fig in ("ring_compression", "repose_angle", "pedestal_spacings", "rigid_vs_strings",
                 "loop_bending", "compression_curves", "compression_peak"):
         assert (res / "figures" / f"{fig}.png").stat().st_size > 5000, fig
