@@ -227,3 +227,30 @@ def test_a_fixed_seed_gives_the_same_stress_strain_curve(small_compression):
     np.testing.assert_array_equal(a["plate_stress"].values, b["plate_stress"].values)
     np.testing.assert_array_equal(a["plate_strain"].values, b["plate_strain"].values)
     assert a.attrs["run_id"] == b.attrs["run_id"]
+
+
+@pytest.fixture(scope="module")
+def rings_and_strings(tmp_path_factory):
+    """Two small pours at 1 d, each loaded with strings and with rigid rings."""
+    out = []
+    for seed in (1, 2):
+        for kind in ("compression", "compression_rigid"):
+            vals = {**SMALL, "mu": 0.5, "B": 0.166, "S_i": 1.0, "seed": seed, **TRUE_EA,
+                    "plate_speed": 0.01, "strain_max": 0.08, "stress_max": 5e5}
+            path = runner.run_scene(vals, tmp_path_factory.mktemp(f"{kind}{seed}"), kind,
+                                    progress=lambda s: None)
+            out.append(path)
+    return collect.compression(out, {"fit": {"gamma": 0.0}})
+
+
+@pytest.mark.lammps
+def test_rigid_rings_bear_more_than_strings_on_the_same_pour(rings_and_strings):
+    """Strings stretch and let the column widen; rigid rings do not. At the strain both
+    reached, the rings bore more on each pour. (At a step the rings' loaded contacts did
+    not survive, they jittered and slid, and bore a hundredth of the strings' stress.)"""
+    ds = rings_and_strings
+    assert (ds["status"].values == "ok").all()
+    pairs = collect.rigid_vs_strings(ds)
+    assert [q["seed"] for q in pairs] == [1, 2]
+    assert all(q["verdict"] == "rigid" for q in pairs), pairs
+    assert all(q["strain"] > 0.05 for q in pairs)  # compared well into the loading
