@@ -1,8 +1,9 @@
-# The paper study's mu lines merged from its passes (config/passes/line_mu*.yaml, each run
-# in a session and committed as its heights.nc): heights.nc is their merge, then fitted,
+# The paper study's mu lines and beta_he sweep merged from its passes (config/passes/*.yaml,
+# each run in a session and committed as its heights.nc): heights.nc is their merge, then fitted,
 # tabulated and drawn as the full study would be. Runs nothing; merged over
 # config/paper.yaml:
 #   snakemake --cores 1 --configfile config/paper.yaml config/paper_passes.yaml
+#   snakemake --cores 1 beta_he_sweep --configfile config/paper.yaml config/paper_passes.yaml
 # (the full study, config/paper.yaml alone, runs the same columns at once). A pass is
 # listed once it has run.
 
@@ -14,5 +15,8 @@ passes:
   - results/paper/passes/line_mu0.35
   - results/paper/passes/line_mu0.45
   - results/paper/passes/line_mu0.55
+  beta_he_sweep:            # the map's glass lines (s_c_map_table.md, figures/s_c_map*)
+  - results/paper/passes/sweep_b0.1_low
+  - results/paper/passes/sweep_b0.1_high
 
 snapshots: null            # the snapshots are each pass's (they draw runs)
