@@ -344,6 +344,12 @@ def test_paper_passes_merge_into_the_committed_study_without_a_run(tmp_path):
     assert merged["mu"].values.tolist() == sorted(mus)
     assert (out / "critical_spacing_table.md").read_text() == (
         ROOT / "results/paper/critical_spacing_table.md").read_text()
+    # the sweep's passes give the S_c map's table, the committed one, again without a run
+    jobs = job_counts(smk(tmp_path, "-n", "beta_he_sweep", *args))
+    assert "simulate" not in jobs and jobs["gather_beta_he_sweep"] == 1
+    smk(tmp_path, "--cores", "1", "beta_he_sweep", *args)
+    assert (out / "s_c_map_table.md").read_text() == (
+        ROOT / "results/paper/s_c_map_table.md").read_text()
 
 
 @pytest.mark.parametrize(
