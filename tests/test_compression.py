@@ -246,8 +246,8 @@ def rings_and_strings(tmp_path_factory):
 @pytest.mark.lammps
 def test_rigid_rings_bear_more_than_strings_on_the_same_pour(rings_and_strings):
     """Strings stretch and let the column widen; rigid rings do not. At the strain both
-    reached, the rings bore more on each pour. (At a step the rings' loaded contacts did
-    not survive, they jittered and slid, and bore a hundredth of the strings' stress.)"""
+    reached, the rings bore more on each pour. (At a step above bead_under_plate's bound
+    the rings slid on both and bore a hundredth of the strings' stress.)"""
     ds = rings_and_strings
     assert (ds["status"].values == "ok").all()
     pairs = collect.rigid_vs_strings(ds)

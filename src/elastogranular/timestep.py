@@ -70,14 +70,13 @@ def _pinched_bead_period(m_grain, m_bead, r_bead, E, nu, v):
     """A light bead squeezed between a grain hitting at v and a wall (or another grain).
 
     The grain's momentum sets the peak Hertz force, delta = (15 m v^2 / (16 E* sqrt(R)))^0.4,
-    F = (4/3) E* sqrt(R) delta^1.5; the bead then oscillates on the two contacts' tangent
-    stiffness 1.5 F / delta each. This is what limits dt for thin, light loops.
+    F = (4/3) E* sqrt(R) delta^1.5, and the bead oscillates under it as under any load
+    (_loaded_bead_period). This is what limits dt for thin, light loops.
     """
     E_star = E / (2 * (1 - nu**2))
-    k_h = 4 / 3 * E_star * math.sqrt(r_bead)
     delta = (15 * m_grain * v**2 / (16 * E_star * math.sqrt(r_bead))) ** 0.4
-    k = 1.5 * k_h * math.sqrt(delta)
-    return 2 * math.pi / math.sqrt(2 * k / m_bead)
+    F = 4 / 3 * E_star * math.sqrt(r_bead) * delta**1.5
+    return _loaded_bead_period(F, m_bead, r_bead, E, nu)
 
 
 def _loaded_bead_period(F, m_bead, r_bead, E, nu):
@@ -125,9 +124,6 @@ def candidates(scene: Scene) -> dict[str, float]:
         # A ring resting flat on the floor against the mold: each bead carries its share of
         # the ring's mass (its own) on two wall contacts at once (stiffnesses add)
         out["ring_on_walls"] = _wall_period(lp.bead_mass, h / 2, E, nu, v) / math.sqrt(2)
-        if scene.kind in COMPRESSION_SCENES:
-            out["bead_under_plate"] = _loaded_bead_period(p["stress_max"] * d**2,
-                                                          lp.bead_mass, h / 2, E, nu)
     elif len(lp.positions):
         mb, h = lp.bead_mass, p["h"]
         out["hertz_grain_bead"] = _hertz_period(m, mb, d / 2, h / 2, E, nu, p["E_l"], p["nu_l"], v)
@@ -138,9 +134,10 @@ def candidates(scene: Scene) -> dict[str, float]:
             # Bending and pinching push the same bead across the ring: their stiffnesses add
             # (a Gershgorin bound on that bead's highest frequency).
             out["bead_transverse"] = 1 / math.sqrt(out["angle"] ** -2 + out["bead_pinched"] ** -2)
-        if scene.kind in COMPRESSION_SCENES:
-            out["bead_under_plate"] = _loaded_bead_period(p["stress_max"] * d**2, mb, h / 2,
-                                                          E, nu)
+    if scene.kind in COMPRESSION_SCENES and len(lp.positions):
+        # a bead (its own mass, ring or string) pressed by the plate's load on one grain
+        out["bead_under_plate"] = _loaded_bead_period(p["stress_max"] * d**2, lp.bead_mass,
+                                                      p["h"] / 2, E, nu)
     return out
 
 
