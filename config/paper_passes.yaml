@@ -18,5 +18,6 @@ passes:
   beta_he_sweep:            # the map's glass lines (s_c_map_table.md, figures/s_c_map*)
   - results/paper/passes/sweep_b0.1_low
   - results/paper/passes/sweep_b0.1_high
+  - results/paper/passes/sweep_b1_low
 
 snapshots: null            # the snapshots are each pass's (they draw runs)
