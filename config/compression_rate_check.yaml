@@ -1,6 +1,6 @@
 # The compression study's quasi-static check: its mu = 0.3 columns at 0.5 and 0.9 S_c with
-# the plate at half the speed (0.005 m/s), on the same pours (the same pour ids; deterministic), in a
-# results folder of its own. Its target is the collected dataset alone:
+# the plate at half the speed (0.005 m/s), on the same pours (the same pour ids;
+# deterministic), in a results folder of its own. Its target is the collected dataset alone:
 #   snakemake --cores 2 --configfile config/compression_rate_check.yaml \
 #     -- results/compression_rate_check/compression.nc
 # against results/compression.nc at 0.01 m/s (README, "A standing column under load").
