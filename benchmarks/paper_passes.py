@@ -1,0 +1,104 @@
+"""The paper study's passes, from their committed files: what they cost, and what B and
+grain density change in S_c.
+
+Cost: per pass listed in config/paper_passes.yaml, the columns and CPU seconds in its
+heights.nc (``cpu_seconds``, and ``pour_cpu_seconds`` once per pour); the passes in
+config/passes/ not yet listed are extrapolated at the mean of the listed glass-sweep
+passes, against the 90-minute target on 2 cores.
+
+Differences: transition S_c(X) - S_c(R) with its 90 % interval or bound
+(accuracy.difference) between the merged lines, paired where both lift the same pours
+(the glass sweep's B values: a pour does not depend on B), seed ensembles across grain
+densities; beside the theory's difference.
+
+    python benchmarks/paper_passes.py
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+import yaml
+
+from elastogranular import accuracy
+
+ROOT = Path(__file__).resolve().parents[1]
+TARGET_S = 90 * 60 * 2  # core-seconds in 90 minutes on 2 cores
+
+
+def _heights(pass_dir: Path, study: str) -> Path:
+    return pass_dir / "heights.nc" if study == "main" else pass_dir / study / "heights.nc"
+
+
+def pass_cost(path: Path) -> tuple[int, float, float]:
+    """(columns run, their CPU seconds, the pours' CPU seconds) of one pass."""
+    h = xr.open_dataset(path)
+    cpu = h["cpu_seconds"].values
+    pours = np.nanmax(h["pour_cpu_seconds"].values, axis=2)  # one pour per (mu, B, seed)
+    return int(np.isfinite(cpu).sum()), float(np.nansum(cpu)), float(np.nansum(pours))
+
+
+def cost() -> None:
+    listed = yaml.safe_load((ROOT / "config/paper_passes.yaml").read_text())["passes"]
+    rows = {Path(p).name: pass_cost(_heights(ROOT / p, study))
+            for study, dirs in listed.items() for p in dirs}
+    for name, (n, cpu, pour) in rows.items():
+        print(f"{name:16s} {n:4d} columns {cpu:8.0f} CPU-s ({cpu / n:4.0f} a column), "
+              f"pours {pour:5.0f} CPU-s")
+    n = sum(r[0] for r in rows.values())
+    cpu = sum(r[1] for r in rows.values())
+    pour = sum(r[2] for r in rows.values())
+    light = sum(r[1] + r[2] for k, r in rows.items() if k.startswith("line"))
+    glass = [r[1] + r[2] for k, r in rows.items() if k.startswith("sweep")]
+    print(f"measured: {len(rows)} passes, {n} columns, {cpu:.0f} CPU-s + {pour:.0f} of "
+          f"pours = {(cpu + pour) / 3600:.1f} core-h (light lines {light / 3600:.1f}, "
+          f"glass sweep {sum(glass) / 3600:.1f})")
+    left = sorted(p.stem for p in (ROOT / "config/passes").glob("sweep_*.yaml")
+                  if p.stem not in rows)
+    if left and glass:
+        total = cpu + pour + len(left) * np.mean(glass)
+        print(f"not run: {', '.join(left)}; at the glass passes' mean "
+              f"({np.mean(glass):.0f} CPU-s each) the study is {total / 3600:.1f} core-h, "
+              f"{total / 7200:.1f} h on 2 cores, {total / TARGET_S:.1f}x the 90-min target")
+
+
+def _limits(cs: xr.Dataset, mu: float, B: float) -> tuple:
+    s = cs.sel(mu=mu, B=B)
+    return (s["seed_bracket_lo_over_d"].values, s["seed_bracket_hi_over_d"].values,
+            s["seed_bracket_kind"].values.astype(str))
+
+
+def _fmt(d: dict) -> str:
+    if d["bound"]:
+        return f"{d['bound']} {d['bound_value']:+.2f}"
+    if np.isfinite(d["value"]):
+        return f"{d['value']:+.2f} [{d['lo']:+.2f}, {d['hi']:+.2f}]"
+    return f"n/a ({d['reason']})"
+
+
+def differences() -> None:
+    light = xr.open_dataset(ROOT / "results/paper/critical_spacing.nc")
+    glass = xr.open_dataset(ROOT / "results/paper/beta_he_sweep/critical_spacing.nc")
+    (B_light,) = light["B"].values
+    Bs = glass["B"].values
+    pairs = [(glass, Bs[j], glass, Bs[i], True) for i in range(len(Bs))
+             for j in range(i + 1, len(Bs))]
+    pairs += [(glass, B, light, B_light, False) for B in Bs]
+    for x, Bx, r, Br, paired in pairs:
+        kind = "paired" if paired else "seed ensembles"
+        print(f"glass B={Bx:.3g} J - {'glass' if paired else 'light'} B={Br:.3g} J ({kind})")
+        for mu in np.intersect1d(x["mu"].values, r["mu"].values):
+            lx, lr = _limits(x, mu, Bx), _limits(r, mu, Br)
+            if not (np.isfinite(lx[1]).any() and np.isfinite(lr[1]).any()):
+                continue  # a line not run yet
+            d = accuracy.difference(lx, lr, paired)
+            th = float(x["theory_S_c_over_d"].sel(mu=mu, B=Bx)
+                       - r["theory_S_c_over_d"].sel(mu=mu, B=Br))
+            print(f"  mu={mu:.2f}: {_fmt(d)} d, theory {th:+.2f} d")
+
+
+if __name__ == "__main__":
+    cost()
+    differences()
