@@ -11,6 +11,10 @@ Differences: transition S_c(X) - S_c(R) with its 90 % interval or bound
 (the glass sweep's B values: a pour does not depend on B), seed ensembles across grain
 densities; beside the theory's difference.
 
+Seeds: per line whose transition interval is wider than +- 0.1 d (the issue's target), the
+seeds that would narrow it there if its half-width falls as 1/sqrt(seeds), and their cost
+(``more_seeds`` in config/paper.yaml adds seeds to chosen lines).
+
     python benchmarks/paper_passes.py
 """
 
@@ -99,6 +103,47 @@ def differences() -> None:
             print(f"  mu={mu:.2f}: {_fmt(d)} d, theory {th:+.2f} d")
 
 
+def _line_cost(heights: xr.Dataset, mu: float, B: float) -> tuple[int, float, float]:
+    """(columns, CPU-s of columns, CPU-s of pours) of one (mu, B) line of a heights.nc."""
+    h = heights.sel(mu=mu, B=B)
+    cpu = h["cpu_seconds"].values
+    pours = np.nanmax(h["pour_cpu_seconds"].values, axis=0)  # one pour per seed
+    return int(np.isfinite(cpu).sum()), float(np.nansum(cpu)), float(np.nansum(pours))
+
+
+def seeds_needed(target: float = 0.1) -> None:
+    """Per line with an interval wider than +- target: the seeds it would take if the
+    half-width falls as 1/sqrt(seeds) (the seeds' spread and each bracket's width both
+    average down so; an estimate), and what they would cost at the line's own cost per
+    seed (columns, refinement rounds and pour)."""
+    rows = []
+    for name in ("", "beta_he_sweep/"):
+        cs = xr.open_dataset(ROOT / f"results/paper/{name}critical_spacing.nc")
+        hs = xr.open_dataset(ROOT / f"results/paper/{name}heights.nc")
+        rho = float(hs.attrs["geometry_rho_g"])
+        for mu in cs["mu"].values:
+            for B in cs["B"].values:
+                c = cs.sel(mu=mu, B=B)
+                lo, hi = (float(c[f"S_c_transition_{e}_over_d"]) for e in ("lo", "hi"))
+                if not np.isfinite(hi - lo):
+                    continue  # a bound, or not run
+                half, n = (hi - lo) / 2, int(c["n_seeds"])
+                cols, cpu, pour = _line_cost(hs, mu, B)
+                need = max(n, int(np.ceil(n * (half / target) ** 2)))
+                extra = (need - n) * (cpu + pour) / n
+                rows.append((rho, B, mu, half, n, need, cols / n, extra))
+    print(f"seeds for a +-{target:g} d transition interval (half-width ~ 1/sqrt(seeds)):")
+    for rho, B, mu, half, n, need, per, extra in rows:
+        mark = "" if need == n else f" -> {need} seeds, +{extra:.0f} CPU-s"
+        print(f"  rho_g={rho:4.0f} B={B:.3g} mu={mu:.2f}: +-{half:.3f} d at {n} seeds "
+              f"({per:.1f} columns a seed){mark}")
+    wide = [r for r in rows if r[5] > r[4]]
+    total = sum(r[7] for r in wide)
+    print(f"{len(wide)} of {len(rows)} lines wider; their extra seeds: {total:.0f} CPU-s, "
+          f"{total / 3600:.1f} core-h, {total / 7200:.1f} h on 2 cores (an estimate)")
+
+
 if __name__ == "__main__":
     cost()
     differences()
+    seeds_needed()

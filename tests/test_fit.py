@@ -94,3 +94,18 @@ def test_flat_collapsed_branch_is_not_extrapolated():
 def test_bootstrap_needs_two_seeds():
     N_S, ratio, seed = synthetic(1.0, seeds=1)
     assert all(np.isnan(fit.bootstrap(N_S, ratio, seed, H_D)))
+
+
+def test_bootstrap_resamples_only_the_seeds_that_ran():
+    """A merged study's line may lack seeds another line has (more_seeds): those seeds'
+    NaN columns must not be drawn, or the interval would widen with seeds never run."""
+    N_S, ratio, seed = synthetic(1.2, noise=0.02, seeds=3)
+    group = np.round(H_D / N_S, 6)
+    ran = fit.bootstrap(N_S, ratio, seed, H_D, n_boot=200, group=group)
+    k = len(np.unique(N_S))
+    padded = (np.concatenate([N_S, N_S[:k], N_S[:k]]),
+              np.concatenate([ratio, np.full(2 * k, np.nan)]),
+              np.concatenate([seed, np.full(k, 7), np.full(k, 8)]))
+    assert np.isfinite(ran).all()
+    assert fit.bootstrap(*padded, H_D, n_boot=200, group=np.concatenate([group, group[:2 * k]])
+                         ) == pytest.approx(ran, rel=1e-12)

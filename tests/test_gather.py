@@ -197,6 +197,36 @@ def test_passes_merge_into_what_one_gather_of_all_their_runs_gives(tmp_path):
         "not run")
 
 
+def test_a_pass_of_more_seeds_widens_one_line_only(tmp_path):
+    """A pass that gives one mu line seeds 4-5 (more_seeds) merges into a study whose other
+    line keeps its 3 seeds: that line's estimates are what they were alone, the extended
+    line's come from all 5 of its seeds."""
+    switch = {1: 1.25, 2: 1.75, 3: 1.25, 4: 1.75, 5: 1.25}  # each seed's crossing [d]
+
+    def ratio(S, sd):  # standing below the seed's crossing, a collapsed branch above
+        return 0.95 if S < switch[sd] else 0.85 - 0.3 * (S - switch[sd])
+
+    def runs(name, mus, seeds):
+        return [fake_record(tmp_path / name / params.run_id(mu, 0.1, S, sd) / "record.nc",
+                            mu, 0.1, S, sd, ratio(S, sd))
+                for mu in mus for S in (0.5, 1.0, 1.5, 2.0, 2.5) for sd in seeds]
+
+    base = gather.gather(runs("base", (0.3, 0.5), (1, 2, 3)))
+    more = gather.gather(runs("more", (0.5,), (4, 5)))
+    m = gather.merge([base, more], ["base.nc", "more.nc"])
+    assert m["seed"].values.tolist() == [1, 2, 3, 4, 5]
+    fm, fb = (gather.fit_all(x, min_points=2, n_boot=50) for x in (m, base))
+    assert fm["n_seeds"].sel(mu=0.3).item() == 3 and fm["n_seeds"].sel(mu=0.5).item() == 5
+    for v in ("S_c_transition_over_d", "S_c_transition_lo_over_d", "S_c_transition_hi_over_d",
+              "S_c_over_d", "S_c_over_d_boot_lo", "S_c_over_d_boot_hi"):
+        assert np.isfinite(fb[v].sel(mu=0.3).item()), v
+        assert fm[v].sel(mu=0.3).item() == pytest.approx(fb[v].sel(mu=0.3).item()), v
+    # the extended line's midpoint mean is over its five seeds' brackets
+    mids = [(1.0 + 1.5) / 2 if switch[sd] < 1.5 else (1.5 + 2.0) / 2 for sd in range(1, 6)]
+    assert fm["S_c_transition_over_d"].sel(mu=0.5).item() == pytest.approx(np.mean(mids))
+    assert fm["seed_bracket_kind"].sel(mu=0.3, seed=4).item() == "not run"
+
+
 def test_passes_of_other_studies_or_overlapping_runs_do_not_merge(tmp_path):
     a = gather.gather(_pass(tmp_path, "a", (0.2,)))
     with pytest.raises(ValueError, match="two passes ran the grid point"):

@@ -313,6 +313,62 @@ def test_the_side_passes_run_every_line_of_their_study_once(name, glob, n):
     assert sorted(paths) == sorted(r["path"] for r in full) and len(dirs) == n
 
 
+def test_more_seeds_give_some_lines_seeds_of_their_own():
+    """grid.more_seeds and a side block's more_seeds add seeds to the lines they name, at
+    the block's start spacings, refined like the rest; a pass of those seeds alone runs
+    exactly the added runs (and pours) of the full study."""
+    base = merged("paper.yaml")
+    more = [{"mu": [0.45], "seeds": [4, 5]}]
+    sweep_more = [{"mu": [0.25, 0.45], "B": [0.838456], "seeds": [4]}]
+
+    def edit(c):
+        c["grid"]["more_seeds"] = more
+        c["scenes"]["beta_he_sweep"]["more_seeds"] = sweep_more
+        c["scenes"]["rigid_rings"]["more_seeds"] = more
+
+    full = merged("paper.yaml", edit=edit)
+    pb, pf = study.plan(base), study.plan(full)
+    for name, n in (("main", 2 * 5), ("beta_he_sweep", 2 * 5), ("rigid_rings", 2 * 6)):
+        added = [r for r in pf[name] if r["path"] not in {q["path"] for q in pb[name]}]
+        assert len(pf[name]) == len(pb[name]) + n and len(added) == n, name
+        assert {r["seed"] for r in added} == ({4} if name == "beta_he_sweep" else {4, 5})
+        assert {r["round"] for r in added} == {0}
+    added = [r for r in pf["main"] if r["seed"] > 3]
+    assert {r["mu"] for r in added} == {0.45} and sorted({r["S_i"] for r in added}) == (
+        base["grid"]["S_i"])
+    assert {(r["mu"], r["B"]) for r in pf["beta_he_sweep"] if r["seed"] == 4} == {
+        (0.25, 0.838456), (0.45, 0.838456)}
+    # refined: the next round has chains of the added seeds at mu = 0.45 alone
+    nxt = study.refine_round(full, pf["main"], _stand_below(pf["main"]), 0)["next"]
+    assert {(r["mu"], r["seed"]) for r in nxt if r["seed"] > 3} == {(0.45, 4), (0.45, 5)}
+    # a pass of the added seeds: the full study's runs and pours, nothing else
+    def seeds_pass(c):
+        edit(c)
+        c["grid"].update(mu=[0.45], seeds=[4, 5], more_seeds=[])
+        c["scenes"]["pedestal"]["mu"] = [0.45]  # in grid.mu, as the line passes set it
+    p = study.plan(merged("paper.yaml", edit=seeds_pass))["main"]
+    assert sorted(r["path"] for r in p) == sorted(r["path"] for r in added)
+    assert {r["pour"] for r in p} <= {r["pour"] for r in pf["main"]} - {
+        r["pour"] for r in pb["main"]}
+
+
+@pytest.mark.parametrize("where, entry, msg", [
+    ("grid", {"mu": [0.3], "seeds": [4]}, r"grid.more_seeds\[0\].mu values \[0.3\] are not"),
+    ("grid", {"seeds": [3, 4]}, r"grid.more_seeds\[0\].seeds \[3\] are the block's own"),
+    ("grid", {"mu": [0.45]}, r"grid.more_seeds\[0\]: give seeds"),
+    ("beta_he_sweep", {"B": [0.1], "seeds": [4]}, r"beta_he_sweep.more_seeds\[0\].B values"),
+    ("rigid_rings", {"B": [0.0838456], "seeds": [4]}, r"rigid_rings.more_seeds\[0\]: give"),
+    ("pedestal", {"seeds": [4]}, r"pedestal.more_seeds: only main, beta_he_sweep, rigid_rings"),
+])
+def test_more_seeds_are_checked_before_anything_runs(where, entry, msg):
+    def edit(c):
+        blk = c["grid"] if where == "grid" else c["scenes"][where]
+        blk["more_seeds"] = [entry]
+
+    with pytest.raises(params.ParameterError, match=msg):
+        study.plan(merged("paper.yaml", edit=edit))
+
+
 def test_rigid_rings_are_refined_only_when_their_block_asks():
     cfg = merged("paper.yaml")
     cfg["scenes"]["rigid_rings"]["refine"] = False

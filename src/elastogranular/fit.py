@@ -97,7 +97,8 @@ def bootstrap(N_S, ratio, seed_index, H_i_over_d, gamma=0.9, n_boot=400, rng_see
     """Interval of S_c/d from resampling seeds with replacement (whole columns of S_i)."""
     N_S, ratio, seed_index = map(np.asarray, (N_S, ratio, seed_index))
     group = None if group is None else np.asarray(group)
-    seeds = np.unique(seed_index)
+    # only seeds with finished runs: a merged study's line lacks the seeds other lines have
+    seeds = np.unique(seed_index[np.isfinite(ratio)])
     if len(seeds) < 2:
         return np.nan, np.nan
     rng = np.random.default_rng(rng_seed)

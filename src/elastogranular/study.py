@@ -193,6 +193,37 @@ def _sweep_rows(block: dict, keys: tuple[str, ...]) -> list[dict]:
     return rows
 
 
+# Blocks whose lines can take seeds of their own (more_seeds): the refined, gathered ones.
+MORE_SEEDS = ("main", "beta_he_sweep", "rigid_rings")
+
+
+def _more_seeds_rows(block: dict, keys: tuple[str, ...], where: str) -> list[dict]:
+    """The extra runs of a block's ``more_seeds`` entries: each gives some of the block's
+    lines (its mu, and B where the scene sweeps it) seeds beyond the block's own, at the
+    block's start spacings. Each line's seeds are then its own; the transition interval
+    narrows where the packing noise is largest, without the other lines paying for it."""
+    rows = []
+    for k, entry in enumerate(block.get("more_seeds") or []):
+        at = f"{where}.more_seeds[{k}]"
+        allowed = {"mu", "seeds"} | ({"B"} if "B" in keys else set())
+        extra = sorted(set(entry) - allowed)
+        if extra or "seeds" not in entry:
+            raise params.ParameterError(f"{at}: give seeds and the lines it extends "
+                                        f"(allowed keys: {sorted(allowed)}; got {sorted(entry)})")
+        for key in sorted(allowed - {"seeds"}):
+            have = [float(v) for v in _as_list(block[key])]
+            miss = [v for v in _as_list(entry.get(key, have)) if float(v) not in have]
+            if miss:
+                raise params.ParameterError(f"{at}.{key} values {miss} are not the block's "
+                                            f"lines (allowed: {have})")
+        both = sorted({int(s) for s in entry["seeds"]} & {int(s) for s in block["seeds"]})
+        if both:
+            raise params.ParameterError(f"{at}.seeds {both} are the block's own seeds "
+                                        f"({where}.seeds: {block['seeds']}); give others")
+        rows += _sweep_rows({**block, **entry}, keys)
+    return rows
+
+
 def _blocks(cfg: dict, block: dict, geometry: dict | None = None) -> dict:
     """A side study's run blocks: the config's, with the study's own overrides on top."""
     return {"preset": block.get("preset", cfg["preset"]),
@@ -242,8 +273,10 @@ def plan_study(cfg: dict, name: str) -> list[dict]:
     if name == "main":
         refine_settings(cfg)  # checked before any run starts
         blocks = main_blocks(cfg)
+        rows = (_sweep_rows({**block["grid"]}, keys)
+                + _more_seeds_rows(block["grid"], keys, "grid"))
         return [_run(cfg, name, s.scene, r, blocks, f"runs/{blocks['preset']}", round=0)
-                for r in _sweep_rows({**block["grid"]}, keys)]
+                for r in rows]
     if name == "accuracy_cost":
         return plan_accuracy(cfg, block)
     if name == "loop_bending":
@@ -257,10 +290,14 @@ def plan_study(cfg: dict, name: str) -> list[dict]:
                                  f"{s.prefix}runs/{b['preset']}", varied=varied))
         return rows
     b = _blocks(cfg, block)
+    if block.get("more_seeds") and name not in MORE_SEEDS:
+        raise params.ParameterError(f"scenes.{name}.more_seeds: only {', '.join(MORE_SEEDS)} "
+                                    "lines take seeds of their own")
     try:
         sweeps = _sweep_rows(block, keys)
     except params.ParameterError as exc:
         raise params.ParameterError(f"{name}: {exc}") from None
+    sweeps += _more_seeds_rows(block, keys, f"scenes.{name}")
     extra = {"round": 0} if _side_refined(cfg, name) else {}
     runs = [_run(cfg, name, s.scene, r, b, f"{s.prefix}runs/{b['preset']}", **extra)
             for r in sweeps]

@@ -2,6 +2,35 @@ $schema: https://json-schema.org/draft/2020-12/schema
 description: 'elastogranular study configuration. Units: SI, except S_i in units of the grain diameter
   d. The scene and numerics properties are generated from src/elastogranular/params.py (elastogranular
   schema); tests check they agree.'
+$defs:
+  more_seeds:
+    type: array
+    items:
+      type: object
+      additionalProperties: false
+      required:
+      - seeds
+      properties:
+        mu:
+          type: array
+          minItems: 1
+          items: {type: number}
+          description: which of the block's mu lines [1] (default all)
+        B:
+          type: array
+          minItems: 1
+          items: {type: number}
+          description: which of the block's B lines [J] (default all; not for rigid rings)
+        seeds:
+          type: array
+          minItems: 1
+          uniqueItems: true
+          items:
+            type: integer
+            minimum: 0
+          description: packing seeds beyond the block's own
+    description: lines that take more seeds than the block's (where their seeds spread
+      most), at the block's start spacings and refined alike
 type: object
 additionalProperties: false
 properties:
@@ -78,6 +107,7 @@ properties:
           type: integer
           minimum: 0
         description: packing seeds
+      more_seeds: {$ref: '#/$defs/more_seeds'}
   scene:
     type: object
     additionalProperties: false
@@ -457,6 +487,7 @@ properties:
               type: integer
               minimum: 0
             description: packing seeds
+          more_seeds: {$ref: '#/$defs/more_seeds'}
           scene:
             type: object
             default: {}
@@ -647,6 +678,7 @@ properties:
               type: integer
               minimum: 0
             description: packing seeds
+          more_seeds: {$ref: '#/$defs/more_seeds'}
           scene:
             type: object
             default: {}
