@@ -21,6 +21,11 @@ grid:                      # the authors' regime: 70 kg/m3 grains, 1/beta_he = 5
   B: [0.0838456]           # [J] E_l pi h^3/64 at the authors' E_l = 0.5 GPa, h = 1.506 mm
   S_i: [0.5, 1.0, 1.5, 2.0, 2.5]   # start spacings [d]: theory 1.06-1.89 d in this regime
   seeds: [1, 2, 3]         # packing seeds [1]
+  more_seeds:              # the lines whose 3 seeds gave a transition interval wider than
+                           # +-0.1 d: the seeds that would narrow it to that if its half-width
+                           # falls as 1/sqrt(seeds) (benchmarks/paper_passes.py; an estimate)
+  - {mu: [0.15], seeds: [4, 5, 6]}       # +-0.141 d at 3 seeds
+  - {mu: [0.45], seeds: [4, 5, 6, 7]}    # +-0.147 d at 3 seeds
 
 refine:                    # per (mu, B, seed) and in the sweep: bisect each seed's bracket
   tolerance: 0.15          # [d]: two rounds from the 0.5 d start grid

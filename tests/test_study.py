@@ -265,14 +265,18 @@ def _stand_below(runs, S=1.2):
 
 
 def test_paper_passes_split_the_full_studys_runs_and_merge_back():
-    """config/passes/line_mu*.yaml run the paper study's mu lines one pass each: together
-    their runs, pours and refinement rounds are the full study's (same folders below their
-    results folders, none twice), and config/paper_passes.yaml merges some of them."""
+    """config/passes/line_mu*.yaml run the paper study's mu lines one pass each, seeds_*.yaml
+    the seeds its more_seeds adds: together their runs, pours and refinement rounds are the
+    full study's (same folders below their results folders, none twice), and
+    config/paper_passes.yaml merges some of them."""
     full = merged("paper.yaml")
     pf = study.plan(full)
-    files = sorted((ROOT / "config/passes").glob("line_mu*.yaml"))
+    lines = sorted((ROOT / "config/passes").glob("line_mu*.yaml"))
+    files = lines + sorted((ROOT / "config/passes").glob("seeds_*.yaml"))
     cfgs = [merged("paper.yaml", f"passes/{f.name}") for f in files]
-    assert sorted(m for c in cfgs for m in c["grid"]["mu"]) == sorted(full["grid"]["mu"])
+    assert sorted(m for c in cfgs[:len(lines)] for m in c["grid"]["mu"]) == sorted(
+        full["grid"]["mu"])
+    assert {r["seed"] for r in pf["main"]} > set(full["grid"]["seeds"])  # more_seeds
     paths, nxt = [], []
     for cfg in cfgs:
         p = study.plan(cfg)

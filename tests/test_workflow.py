@@ -315,10 +315,12 @@ def test_a_study_picks_its_own_preset(tmp_path):
 def test_paper_config_plans(tmp_path):
     shutil.copytree(ROOT / "config", tmp_path / "config")
     jobs = job_counts(smk(tmp_path, "-n", "--configfile", "config/paper.yaml"))
-    assert jobs["simulate"] == 6 * 5 * 3 + 6 * 3  # the start grid and one pour per mu, seed
+    # the start grid and one pour per (mu, seed); grid.more_seeds adds 3 + 4 seeds' chains
+    light = 6 * 5 * 3 + 6 * 3 + (3 + 4) * (5 + 1)
+    assert jobs["simulate"] == light
     # the beta_he sweep: three B at glass density, on pours of its own (rho_g is a pour key)
     jobs = job_counts(smk(tmp_path, "-n", "beta_he_sweep", "--configfile", "config/paper.yaml"))
-    assert jobs["simulate"] == 6 * 5 * 3 + 6 * 3 + 3 * (6 * 5 * 3) + 6 * 3
+    assert jobs["simulate"] == light + 3 * (6 * 5 * 3) + 6 * 3
     assert jobs["refine"] == 2 and jobs["s_c_map_table"] == 1 and jobs["figure_s_c_map"] == 1
 
 

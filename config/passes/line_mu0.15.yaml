@@ -8,6 +8,7 @@ results_dir: results/paper/passes/line_mu0.15
 
 grid:
   mu: [0.15]               # [1]
+  more_seeds: []           # seeds 1-3 (paper.yaml's more_seeds: passes/seeds_light.yaml)
 
 snapshots:
   mu: 0.15                 # [1] the final columns of this line
