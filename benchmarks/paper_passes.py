@@ -8,8 +8,9 @@ passes, against the 90-minute target on 2 cores.
 
 Differences: transition S_c(X) - S_c(R) with its 90 % interval or bound
 (accuracy.difference) between the merged lines, paired where both lift the same pours
-(the glass sweep's B values: a pour does not depend on B), seed ensembles across grain
-densities; beside the theory's difference.
+(the glass sweep's B values: a pour does not depend on B; the rigid rings and the light
+strings, once the rigid passes are merged), seed ensembles across grain densities; beside
+the theory's difference.
 
 Seeds: per line whose transition interval is wider than +- 0.1 d (the issue's target), the
 seeds that would narrow it there if its half-width falls as 1/sqrt(seeds), and their cost
@@ -90,9 +91,16 @@ def differences() -> None:
     pairs = [(glass, Bs[j], glass, Bs[i], True) for i in range(len(Bs))
              for j in range(i + 1, len(Bs))]
     pairs += [(glass, B, light, B_light, False) for B in Bs]
+    rigid_nc = ROOT / "results/paper/rigid_rings/critical_spacing.nc"
+    if rigid_nc.exists():  # rigid rings on the light strings' pours (the same packings)
+        pairs.append((xr.open_dataset(rigid_nc), np.inf, light, B_light, True))
     for x, Bx, r, Br, paired in pairs:
         kind = "paired" if paired else "seed ensembles"
-        print(f"glass B={Bx:.3g} J - {'glass' if paired else 'light'} B={Br:.3g} J ({kind})")
+        if np.isinf(Bx):
+            print(f"light rigid rings - light strings B={Br:.3g} J ({kind})")
+        else:
+            print(f"glass B={Bx:.3g} J - {'glass' if x is r else 'light'} B={Br:.3g} J "
+                  f"({kind})")
         for mu in np.intersect1d(x["mu"].values, r["mu"].values):
             lx, lr = _limits(x, mu, Bx), _limits(r, mu, Br)
             if not (np.isfinite(lx[1]).any() and np.isfinite(lr[1]).any()):
