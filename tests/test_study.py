@@ -321,7 +321,7 @@ def test_more_seeds_give_some_lines_seeds_of_their_own():
     """grid.more_seeds and a side block's more_seeds add seeds to the lines they name, at
     the block's start spacings, refined like the rest; a pass of those seeds alone runs
     exactly the added runs (and pours) of the full study."""
-    base = merged("paper.yaml")
+    base = merged("paper.yaml", edit=lambda c: c["grid"].update(more_seeds=[]))
     more = [{"mu": [0.45], "seeds": [4, 5]}]
     sweep_more = [{"mu": [0.25, 0.45], "B": [0.838456], "seeds": [4]}]
 
