@@ -19,6 +19,7 @@ passes:
   - results/paper/passes/sweep_b0.1_low
   - results/paper/passes/sweep_b0.1_high
   - results/paper/passes/sweep_b1_low
+  - results/paper/passes/sweep_b1_high
   - results/paper/passes/sweep_b10_low
   - results/paper/passes/sweep_b10_high
 
