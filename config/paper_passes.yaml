@@ -23,4 +23,7 @@ passes:
   - results/paper/passes/sweep_b10_low
   - results/paper/passes/sweep_b10_high
 
+  rigid_rings:              # the rigid rings, on the light strings' pours
+  - results/paper/passes/rigid_low
+
 snapshots: null            # the snapshots are each pass's (they draw runs)
