@@ -37,17 +37,16 @@ def _heights(pass_dir: Path, study: str) -> Path:
     return pass_dir / "heights.nc" if study == "main" else pass_dir / study / "heights.nc"
 
 
-def pass_cost(path: Path) -> tuple[int, float, float]:
-    """(columns run, their CPU seconds, the pours' CPU seconds) of one pass."""
-    h = xr.open_dataset(path)
+def run_cost(h: xr.Dataset) -> tuple[int, float, float]:
+    """(columns run, their CPU seconds, the pours' CPU seconds) of a heights.nc or a part."""
     cpu = h["cpu_seconds"].values
-    pours = np.nanmax(h["pour_cpu_seconds"].values, axis=2)  # one pour per (mu, B, seed)
+    pours = h["pour_cpu_seconds"].max("S_i").values  # one pour per (mu, B, seed)
     return int(np.isfinite(cpu).sum()), float(np.nansum(cpu)), float(np.nansum(pours))
 
 
 def cost() -> None:
     listed = yaml.safe_load((ROOT / "config/paper_passes.yaml").read_text())["passes"]
-    rows = {Path(p).name: pass_cost(_heights(ROOT / p, study))
+    rows = {Path(p).name: run_cost(xr.open_dataset(_heights(ROOT / p, study)))
             for study, dirs in listed.items() for p in dirs}
     for name, (n, cpu, pour) in rows.items():
         print(f"{name:16s} {n:4d} columns {cpu:8.0f} CPU-s ({cpu / n:4.0f} a column), "
@@ -57,9 +56,10 @@ def cost() -> None:
     pour = sum(r[2] for r in rows.values())
     light = sum(r[1] + r[2] for k, r in rows.items() if k.startswith("line"))
     glass = [r[1] + r[2] for k, r in rows.items() if k.startswith("sweep")]
+    rigid = sum(r[1] + r[2] for k, r in rows.items() if k.startswith("rigid"))
     print(f"measured: {len(rows)} passes, {n} columns, {cpu:.0f} CPU-s + {pour:.0f} of "
           f"pours = {(cpu + pour) / 3600:.1f} core-h (light lines {light / 3600:.1f}, "
-          f"glass sweep {sum(glass) / 3600:.1f})")
+          f"glass sweep {sum(glass) / 3600:.1f}, rigid rings {rigid / 3600:.1f})")
     left = sorted(p.stem for p in (ROOT / "config/passes").glob("sweep_*.yaml")
                   if p.stem not in rows)
     if left and glass:
@@ -111,14 +111,6 @@ def differences() -> None:
             print(f"  mu={mu:.2f}: {_fmt(d)} d, theory {th:+.2f} d")
 
 
-def _line_cost(heights: xr.Dataset, mu: float, B: float) -> tuple[int, float, float]:
-    """(columns, CPU-s of columns, CPU-s of pours) of one (mu, B) line of a heights.nc."""
-    h = heights.sel(mu=mu, B=B)
-    cpu = h["cpu_seconds"].values
-    pours = np.nanmax(h["pour_cpu_seconds"].values, axis=0)  # one pour per seed
-    return int(np.isfinite(cpu).sum()), float(np.nansum(cpu)), float(np.nansum(pours))
-
-
 def seeds_needed(target: float = 0.1) -> None:
     """Per line with an interval wider than +- target: the seeds it would take if the
     half-width falls as 1/sqrt(seeds) (the seeds' spread and each bracket's width both
@@ -136,7 +128,7 @@ def seeds_needed(target: float = 0.1) -> None:
                 if not np.isfinite(hi - lo):
                     continue  # a bound, or not run
                 half, n = (hi - lo) / 2, int(c["n_seeds"])
-                cols, cpu, pour = _line_cost(hs, mu, B)
+                cols, cpu, pour = run_cost(hs.sel(mu=mu, B=B))
                 need = max(n, int(np.ceil(n * (half / target) ** 2)))
                 extra = (need - n) * (cpu + pour) / n
                 rows.append((rho, B, mu, half, n, need, cols / n, extra))
