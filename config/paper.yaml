@@ -92,6 +92,21 @@ scenes:                    # the paper's other scenes in the same regime
                            # branch at every mu, crossing at mu ~ 0.19, bending at every mu
     S_i: [0.5, 1.0, 1.5, 2.0, 2.5]   # start spacings [d]
     seeds: [1, 2, 3]       # [1]
+    more_seeds:            # the lines whose 3 seeds gave a transition interval wider than
+                           # +-0.1 d, brought to the seeds that would narrow it to that if its
+                           # half-width falls as 1/sqrt(seeds) (benchmarks/paper_passes.py;
+                           # an estimate from 3 seeds, to revisit as the seeds come in)
+    - {mu: [0.25, 0.35, 0.45, 0.55], B: [0.00838456], seeds: [4]}   # B x 0.1: 0.137,
+    - {mu: [0.25, 0.35, 0.55], B: [0.00838456], seeds: [5, 6]}      # 0.181, 0.107 and
+    - {mu: [0.35, 0.55], B: [0.00838456], seeds: [7]}               # 0.144 d at mu =
+    - {mu: [0.35], B: [0.00838456], seeds: [8, 9, 10]}              # 0.25-0.55
+    - {mu: [0.15, 0.35, 0.55], B: [0.0838456], seeds: [4]}          # B x 1: 0.105, 0.181
+    - {mu: [0.35, 0.55], B: [0.0838456], seeds: [5, 6]}             # and 0.138 d at
+    - {mu: [0.35], B: [0.0838456], seeds: [7, 8, 9, 10]}            # mu = 0.15, 0.35, 0.55
+    - {mu: [0.25, 0.35, 0.45, 0.55], B: [0.838456], seeds: [4]}     # B x 10: 0.102, 0.147,
+    - {mu: [0.35, 0.45, 0.55], B: [0.838456], seeds: [5, 6, 7]}     # 0.223 and 0.228 d at
+    - {mu: [0.45, 0.55], B: [0.838456], seeds: [8, 9, 10, 11, 12, 13, 14, 15]}   # mu =
+    - {mu: [0.55], B: [0.838456], seeds: [16]}                      # 0.25-0.55
     scene:
       rho_g: 2500.0        # glass [kg/m3]; every other value is the authors' (scene: above)
     numerics:

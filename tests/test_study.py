@@ -296,32 +296,51 @@ def test_paper_passes_split_the_full_studys_runs_and_merge_back():
     assert listed and {f.removesuffix("/heights.nc") for f in listed} <= dirs
 
 
-@pytest.mark.parametrize("name, glob, n", [("beta_he_sweep", "sweep_*", 6),
-                                            ("rigid_rings", "rigid_*", 2)])
-def test_the_side_passes_run_every_line_of_their_study_once(name, glob, n):
-    """config/passes/sweep_*.yaml split the beta_he sweep into six passes, rigid_*.yaml
-    the rigid rings into two, of three (mu, B) lines each: together their start runs are
-    the full study's, each pass in a folder of its own, none twice."""
-    full = study.plan_study(merged("paper.yaml"), name)
+@pytest.mark.parametrize("name, glob, n, seeds", [("beta_he_sweep", "sweep_b*", 6, "sweep_seeds_*"),
+                                                   ("rigid_rings", "rigid_*", 2, None)])
+def test_the_side_passes_run_every_line_of_their_study_once(name, glob, n, seeds):
+    """config/passes/sweep_b*.yaml split the beta_he sweep into six passes, rigid_*.yaml
+    the rigid rings into two, of three (mu, B) lines each at the block's own seeds;
+    sweep_seeds_*.yaml add the seeds its more_seeds gives some lines. Together their runs
+    and first refinement rounds are the full study's, each pass in a folder of its own,
+    none twice."""
+    cfg_full = merged("paper.yaml")
+    full = study.plan_study(cfg_full, name)
     files = sorted((ROOT / "config/passes").glob(f"{glob}.yaml"))
     assert len(files) == n
-    paths, dirs = [], set()
-    for f in files:
+    extra = sorted((ROOT / "config/passes").glob(f"{seeds}.yaml")) if seeds else []
+    paths, nxt, dirs = [], [], set()
+    for f in files + extra:
         cfg = merged("paper.yaml", f"passes/{f.name}")
         runs = study.plan_study(cfg, name)
-        assert len({(r["mu"], r["B"]) for r in runs}) == 3
-        assert {r["round"] for r in runs} == {0}  # refined
+        if f in files:
+            assert len({(r["mu"], r["B"]) for r in runs}) == 3
+            assert {r["seed"] for r in runs} == set(cfg_full["scenes"][name]["seeds"])
+        assert runs and {r["round"] for r in runs} == {0}  # refined
         paths += [r["path"] for r in runs]
+        nxt += [r["path"] for r in study.refine_round(cfg, runs, _stand_below(runs), 0,
+                                                      name)["next"]]
         dirs.add(cfg["results_dir"])
         assert cfg["results_dir"] == f"results/paper/passes/{f.stem}"
-    assert sorted(paths) == sorted(r["path"] for r in full) and len(dirs) == n
+    assert sorted(paths) == sorted(r["path"] for r in full) and len(dirs) == len(files + extra)
+    nxt_full = study.refine_round(cfg_full, full, _stand_below(full), 0, name)["next"]
+    assert sorted(nxt) == sorted(r["path"] for r in nxt_full)
+    if seeds:  # more_seeds' lines end with the seeds they name, the others with 3
+        n_seeds = {(r["mu"], r["B"]): len({s["seed"] for s in full if (s["mu"], s["B"]) == (
+            r["mu"], r["B"])}) for r in full}
+        assert n_seeds[(0.35, 0.00838456)] == 10 and n_seeds[(0.55, 0.838456)] == 16
+        assert n_seeds[(0.05, 0.0838456)] == 3 and n_seeds[(0.45, 0.0838456)] == 3
 
 
 def test_more_seeds_give_some_lines_seeds_of_their_own():
     """grid.more_seeds and a side block's more_seeds add seeds to the lines they name, at
     the block's start spacings, refined like the rest; a pass of those seeds alone runs
     exactly the added runs (and pours) of the full study."""
-    base = merged("paper.yaml", edit=lambda c: c["grid"].update(more_seeds=[]))
+    def bare(c):  # no more_seeds anywhere: the blocks' own seeds
+        c["grid"]["more_seeds"] = []
+        c["scenes"]["beta_he_sweep"]["more_seeds"] = []
+
+    base = merged("paper.yaml", edit=bare)
     more = [{"mu": [0.45], "seeds": [4, 5]}]
     sweep_more = [{"mu": [0.25, 0.45], "B": [0.838456], "seeds": [4]}]
 

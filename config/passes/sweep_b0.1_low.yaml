@@ -12,3 +12,4 @@ scenes:
   beta_he_sweep:
     mu: [0.05, 0.15, 0.25]   # [1]
     B: [0.00838456]   # [J]
+    more_seeds: []   # the full study's are in config/passes/sweep_seeds_*.yaml
