@@ -1,8 +1,8 @@
 """What the paper study (config/paper.yaml) costs: measured per column, extrapolated to it.
 
 Reads the records the study has written so far (its start grid's runs and pours, wherever
-it stopped; records of its planned runs made elsewhere count too, found by run id under
-``--also``) and groups their CPU seconds by study, grain density and B. From the plan it
+it stopped; records of its planned runs and pours made elsewhere count too, found by run
+id under ``--also``) and groups their CPU seconds by study, grain density and B. From the plan it
 takes how many start runs and pours each group has, and bounds the refinement by one run
 per chain and round (refine.max_rounds; a chain that converges or is censored earlier
 costs less). Prints, per group, the measured CPU seconds a column (mean, range, how many
@@ -92,7 +92,8 @@ def main() -> int:
                 g["cpu"].append(c["cpu_s"])
     pour_cpu: dict[float, list[float]] = {}
     for pour, rho in pours.items():
-        c = _cost(Path(a.results) / pour / "record.nc")
+        here = Path(a.results) / pour / "record.nc"
+        c = _cost(here if here.exists() else elsewhere.get(Path(pour).name))
         pour_cpu.setdefault(rho, []).extend([c["cpu_s"]] if c else [])
     rows, total_s, total_paper_k_r_s, known = [], 0.0, 0.0, True
     print(f"{'study':14s} {'rho_g':>6s} {'B [J]':>8s} {'measured':>9s} {'CPU-s a column':>24s} "

@@ -2,9 +2,9 @@
 grain density change in S_c.
 
 Cost: per pass listed in config/paper_passes.yaml, the columns and CPU seconds in its
-heights.nc (``cpu_seconds``, and ``pour_cpu_seconds`` once per pour); the passes in
-config/passes/ not yet listed are extrapolated at the mean of the listed glass-sweep
-passes, against the 90-minute target on 2 cores.
+heights.nc (``cpu_seconds``, and ``pour_cpu_seconds`` once per pour); a pass in
+config/passes/ not yet listed is estimated from its plan, each of its (mu, B, seed) chains
+at its line's measured cost a seed, against the 90-minute target on 2 cores.
 
 Differences: transition S_c(X) - S_c(R) with its 90 % interval or bound
 (accuracy.difference) between the merged lines, paired where both lift the same pours
@@ -27,7 +27,7 @@ import numpy as np
 import xarray as xr
 import yaml
 
-from elastogranular import accuracy
+from elastogranular import accuracy, config, study
 
 ROOT = Path(__file__).resolve().parents[1]
 TARGET_S = 90 * 60 * 2  # core-seconds in 90 minutes on 2 cores
@@ -44,6 +44,46 @@ def run_cost(h: xr.Dataset) -> tuple[int, float, float]:
     return int(np.isfinite(cpu).sum()), float(np.nansum(cpu)), float(np.nansum(pours))
 
 
+STUDY_OF = {"line": "main", "seeds": "main", "sweep": "beta_he_sweep", "rigid": "rigid_rings"}
+SHARES = (("light lines", "main"), ("glass sweep", "beta_he_sweep"),
+          ("rigid rings", "rigid_rings"))
+
+
+def _study(pass_name: str) -> str:
+    return STUDY_OF[pass_name.split("_")[0]]
+
+
+def _per_seed(merged: dict[str, xr.Dataset], study: str) -> tuple[dict, float]:
+    """Per (mu, B) line of a merged study: its CPU seconds a seed (columns, refinement and
+    pour); and the mean over its lines, for a line not run yet."""
+    h = merged[study]
+    out = {}
+    for mu in h["mu"].values:
+        for B in h["B"].values:
+            line = h.sel(mu=mu, B=B)
+            n = int(np.isfinite(line["cpu_seconds"]).any("S_i").sum())
+            if n:
+                _, cpu, pour = run_cost(line)
+                out[(round(float(mu), 6), round(float(B), 9))] = (cpu + pour) / n
+    return out, float(np.mean(list(out.values())))
+
+
+def _estimate(pass_file: Path, merged: dict[str, xr.Dataset]) -> float:
+    """A pass not yet run: its planned (mu, B, seed) chains at their lines' measured cost
+    a seed (the study's mean a seed where the line has not run)."""
+    study_name = _study(pass_file.stem)
+    cfg = config.load_workflow_config(ROOT / "config/config.yaml",
+                                      ROOT / "config/paper.yaml", pass_file)
+    runs = study.plan_study(cfg, study_name)
+    per, mean = _per_seed(merged, study_name)
+    chains = {(r["mu"], r["B"], r["seed"]) for r in runs}
+    if study_name == "rigid_rings":  # no B of its own: its one line per mu
+        per = {mu: c for (mu, _), c in per.items()}
+        return sum(per.get(round(float(mu), 6), mean) for mu, _, _ in chains)
+    return sum(per.get((round(float(mu), 6), round(float(B), 9)), mean)
+               for mu, B, _ in chains)
+
+
 def cost() -> None:
     listed = yaml.safe_load((ROOT / "config/paper_passes.yaml").read_text())["passes"]
     rows = {Path(p).name: run_cost(xr.open_dataset(_heights(ROOT / p, study)))
@@ -54,23 +94,28 @@ def cost() -> None:
     n = sum(r[0] for r in rows.values())
     cpu = sum(r[1] for r in rows.values())
     pour = sum(r[2] for r in rows.values())
-    light = sum(r[1] + r[2] for k, r in rows.items() if k.startswith("line"))
-    glass = [r[1] + r[2] for k, r in rows.items() if k.startswith("sweep")]
-    rigid = sum(r[1] + r[2] for k, r in rows.items() if k.startswith("rigid"))
+    share = ", ".join(
+        f"{what} {sum(r[1] + r[2] for k, r in rows.items() if _study(k) == st) / 3600:.1f}"
+        for what, st in SHARES)
     print(f"measured: {len(rows)} passes, {n} columns, {cpu:.0f} CPU-s + {pour:.0f} of "
-          f"pours = {(cpu + pour) / 3600:.1f} core-h (light lines {light / 3600:.1f}, "
-          f"glass sweep {sum(glass) / 3600:.1f}, rigid rings {rigid / 3600:.1f})")
-    left = sorted(p.stem for p in (ROOT / "config/passes").glob("sweep_*.yaml")
-                  if p.stem not in rows)
-    if left and glass:
-        total = cpu + pour + len(left) * np.mean(glass)
-        print(f"not run: {', '.join(left)}; at the glass passes' mean "
-              f"({np.mean(glass):.0f} CPU-s each) the study is {total / 3600:.1f} core-h, "
-              f"{total / 7200:.1f} h on 2 cores, {total / TARGET_S:.1f}x the 90-min target")
+          f"pours = {(cpu + pour) / 3600:.1f} core-h ({share})")
+    left = sorted(p for p in (ROOT / "config/passes").glob("*.yaml") if p.stem not in rows)
+    if left:
+        merged = {st: xr.open_dataset(ROOT / "results/paper" / (
+            "heights.nc" if st == "main" else f"{st}/heights.nc")) for _, st in SHARES}
+        est = {p.stem: _estimate(p, merged) for p in left}
+        for name, e in est.items():
+            print(f"{name:20s} not run: about {e:6.0f} CPU-s (its chains at their lines' "
+                  "measured cost a seed)")
+        total = cpu + pour + sum(est.values())
+        print(f"with them the study is about {total / 3600:.1f} core-h, {total / 7200:.1f} h "
+              f"on 2 cores, {total / TARGET_S:.1f}x the 90-min target (an estimate)")
 
 
-def _limits(cs: xr.Dataset, mu: float, B: float) -> tuple:
-    s = cs.sel(mu=mu, B=B)
+def _limits(cs: xr.Dataset, mu: float, B: float, seeds: np.ndarray) -> tuple:
+    """A line's per-seed crossing limits on ``seeds`` (NaN where it has no such seed), so
+    two lines with different seeds (more_seeds) pair seed by seed."""
+    s = cs.sel(mu=mu, B=B).reindex(seed=seeds)
     return (s["seed_bracket_lo_over_d"].values, s["seed_bracket_hi_over_d"].values,
             s["seed_bracket_kind"].values.astype(str))
 
@@ -102,7 +147,8 @@ def differences() -> None:
             print(f"glass B={Bx:.3g} J - {'glass' if x is r else 'light'} B={Br:.3g} J "
                   f"({kind})")
         for mu in np.intersect1d(x["mu"].values, r["mu"].values):
-            lx, lr = _limits(x, mu, Bx), _limits(r, mu, Br)
+            seeds = np.union1d(x["seed"].values, r["seed"].values)
+            lx, lr = _limits(x, mu, Bx, seeds), _limits(r, mu, Br, seeds)
             if not (np.isfinite(lx[1]).any() and np.isfinite(lr[1]).any()):
                 continue  # a line not run yet
             d = accuracy.difference(lx, lr, paired)

@@ -24,8 +24,10 @@ grid:                      # the authors' regime: 70 kg/m3 grains, 1/beta_he = 5
   more_seeds:              # the lines whose 3 seeds gave a transition interval wider than
                            # +-0.1 d: the seeds that would narrow it to that if its half-width
                            # falls as 1/sqrt(seeds) (benchmarks/paper_passes.py; an estimate)
-  - {mu: [0.15], seeds: [4, 5, 6]}       # +-0.141 d at 3 seeds
-  - {mu: [0.45], seeds: [4, 5, 6, 7]}    # +-0.147 d at 3 seeds
+  - {mu: [0.15], seeds: [4, 5, 6]}       # +-0.141 d at 3 seeds (+-0.082 d at 6)
+  - {mu: [0.45], seeds: [4, 5, 6, 7]}    # +-0.147 d at 3 seeds (+-0.173 d at 7: its packings
+  - {mu: [0.45], seeds: [8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21]}  # switch
+                           # from 1.44 to 2.06 d, so 21 seeds by the same estimate)
 
 refine:                    # per (mu, B, seed) and in the sweep: bisect each seed's bracket
   tolerance: 0.15          # [d]: two rounds from the 0.5 d start grid

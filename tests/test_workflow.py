@@ -315,8 +315,9 @@ def test_a_study_picks_its_own_preset(tmp_path):
 def test_paper_config_plans(tmp_path):
     shutil.copytree(ROOT / "config", tmp_path / "config")
     jobs = job_counts(smk(tmp_path, "-n", "--configfile", "config/paper.yaml"))
-    # the start grid and one pour per (mu, seed); grid.more_seeds adds 3 + 4 seeds' chains
-    light = 6 * 5 * 3 + 6 * 3 + (3 + 4) * (5 + 1)
+    # the start grid and one pour per (mu, seed); grid.more_seeds adds 3 + 4 + 14 seeds'
+    # chains (5 start columns and a pour each)
+    light = 6 * 5 * 3 + 6 * 3 + (3 + 4 + 14) * (5 + 1)
     assert jobs["simulate"] == light
     # the beta_he sweep: three B at glass density, on pours of its own (rho_g is a pour key)
     jobs = job_counts(smk(tmp_path, "-n", "beta_he_sweep", "--configfile", "config/paper.yaml"))
@@ -329,8 +330,9 @@ def test_paper_config_plans(tmp_path):
 
 def test_paper_passes_merge_into_the_committed_study_without_a_run(tmp_path):
     """config/paper_passes.yaml builds the paper study's heights, S_c and table from its
-    committed passes alone: no column runs, every mu line of each pass comes back with
-    the pass's own S_c, and the table is the committed one (the README's numbers)."""
+    committed passes alone: no column runs, a mu line run by one pass comes back with the
+    pass's own S_c, a line that passes of more seeds extend with all their seeds, and the
+    table is the committed one (the README's numbers)."""
     shutil.copytree(ROOT / "config", tmp_path / "config")
     shutil.copytree(ROOT / "results/paper/passes", tmp_path / "results/paper/passes")
     args = ("--configfile", "config/paper.yaml", "config/paper_passes.yaml")
@@ -340,13 +342,18 @@ def test_paper_passes_merge_into_the_committed_study_without_a_run(tmp_path):
     out = tmp_path / "results/paper"
     merged = xr.load_dataset(out / "critical_spacing.nc")
     listed = yaml.safe_load((ROOT / "config/paper_passes.yaml").read_text())["passes"]["main"]
-    mus = []
-    for d in listed:
-        own = xr.load_dataset(ROOT / d / "critical_spacing.nc")
-        mus += own["mu"].values.tolist()
-        for v in ("S_c_transition_over_d", "S_c_transition_lo_over_d", "S_c_over_d"):
-            np.testing.assert_array_equal(merged[v].sel(mu=own["mu"]).values, own[v].values)
-    assert merged["mu"].values.tolist() == sorted(mus)
+    owns = [xr.load_dataset(ROOT / d / "critical_spacing.nc") for d in listed]
+    mus = [m for own in owns for m in own["mu"].values.tolist()]
+    for own in owns:
+        for mu in own["mu"].values:
+            if mus.count(mu) == 1:
+                for v in ("S_c_transition_over_d", "S_c_transition_lo_over_d", "S_c_over_d"):
+                    np.testing.assert_array_equal(merged[v].sel(mu=mu).values,
+                                                  own[v].sel(mu=mu).values)
+    for mu in {m for m in mus if mus.count(m) > 1}:  # lines extended by more_seeds
+        n = sum(int(own["n_seeds"].sel(mu=mu).sum()) for own in owns if mu in own["mu"])
+        assert int(merged["n_seeds"].sel(mu=mu).sum()) == n > 3
+    assert mus.count(0.45) > 1 and merged["mu"].values.tolist() == sorted(set(mus))
     assert (out / "critical_spacing_table.md").read_text() == (
         ROOT / "results/paper/critical_spacing_table.md").read_text()
     # the sweep's passes give the S_c map's table, the committed one, again without a run
