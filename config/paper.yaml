@@ -3,12 +3,12 @@
 # bending branch of the theory to the friction branch. Units: SI, except S_i in units of d.
 #   snakemake --cores 2 --configfile config/paper.yaml                  the authors' regime
 #   snakemake --cores 2 beta_he_sweep --configfile config/paper.yaml    + the sweep and map
-# Cost (README, "The paper's regime"; benchmarks/paper_cost.py): at most about 32
-# core-hours, 16 h on 2 cores, measured per column and extrapolated; a cluster profile is
-# in workflow/profiles/slurm. It also runs in passes of about a session each: every file
-# in config/passes/ runs a part of it (one mu line, or three lines of the sweep or the
-# rigid rings), config/paper_passes.yaml merges those run (README, "The authors' regime
-# in passes").
+# Cost (README, "The paper's regime"; benchmarks/paper_cost.py): at most about 34
+# core-hours, 17 h on 2 cores with the more_seeds below, measured per column and
+# extrapolated; a cluster profile is in workflow/profiles/slurm. It also runs in passes of
+# about a session each: every file in config/passes/ runs a part of it (one mu line, three
+# lines of the sweep or the rigid rings, or the seeds more_seeds adds),
+# config/paper_passes.yaml merges those run (README, "The authors' regime in passes").
 # Snakemake deep-merges this file over config/config.yaml, so every block the default
 # config switches on is set here too.
 
