@@ -26,5 +26,6 @@ passes:
 
   rigid_rings:              # the rigid rings, on the light strings' pours
   - results/paper/passes/rigid_low
+  - results/paper/passes/rigid_high
 
 snapshots: null            # the snapshots are each pass's (they draw runs)
