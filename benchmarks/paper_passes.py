@@ -53,10 +53,13 @@ def _study(pass_name: str) -> str:
     return STUDY_OF[pass_name.split("_")[0]]
 
 
-def _per_seed(merged: dict[str, xr.Dataset], study: str) -> tuple[dict, float]:
-    """Per (mu, B) line of a merged study: its CPU seconds a seed (columns, refinement and
-    pour); and the mean over its lines, for a line not run yet."""
-    h = merged[study]
+def _key(mu, B) -> tuple[float, float]:
+    return round(float(mu), 6), round(float(B), 9)
+
+
+def _per_seed(h: xr.Dataset) -> dict[tuple[float, float], float]:
+    """Per (mu, B) line of a heights.nc that has run: its CPU seconds a seed (columns,
+    refinement and pour)."""
     out = {}
     for mu in h["mu"].values:
         for B in h["B"].values:
@@ -64,24 +67,21 @@ def _per_seed(merged: dict[str, xr.Dataset], study: str) -> tuple[dict, float]:
             n = int(np.isfinite(line["cpu_seconds"]).any("S_i").sum())
             if n:
                 _, cpu, pour = run_cost(line)
-                out[(round(float(mu), 6), round(float(B), 9))] = (cpu + pour) / n
-    return out, float(np.mean(list(out.values())))
+                out[_key(mu, B)] = (cpu + pour) / n
+    return out
 
 
-def _estimate(pass_file: Path, merged: dict[str, xr.Dataset]) -> float:
+def _estimate(pass_file: Path, h: xr.Dataset) -> float:
     """A pass not yet run: its planned (mu, B, seed) chains at their lines' measured cost
-    a seed (the study's mean a seed where the line has not run)."""
-    study_name = _study(pass_file.stem)
+    a seed in the merged study ``h`` (its mean a seed where a line has not run)."""
     cfg = config.load_workflow_config(ROOT / "config/config.yaml",
                                       ROOT / "config/paper.yaml", pass_file)
-    runs = study.plan_study(cfg, study_name)
-    per, mean = _per_seed(merged, study_name)
-    chains = {(r["mu"], r["B"], r["seed"]) for r in runs}
-    if study_name == "rigid_rings":  # no B of its own: its one line per mu
-        per = {mu: c for (mu, _), c in per.items()}
-        return sum(per.get(round(float(mu), 6), mean) for mu, _, _ in chains)
-    return sum(per.get((round(float(mu), 6), round(float(B), 9)), mean)
-               for mu, B, _ in chains)
+    runs = study.plan_study(cfg, _study(pass_file.stem))
+    per = _per_seed(h)
+    mean = float(np.mean(list(per.values())))
+    B_rigid = h["B"].values[0]  # a rigid-ring run sweeps no B: its study's one B line
+    chains = {(r["mu"], B_rigid if r["B"] is None else r["B"], r["seed"]) for r in runs}
+    return sum(per.get(_key(mu, B), mean) for mu, B, _ in chains)
 
 
 def cost() -> None:
@@ -101,9 +101,9 @@ def cost() -> None:
           f"pours = {(cpu + pour) / 3600:.1f} core-h ({share})")
     left = sorted(p for p in (ROOT / "config/passes").glob("*.yaml") if p.stem not in rows)
     if left:
-        merged = {st: xr.open_dataset(ROOT / "results/paper" / (
-            "heights.nc" if st == "main" else f"{st}/heights.nc")) for _, st in SHARES}
-        est = {p.stem: _estimate(p, merged) for p in left}
+        merged = {st: xr.open_dataset(_heights(ROOT / "results/paper", st))
+                  for _, st in SHARES}
+        est = {p.stem: _estimate(p, merged[_study(p.stem)]) for p in left}
         for name, e in est.items():
             print(f"{name:20s} not run: about {e:6.0f} CPU-s (its chains at their lines' "
                   "measured cost a seed)")
@@ -155,6 +155,15 @@ def differences() -> None:
             th = float(x["theory_S_c_over_d"].sel(mu=mu, B=Bx)
                        - r["theory_S_c_over_d"].sel(mu=mu, B=Br))
             print(f"  mu={mu:.2f}: {_fmt(d)} d, theory {th:+.2f} d")
+    # the light lines' rise with friction over the lines with a value (mu = 0.05 is a bound)
+    seeds = light["seed"].values
+    lo, hi = 0.15, 0.55
+    d = accuracy.difference(_limits(light, hi, B_light, seeds),
+                            _limits(light, lo, B_light, seeds), False)
+    th = float(light["theory_S_c_over_d"].sel(mu=hi, B=B_light)
+               - light["theory_S_c_over_d"].sel(mu=lo, B=B_light))
+    print(f"light B={B_light:.3g} J mu={hi:.2f} - mu={lo:.2f} (seed ensembles): {_fmt(d)} d, "
+          f"theory {th:+.2f} d")
 
 
 def seeds_needed(target: float = 0.1) -> None:
@@ -166,6 +175,7 @@ def seeds_needed(target: float = 0.1) -> None:
     for name in ("", "beta_he_sweep/"):
         cs = xr.open_dataset(ROOT / f"results/paper/{name}critical_spacing.nc")
         hs = xr.open_dataset(ROOT / f"results/paper/{name}heights.nc")
+        per = _per_seed(hs)
         rho = float(hs.attrs["geometry_rho_g"])
         for mu in cs["mu"].values:
             for B in cs["B"].values:
@@ -174,9 +184,9 @@ def seeds_needed(target: float = 0.1) -> None:
                 if not np.isfinite(hi - lo):
                     continue  # a bound, or not run
                 half, n = (hi - lo) / 2, int(c["n_seeds"])
-                cols, cpu, pour = run_cost(hs.sel(mu=mu, B=B))
+                cols = run_cost(hs.sel(mu=mu, B=B))[0]
                 need = max(n, int(np.ceil(n * (half / target) ** 2)))
-                extra = (need - n) * (cpu + pour) / n
+                extra = (need - n) * per[_key(mu, B)]
                 rows.append((rho, B, mu, half, n, need, cols / n, extra))
     print(f"seeds for a +-{target:g} d transition interval (half-width ~ 1/sqrt(seeds)):")
     for rho, B, mu, half, n, need, per, extra in rows:
