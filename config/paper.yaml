@@ -27,7 +27,8 @@ grid:                      # the authors' regime: 70 kg/m3 grains, 1/beta_he = 5
   - {mu: [0.15], seeds: [4, 5, 6]}       # +-0.141 d at 3 seeds (+-0.082 d at 6)
   - {mu: [0.45], seeds: [4, 5, 6, 7]}    # +-0.147 d at 3 seeds (+-0.173 d at 7: its packings
   - {mu: [0.45], seeds: [8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21]}  # switch
-                           # from 1.44 to 2.06 d, so 21 seeds by the same estimate)
+                           # from 1.44 to 2.06 d, so 21 seeds by the same estimate;
+                           # +-0.093 d at 21)
 
 refine:                    # per (mu, B, seed) and in the sweep: bisect each seed's bracket
   tolerance: 0.15          # [d]: two rounds from the 0.5 d start grid

@@ -16,6 +16,7 @@ passes:
   - results/paper/passes/line_mu0.45
   - results/paper/passes/line_mu0.55
   - results/paper/passes/seeds_light   # grid.more_seeds: mu = 0.15, 0.45 to 6 and 7 seeds
+  - results/paper/passes/seeds_light2  # grid.more_seeds: mu = 0.45 to 21 seeds
   beta_he_sweep:            # the map's glass lines (s_c_map_table.md, figures/s_c_map*)
   - results/paper/passes/sweep_b0.1_low
   - results/paper/passes/sweep_b0.1_high
