@@ -24,6 +24,7 @@ passes:
   - results/paper/passes/sweep_b1_high
   - results/paper/passes/sweep_b10_low
   - results/paper/passes/sweep_b10_high
+  - results/paper/passes/sweep_seeds_b10_low   # more_seeds: B x 10, mu = 0.25 to 4, 0.35 to 7 seeds
 
   rigid_rings:              # the rigid rings, on the light strings' pours
   - results/paper/passes/rigid_low
