@@ -189,10 +189,10 @@ def seeds_needed(target: float = 0.1) -> None:
                 extra = (need - n) * per[_key(mu, B)]
                 rows.append((rho, B, mu, half, n, need, cols / n, extra))
     print(f"seeds for a +-{target:g} d transition interval (half-width ~ 1/sqrt(seeds)):")
-    for rho, B, mu, half, n, need, per, extra in rows:
+    for rho, B, mu, half, n, need, cols_a_seed, extra in rows:
         mark = "" if need == n else f" -> {need} seeds, +{extra:.0f} CPU-s"
         print(f"  rho_g={rho:4.0f} B={B:.3g} mu={mu:.2f}: +-{half:.3f} d at {n} seeds "
-              f"({per:.1f} columns a seed){mark}")
+              f"({cols_a_seed:.1f} columns a seed){mark}")
     wide = [r for r in rows if r[5] > r[4]]
     total = sum(r[7] for r in wide)
     print(f"{len(wide)} of {len(rows)} lines wider; their extra seeds: {total:.0f} CPU-s, "
