@@ -106,8 +106,9 @@ scenes:                    # the paper's other scenes in the same regime
     - {mu: [0.15, 0.35, 0.55], B: [0.0838456], seeds: [4]}          # B x 1: 0.105, 0.181
     - {mu: [0.35, 0.55], B: [0.0838456], seeds: [5, 6]}             # and 0.138 d at
     - {mu: [0.35], B: [0.0838456], seeds: [7, 8, 9, 10]}            # mu = 0.15, 0.35, 0.55
-    - {mu: [0.15], B: [0.0838456], seeds: [5, 6]}                   # and at 0.15, +-0.116 d
-                           # at 4 seeds (the 4th widened it): 6 by the same estimate
+    - {mu: [0.15], B: [0.0838456], seeds: [5, 6]}                   # then +-0.116 d at 4
+    - {mu: [0.35], B: [0.0838456], seeds: [11]}                     # (0.15) and 0.101 d at
+                           # 10 seeds (0.35): 6 and 11 by the same estimate
     - {mu: [0.25, 0.35, 0.45, 0.55], B: [0.838456], seeds: [4]}     # B x 10: 0.102, 0.147,
     - {mu: [0.35, 0.45, 0.55], B: [0.838456], seeds: [5, 6, 7]}     # 0.223 and 0.228 d at
     - {mu: [0.45, 0.55], B: [0.838456], seeds: [8, 9, 10, 11, 12, 13, 14, 15]}   # mu =

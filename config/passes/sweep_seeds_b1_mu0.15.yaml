@@ -1,9 +1,9 @@
 # A pass of the paper study's beta_he sweep: the seeds that scenes.beta_he_sweep.more_seeds
 # of config/paper.yaml adds to the authors' B at mu = 0.15 (glass, 1/beta_he = 1.4) after
-# sweep_seeds_b1 had brought it to 4 seeds and +-0.116 d: seeds 5 and 6. Refined as in
-# paper.yaml (the full study's run ids), in a results folder of its own; about 2 100
-# CPU-s, 20 min on 2 cores (an estimate from the line's cost per seed,
-# benchmarks/paper_passes.py). Its target is its fit alone:
+# sweep_seeds_b1 had brought it to 4 seeds and +-0.116 d: seeds 5 and 6 (mu = 0.35's 11th
+# seed is sweep_seeds_b1_mu0.35.yaml). Refined as in paper.yaml (the full study's run
+# ids), in a results folder of its own; about 2 100 CPU-s, 20 min on 2 cores (an estimate
+# from the line's cost per seed, benchmarks/paper_passes.py). Its target is its fit alone:
 #   snakemake --cores 2 --configfile config/paper.yaml config/passes/sweep_seeds_b1_mu0.15.yaml \
 #     -- results/paper/passes/sweep_seeds_b1_mu0.15/beta_he_sweep/critical_spacing.nc
 # config/paper_passes.yaml merges it with the sweep's line passes once it has run.
