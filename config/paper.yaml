@@ -109,6 +109,8 @@ scenes:                    # the paper's other scenes in the same regime
     - {mu: [0.15], B: [0.0838456], seeds: [5, 6]}                   # then +-0.116 d at 4
     - {mu: [0.35], B: [0.0838456], seeds: [11]}                     # (0.15) and 0.101 d at
                            # 10 seeds (0.35): 6 and 11 by the same estimate
+    - {mu: [0.35], B: [0.0838456], seeds: [12, 13]}                 # then +-0.106 d at 11
+                           # (0.35, the 11th widened it): 13 by the same estimate
     - {mu: [0.25, 0.35, 0.45, 0.55], B: [0.838456], seeds: [4]}     # B x 10: 0.102, 0.147,
     - {mu: [0.35, 0.45, 0.55], B: [0.838456], seeds: [5, 6, 7]}     # 0.223 and 0.228 d at
     - {mu: [0.45, 0.55], B: [0.838456], seeds: [8, 9, 10, 11, 12, 13, 14, 15]}   # mu =
