@@ -117,6 +117,8 @@ scenes:                    # the paper's other scenes in the same regime
                            # 10 seeds (0.35): 6 and 11 by the same estimate
     - {mu: [0.35], B: [0.0838456], seeds: [12, 13]}                 # then +-0.106 d at 11
                            # (0.35, the 11th widened it): 13 by the same estimate
+    - {mu: [0.35], B: [0.0838456], seeds: [14, 15, 16]}             # then +-0.108 d at 13
+                           # (the 12th switched at 1.0-1.125 d): 16 by the same estimate
     - {mu: [0.25, 0.35, 0.45, 0.55], B: [0.838456], seeds: [4]}     # B x 10: 0.102, 0.147,
     - {mu: [0.35, 0.45, 0.55], B: [0.838456], seeds: [5, 6, 7]}     # 0.223 and 0.228 d at
     - {mu: [0.45, 0.55], B: [0.838456], seeds: [8, 9, 10, 11, 12, 13, 14, 15]}   # mu =
