@@ -109,6 +109,9 @@ scenes:                    # the paper's other scenes in the same regime
     - {mu: [0.55], B: [0.00838456], seeds: [14, 15, 16, 17, 18, 19, 20, 21, 22]}
                            # (0.25, 0.45, 0.55; the new seeds widened the last two): 7, 13
                            # and 22 by the same estimate
+    - {mu: [0.35], B: [0.00838456], seeds: [11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21,
+                                             22, 23, 24, 25, 26, 27]}   # then +-0.162 d
+                           # at 10 (0.35; they switch anywhere in 0.75-1.875 d): 27
     - {mu: [0.15, 0.35, 0.55], B: [0.0838456], seeds: [4]}          # B x 1: 0.105, 0.181
     - {mu: [0.35, 0.55], B: [0.0838456], seeds: [5, 6]}             # and 0.138 d at
     - {mu: [0.35], B: [0.0838456], seeds: [7, 8, 9, 10]}            # mu = 0.15, 0.35, 0.55
