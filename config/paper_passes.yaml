@@ -31,6 +31,7 @@ passes:
   - results/paper/passes/sweep_seeds_b0.1      # more_seeds: B x 0.1, mu = 0.25 to 6, 0.45 to 4, 0.55 to 7 seeds
   - results/paper/passes/sweep_seeds_b1_mu0.35b # more_seeds: B x 1, mu = 0.35 to 13 seeds
   - results/paper/passes/sweep_seeds_b0.1_mu0.35 # more_seeds: B x 0.1, mu = 0.35 to 10 seeds
+  - results/paper/passes/sweep_seeds_b10_high  # more_seeds: B x 10, mu = 0.45 to 9 seeds
 
   rigid_rings:              # the rigid rings, on the light strings' pours
   - results/paper/passes/rigid_low
