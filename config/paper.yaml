@@ -126,6 +126,7 @@ scenes:                    # the paper's other scenes in the same regime
     - {mu: [0.35, 0.45, 0.55], B: [0.838456], seeds: [5, 6, 7]}     # 0.223 and 0.228 d at
     - {mu: [0.45, 0.55], B: [0.838456], seeds: [8, 9, 10, 11, 12, 13, 14, 15]}   # mu =
     - {mu: [0.55], B: [0.838456], seeds: [16]}                      # 0.25-0.55
+    - {mu: [0.45], B: [0.838456], seeds: [16]}   # then +-0.133 d at 9 (0.45): 16
     scene:
       rho_g: 2500.0        # glass [kg/m3]; every other value is the authors' (scene: above)
     numerics:

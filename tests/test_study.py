@@ -431,10 +431,10 @@ def test_a_refined_side_study_plans_its_rounds_in_its_own_folder_with_its_scene(
     assert {r["round"] for r in runs} == {0}
     # every column stands below 1.2 d: each chain's bracket is [1.0, 1.5] d
     st = study.refine_round(cfg, runs, _stand_below(runs), 0, "beta_he_sweep")
-    # one chain per (mu, B, seed): 3 seeds on each of the 18 lines, and the 106 seed lines
-    # its more_seeds adds (57, 19 and 30 at B x 0.1, 1 and 10)
-    assert len({(r["mu"], r["B"], r["seed"]) for r in runs}) == 6 * 3 * 3 + 106
-    assert len(st["next"]) == len(st["chains"]) == 6 * 3 * 3 + 106
+    # one chain per (mu, B, seed): 3 seeds on each of the 18 lines, and the 107 seed lines
+    # its more_seeds adds (57, 19 and 31 at B x 0.1, 1 and 10)
+    assert len({(r["mu"], r["B"], r["seed"]) for r in runs}) == 6 * 3 * 3 + 107
+    assert len(st["next"]) == len(st["chains"]) == 6 * 3 * 3 + 107
     assert {r["S_i"] for r in st["next"]} == {1.25} and {r["round"] for r in st["next"]} == {1}
     assert all(r["path"].startswith("beta_he_sweep/runs/standard/") for r in st["next"])
     assert {_resolved(r)["rho_g"] for r in st["next"]} == {2500.0}
