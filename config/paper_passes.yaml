@@ -32,6 +32,8 @@ passes:
   - results/paper/passes/sweep_seeds_b1_mu0.35b # more_seeds: B x 1, mu = 0.35 to 13 seeds
   - results/paper/passes/sweep_seeds_b0.1_mu0.35 # more_seeds: B x 0.1, mu = 0.35 to 10 seeds
   - results/paper/passes/sweep_seeds_b10_high  # more_seeds: B x 10, mu = 0.45 to 9 seeds
+  - results/paper/passes/sweep_seeds_b0.1c     # more_seeds: B x 0.1, mu = 0.45 seeds 10-13
+  - results/paper/passes/sweep_seeds_b1_mu0.35c # more_seeds: B x 1, mu = 0.35 to 16 seeds
 
   rigid_rings:              # the rigid rings, on the light strings' pours
   - results/paper/passes/rigid_low
