@@ -36,6 +36,7 @@ passes:
   - results/paper/passes/sweep_seeds_b1_mu0.35c # more_seeds: B x 1, mu = 0.35 to 16 seeds
   - results/paper/passes/sweep_seeds_b10_high2 # more_seeds: B x 10, mu = 0.45 to 16 seeds
   - results/paper/passes/sweep_seeds_b0.1b     # more_seeds: B x 0.1, mu = 0.25 to 7, 0.45 seeds 5-9
+  - results/paper/passes/sweep_seeds_b0.1_mu0.25 # more_seeds: B x 0.1, mu = 0.25 to 10 seeds
 
   rigid_rings:              # the rigid rings, on the light strings' pours
   - results/paper/passes/rigid_low
