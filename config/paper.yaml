@@ -116,6 +116,8 @@ scenes:                    # the paper's other scenes in the same regime
                            # (0.25, the 7th widened it): 10 by the same estimate
     - {mu: [0.25], B: [0.00838456], seeds: [11, 12]}               # then +-0.109 d at 10
                            # (0.25): 12 by the same estimate
+    - {mu: [0.25], B: [0.00838456], seeds: [13, 14]}               # then +-0.106 d at 12
+                           # (0.25): 14 by the same estimate
     - {mu: [0.45], B: [0.00838456], seeds: [14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25,
                                              26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37,
                                              38, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48, 49,

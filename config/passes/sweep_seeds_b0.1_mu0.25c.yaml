@@ -1,0 +1,18 @@
+# A pass of the paper study's beta_he sweep: the seeds that
+# scenes.beta_he_sweep.more_seeds of config/paper.yaml adds to the B = 0.1 x the authors'
+# line at mu = 0.25 (glass, 1/beta_he = 0.14) after sweep_seeds_b0.1_mu0.25b had left it at
+# +-0.106 d with 12 seeds: seeds 13-14. Refined as in paper.yaml (the full study's run ids),
+# in a results folder of its own; about 1 245 CPU-s, 11 min on 2 cores (an estimate from
+# the line's cost per seed, benchmarks/paper_passes.py). Its target is its fit alone:
+#   snakemake --cores 2 --configfile config/paper.yaml config/passes/sweep_seeds_b0.1_mu0.25c.yaml \
+#     -- results/paper/passes/sweep_seeds_b0.1_mu0.25c/beta_he_sweep/critical_spacing.nc
+# config/paper_passes.yaml merges it with the sweep's line passes once it has run.
+
+results_dir: results/paper/passes/sweep_seeds_b0.1_mu0.25c
+
+scenes:
+  beta_he_sweep:
+    mu: [0.25]   # [1]
+    B: [0.00838456]   # [J]
+    seeds: [13, 14]   # [1]
+    more_seeds: []
