@@ -43,6 +43,7 @@ passes:
   - results/paper/passes/sweep_seeds_b0.1_mu0.35b # more_seeds: B x 0.1, mu = 0.35 seeds 11-19
   - results/paper/passes/sweep_seeds_b0.1_mu0.35c # more_seeds: B x 0.1, mu = 0.35 to 27 seeds
   - results/paper/passes/sweep_seeds_b0.1_mu0.25c # more_seeds: B x 0.1, mu = 0.25 to 14 seeds
+  - results/paper/passes/sweep_seeds_b0.1_mu0.45 # more_seeds: B x 0.1, mu = 0.45 seeds 14-18
 
   rigid_rings:              # the rigid rings, on the light strings' pours
   - results/paper/passes/rigid_low

@@ -1,7 +1,7 @@
 # A pass of the paper study's beta_he sweep: the seeds that
 # scenes.beta_he_sweep.more_seeds of config/paper.yaml adds to the B = 0.1 x the authors'
 # line at mu = 0.45 (glass, 1/beta_he = 0.14) after sweep_seeds_b0.1b had left it at
-# +-0.201 d with 13 seeds: seeds 19-23 (part 2 of 5 of seeds 14-53; 14-18 are
+# +-0.201 d with 13 seeds: seeds 19-23 (part 2 of 4 of seeds 14-35; 14-18 are
 # sweep_seeds_b0.1_mu0.45). Refined as in paper.yaml (the full study's run ids), in a
 # results folder of its own; about 2 758 CPU-s, 23 min on 2 cores (an estimate from the
 # line's cost per seed, benchmarks/paper_passes.py). Its target is its fit alone:
