@@ -14,7 +14,9 @@ the theory's difference.
 
 Seeds: per line whose transition interval is wider than +- 0.1 d (the issue's target), the
 seeds that would narrow it there if its half-width falls as 1/sqrt(seeds), and their cost
-(``more_seeds`` in config/paper.yaml adds seeds to chosen lines).
+(``more_seeds`` in config/paper.yaml adds seeds to chosen lines). The committed half-width
+is one bootstrap draw (rng seed 0, the fit's n_boot); where other draws of the same data
+put it on the other side of the target, their spread is printed beside it.
 
     python benchmarks/paper_passes.py
 """
@@ -27,7 +29,7 @@ import numpy as np
 import xarray as xr
 import yaml
 
-from elastogranular import accuracy, config, study
+from elastogranular import accuracy, config, refine, study
 
 ROOT = Path(__file__).resolve().parents[1]
 TARGET_S = 90 * 60 * 2  # core-seconds in 90 minutes on 2 cores
@@ -166,11 +168,30 @@ def differences() -> None:
           f"theory {th:+.2f} d")
 
 
-def seeds_needed(target: float = 0.1) -> None:
+def _half_width_draws(h: xr.Dataset, fit: dict, draws: int) -> np.ndarray:
+    """The transition half-width of one line (``h``: its heights) over bootstrap rng
+    seeds 0 .. draws-1, with the study's own gamma, n_boot and level (gather.fit_all's
+    inputs; draw 0 is the committed value)."""
+    ratio = h["H_f_over_H_i"].values.ravel()
+    seed = np.broadcast_to(h["seed"].values, h["N_S"].shape).ravel()
+    S = np.broadcast_to(h["S_i"].values[:, None], h["N_S"].shape).ravel()
+    out = np.empty(draws)
+    for k in range(draws):
+        t = refine.transition(S, ratio, seed, fit["gamma"], fit["n_boot"], fit["level"],
+                              rng_seed=k)
+        out[k] = (t["hi"] - t["lo"]) / 2
+    return out
+
+
+def seeds_needed(target: float = 0.1, draws: int = 50) -> None:
     """Per line with an interval wider than +- target: the seeds it would take if the
     half-width falls as 1/sqrt(seeds) (the seeds' spread and each bracket's width both
     average down so; an estimate), and what they would cost at the line's own cost per
-    seed (columns, refinement rounds and pour)."""
+    seed (columns, refinement rounds and pour). Beside a line whose half-width ``draws``
+    bootstrap draws put on both sides of the target: their median, range and the share
+    above it."""
+    fit = config.load_workflow_config(ROOT / "config/config.yaml",
+                                      ROOT / "config/paper.yaml")["fit"]
     rows = []
     for name in ("", "beta_he_sweep/"):
         cs = xr.open_dataset(ROOT / f"results/paper/{name}critical_spacing.nc")
@@ -187,12 +208,17 @@ def seeds_needed(target: float = 0.1) -> None:
                 cols = run_cost(hs.sel(mu=mu, B=B))[0]
                 need = max(n, int(np.ceil(n * (half / target) ** 2)))
                 extra = (need - n) * per[_key(mu, B)]
-                rows.append((rho, B, mu, half, n, need, cols / n, extra))
+                hw = _half_width_draws(hs.sel(mu=mu, B=B), fit, draws)
+                spread = "" if (hw > target).all() or (hw <= target).all() else (
+                    f"; over {draws} bootstrap draws {np.median(hw):.3f} d "
+                    f"({hw.min():.3f}-{hw.max():.3f}), {np.mean(hw > target):.0%} above "
+                    f"+-{target:g}")
+                rows.append((rho, B, mu, half, n, need, cols / n, extra, spread))
     print(f"seeds for a +-{target:g} d transition interval (half-width ~ 1/sqrt(seeds)):")
-    for rho, B, mu, half, n, need, cols_a_seed, extra in rows:
+    for rho, B, mu, half, n, need, cols_a_seed, extra, spread in rows:
         mark = "" if need == n else f" -> {need} seeds, +{extra:.0f} CPU-s"
-        print(f"  rho_g={rho:4.0f} B={B:.3g} mu={mu:.2f}: +-{half:.3f} d at {n} seeds "
-              f"({cols_a_seed:.1f} columns a seed){mark}")
+        print(f"  rho_g={rho:4.0f} B={B:.3g} mu={mu:.2f}: +-{half:.4f} d at {n} seeds "
+              f"({cols_a_seed:.1f} columns a seed){mark}{spread}")
     wide = [r for r in rows if r[5] > r[4]]
     total = sum(r[7] for r in wide)
     print(f"{len(wide)} of {len(rows)} lines wider; their extra seeds: {total:.0f} CPU-s, "

@@ -2,8 +2,8 @@
 # scenes.beta_he_sweep.more_seeds of config/paper.yaml adds to the B = 0.1 x the authors'
 # line at mu = 0.45 (glass, 1/beta_he = 0.14) after sweep_seeds_b0.1b had left it at
 # +-0.201 d with 13 seeds: seeds 24-33 (part 3 of 4 of seeds 14-35). Refined as in
-# paper.yaml (the full study's run ids), in a results folder of its own; about 5 516
-# CPU-s, 46 min on 2 cores (an estimate from the line's cost per seed,
+# paper.yaml (the full study's run ids), in a results folder of its own; about 5 301
+# CPU-s, 44 min on 2 cores (an estimate from the line's cost per seed,
 # benchmarks/paper_passes.py). Its target is its fit alone:
 #   snakemake --cores 2 --configfile config/paper.yaml config/passes/sweep_seeds_b0.1_mu0.45b.yaml \
 #     -- results/paper/passes/sweep_seeds_b0.1_mu0.45b/beta_he_sweep/critical_spacing.nc

@@ -3,7 +3,7 @@
 # line at mu = 0.45 (glass, 1/beta_he = 0.14) after sweep_seeds_b0.1b had left it at
 # +-0.201 d with 13 seeds: seeds 19-23 (part 2 of 4 of seeds 14-35; 14-18 are
 # sweep_seeds_b0.1_mu0.45). Refined as in paper.yaml (the full study's run ids), in a
-# results folder of its own; about 2 758 CPU-s, 23 min on 2 cores (an estimate from the
+# results folder of its own; about 2 650 CPU-s, 22 min on 2 cores (an estimate from the
 # line's cost per seed, benchmarks/paper_passes.py). Its target is its fit alone:
 #   snakemake --cores 2 --configfile config/paper.yaml config/passes/sweep_seeds_b0.1_mu0.45e.yaml \
 #     -- results/paper/passes/sweep_seeds_b0.1_mu0.45e/beta_he_sweep/critical_spacing.nc
