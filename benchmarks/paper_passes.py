@@ -7,7 +7,8 @@ config/passes/ not yet listed is estimated from its plan, each of its (mu, B, se
 at its line's measured cost a seed, against the 90-minute target on 2 cores.
 
 Differences: transition S_c(X) - S_c(R) with its 90 % interval or bound
-(accuracy.difference) between the merged lines, paired where both lift the same pours
+(accuracy.difference, at the study's fit.n_boot and level) between the merged lines,
+paired where both lift the same pours
 (the glass sweep's B values: a pour does not depend on B; the rigid rings and the light
 strings, once the rigid passes are merged), seed ensembles across grain densities; beside
 the theory's difference.
@@ -130,7 +131,15 @@ def _fmt(d: dict) -> str:
     return f"n/a ({d['reason']})"
 
 
+def _fit() -> dict:
+    """The paper study's fit settings (gamma, n_boot, level), as its merges use them."""
+    return config.load_workflow_config(ROOT / "config/config.yaml",
+                                       ROOT / "config/paper.yaml")["fit"]
+
+
 def differences() -> None:
+    fit = _fit()
+    n_boot, level = fit["n_boot"], fit["level"]
     light = xr.open_dataset(ROOT / "results/paper/critical_spacing.nc")
     glass = xr.open_dataset(ROOT / "results/paper/beta_he_sweep/critical_spacing.nc")
     (B_light,) = light["B"].values
@@ -153,7 +162,7 @@ def differences() -> None:
             lx, lr = _limits(x, mu, Bx, seeds), _limits(r, mu, Br, seeds)
             if not (np.isfinite(lx[1]).any() and np.isfinite(lr[1]).any()):
                 continue  # a line not run yet
-            d = accuracy.difference(lx, lr, paired)
+            d = accuracy.difference(lx, lr, paired, n_boot, level)
             th = float(x["theory_S_c_over_d"].sel(mu=mu, B=Bx)
                        - r["theory_S_c_over_d"].sel(mu=mu, B=Br))
             print(f"  mu={mu:.2f}: {_fmt(d)} d, theory {th:+.2f} d")
@@ -161,7 +170,7 @@ def differences() -> None:
     seeds = light["seed"].values
     lo, hi = 0.15, 0.55
     d = accuracy.difference(_limits(light, hi, B_light, seeds),
-                            _limits(light, lo, B_light, seeds), False)
+                            _limits(light, lo, B_light, seeds), False, n_boot, level)
     th = float(light["theory_S_c_over_d"].sel(mu=hi, B=B_light)
                - light["theory_S_c_over_d"].sel(mu=lo, B=B_light))
     print(f"light B={B_light:.3g} J mu={hi:.2f} - mu={lo:.2f} (seed ensembles): {_fmt(d)} d, "
@@ -190,8 +199,7 @@ def seeds_needed(target: float = 0.1, draws: int = 50) -> None:
     seed (columns, refinement rounds and pour). Beside a line whose half-width ``draws``
     bootstrap draws put on both sides of the target: their median, range and the share
     above it."""
-    fit = config.load_workflow_config(ROOT / "config/config.yaml",
-                                      ROOT / "config/paper.yaml")["fit"]
+    fit = _fit()
     rows = []
     for name in ("", "beta_he_sweep/"):
         cs = xr.open_dataset(ROOT / f"results/paper/{name}critical_spacing.nc")

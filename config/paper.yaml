@@ -29,6 +29,9 @@ grid:                      # the authors' regime: 70 kg/m3 grains, 1/beta_he = 5
   - {mu: [0.45], seeds: [8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21]}  # switch
                            # from 1.44 to 2.06 d, so 21 seeds by the same estimate;
                            # +-0.093 d at 21)
+  - {mu: [0.35], seeds: [4, 5]}          # +-0.102 d at 3 seeds with fit.n_boot 4000
+                           # (+-0.0997 d on the 400-resample draw): 4 by the estimate, and
+                           # one more seed as a margin for the new seeds' own scatter
 
 refine:                    # per (mu, B, seed) and in the sweep: bisect each seed's bracket
   tolerance: 0.15          # [d]: two rounds from the 0.5 d start grid
@@ -68,7 +71,10 @@ run:
 fit:
   gamma: 0.9               # tolerance factor [1] (paper: 0.9)
   min_points: 3            # collapsed points needed [1]
-  n_boot: 400              # bootstrap resamples [1]
+  n_boot: 4000             # bootstrap resamples [1]: at 400 a 90 % half-width moves by
+                           # up to +-0.015 d from one rng seed to the next, which decides
+                           # lines near the +-0.1 d target; 4000 cuts that ~3x (a merge
+                           # takes about 1 min a study longer)
   level: 0.9               # confidence level [1]
 
 snapshots:                 # final columns across S_i (the paper's Fig. 1a), from the grid's runs
@@ -137,6 +143,12 @@ scenes:                    # the paper's other scenes in the same regime
     - {mu: [0.45, 0.55], B: [0.838456], seeds: [8, 9, 10, 11, 12, 13, 14, 15]}   # mu =
     - {mu: [0.55], B: [0.838456], seeds: [16]}                      # 0.25-0.55
     - {mu: [0.45], B: [0.838456], seeds: [16]}   # then +-0.133 d at 9 (0.45): 16
+    - {mu: [0.25], B: [0.0838456], seeds: [4, 5]}                   # with fit.n_boot
+    - {mu: [0.55], B: [0.0838456], seeds: [7, 8]}                   # 4000: B x 1 at
+    - {mu: [0.35], B: [0.00838456], seeds: [28, 29, 30]}            # +-0.101 d (3 and
+                           # 6 seeds, mu = 0.25, 0.55), B x 0.1 at +-0.102 d (27, 0.35): 4,
+                           # 7 and 29 by the same estimate, each with one seed more as a
+                           # margin for the new seeds' own scatter
     scene:
       rho_g: 2500.0        # glass [kg/m3]; every other value is the authors' (scene: above)
     numerics:

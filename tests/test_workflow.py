@@ -315,15 +315,15 @@ def test_a_study_picks_its_own_preset(tmp_path):
 def test_paper_config_plans(tmp_path):
     shutil.copytree(ROOT / "config", tmp_path / "config")
     jobs = job_counts(smk(tmp_path, "-n", "--configfile", "config/paper.yaml"))
-    # the start grid and one pour per (mu, seed); grid.more_seeds adds 3 + 4 + 14 seeds'
+    # the start grid and one pour per (mu, seed); grid.more_seeds adds 3 + 4 + 14 + 2 seeds'
     # chains (5 start columns and a pour each)
-    light = 6 * 5 * 3 + 6 * 3 + (3 + 4 + 14) * (5 + 1)
+    light = 6 * 5 * 3 + 6 * 3 + (3 + 4 + 14 + 2) * (5 + 1)
     assert jobs["simulate"] == light
     # the beta_he sweep: three B at glass density, on pours of its own (rho_g is a pour key)
     jobs = job_counts(smk(tmp_path, "-n", "beta_he_sweep", "--configfile", "config/paper.yaml"))
-    # its more_seeds add 86, 19 and 31 seed lines (B x 0.1, 1, 10) of 5 start columns, on
-    # 3, 11, 24, 32 and 19 new glass pours at mu = 0.15-0.55
-    more = (86 + 19 + 31) * 5 + (3 + 11 + 24 + 32 + 19)
+    # its more_seeds add 89, 23 and 31 seed lines (B x 0.1, 1, 10) of 5 start columns, on
+    # 3, 11, 27, 32 and 19 new glass pours at mu = 0.15-0.55
+    more = (89 + 23 + 31) * 5 + (3 + 11 + 27 + 32 + 19)
     assert jobs["simulate"] == light + 3 * (6 * 5 * 3) + 6 * 3 + more
     assert jobs["refine"] == 2 and jobs["s_c_map_table"] == 1 and jobs["figure_s_c_map"] == 1
 

@@ -347,6 +347,9 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
     ds.attrs["theory_phi_rlp"] = phi_rlp
     ds.attrs["gamma"] = gamma
     ds.attrs["level"] = level
+    # the intervals are one bootstrap draw: its size and rng seed make them reproducible
+    ds.attrs["n_boot"] = n_boot
+    ds.attrs["bootstrap_rng_seed"] = 0
     for k in ("package_version", "lammps_version", "config_hash"):
         ds.attrs[k] = heights.attrs.get(k, "")
     ds.attrs.update({k: v for k, v in provenance.attrs().items() if k != "lammps_version"})
