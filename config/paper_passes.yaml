@@ -17,6 +17,7 @@ passes:
   - results/paper/passes/line_mu0.55
   - results/paper/passes/seeds_light   # grid.more_seeds: mu = 0.15, 0.45 to 6 and 7 seeds
   - results/paper/passes/seeds_light2  # grid.more_seeds: mu = 0.45 to 21 seeds
+  - results/paper/passes/seeds_light3  # grid.more_seeds: mu = 0.35 to 5 seeds
   beta_he_sweep:            # the map's glass lines (s_c_map_table.md, figures/s_c_map*)
   - results/paper/passes/sweep_b0.1_low
   - results/paper/passes/sweep_b0.1_high
@@ -44,6 +45,8 @@ passes:
   - results/paper/passes/sweep_seeds_b0.1_mu0.35c # more_seeds: B x 0.1, mu = 0.35 to 27 seeds
   - results/paper/passes/sweep_seeds_b0.1_mu0.25c # more_seeds: B x 0.1, mu = 0.25 to 14 seeds
   - results/paper/passes/sweep_seeds_b0.1_mu0.45 # more_seeds: B x 0.1, mu = 0.45 seeds 14-18
+  - results/paper/passes/sweep_seeds_b0.1_mu0.45e # more_seeds: B x 0.1, mu = 0.45 seeds 19-23
+  - results/paper/passes/sweep_seeds_b0.1_mu0.45b # more_seeds: B x 0.1, mu = 0.45 seeds 24-33
 
   rigid_rings:              # the rigid rings, on the light strings' pours
   - results/paper/passes/rigid_low

@@ -331,8 +331,11 @@ def test_paper_config_plans(tmp_path):
 def test_paper_passes_merge_into_the_committed_study_without_a_run(tmp_path):
     """config/paper_passes.yaml builds the paper study's heights, S_c and table from its
     committed passes alone: no column runs, a mu line run by one pass comes back with the
-    pass's own S_c, a line that passes of more seeds extend with all their seeds, and the
-    table is the committed one (the README's numbers)."""
+    pass's own S_c (its intervals as the pass's heights give them at the study's n_boot,
+    which the passes' own files may predate), a line that passes of more seeds extend with
+    all their seeds, and the table is the committed one (the README's numbers)."""
+    from elastogranular import config, gather
+
     shutil.copytree(ROOT / "config", tmp_path / "config")
     shutil.copytree(ROOT / "results/paper/passes", tmp_path / "results/paper/passes")
     args = ("--configfile", "config/paper.yaml", "config/paper_passes.yaml")
@@ -344,12 +347,21 @@ def test_paper_passes_merge_into_the_committed_study_without_a_run(tmp_path):
     listed = yaml.safe_load((ROOT / "config/paper_passes.yaml").read_text())["passes"]["main"]
     owns = [xr.load_dataset(ROOT / d / "critical_spacing.nc") for d in listed]
     mus = [m for own in owns for m in own["mu"].values.tolist()]
-    for own in owns:
+    fit = config.load_workflow_config(ROOT / "config/config.yaml",
+                                      ROOT / "config/paper.yaml")["fit"]
+    assert merged.attrs["n_boot"] == fit["n_boot"] and merged.attrs["bootstrap_rng_seed"] == 0
+    for d, own in zip(listed, owns, strict=True):
         for mu in own["mu"].values:
             if mus.count(mu) == 1:
-                for v in ("S_c_transition_over_d", "S_c_transition_lo_over_d", "S_c_over_d"):
+                for v in ("S_c_transition_over_d", "S_c_over_d"):  # no resampling in these
                     np.testing.assert_array_equal(merged[v].sel(mu=mu).values,
                                                   own[v].sel(mu=mu).values)
+                refit = gather.fit_all(xr.load_dataset(ROOT / d / "heights.nc").sel(mu=[mu]),
+                                       fit["gamma"], fit["min_points"], fit["n_boot"],
+                                       level=fit["level"])
+                for v in ("S_c_transition_lo_over_d", "S_c_transition_hi_over_d"):
+                    np.testing.assert_array_equal(merged[v].sel(mu=mu).values,
+                                                  refit[v].sel(mu=mu).values)
     for mu in {m for m in mus if mus.count(m) > 1}:  # lines extended by more_seeds
         n = sum(int(own["n_seeds"].sel(mu=mu).sum()) for own in owns if mu in own["mu"])
         assert int(merged["n_seeds"].sel(mu=mu).sum()) == n > 3
