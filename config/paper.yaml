@@ -128,6 +128,8 @@ scenes:                    # the paper's other scenes in the same regime
                                              26, 27, 28, 29, 30, 31, 32, 33, 34, 35]}
                            # then +-0.201 d at 13 (0.45; they switch anywhere in 0.5-2.0 d):
                            # 53 by the same estimate; then +-0.138 d at 18: 35
+    - {mu: [0.45], B: [0.00838456], seeds: [36, 37, 38, 39]}   # then +-0.106 d at 33
+                           # (fit.n_boot 4000): 38 by the same estimate, and one of margin
     - {mu: [0.15, 0.35, 0.55], B: [0.0838456], seeds: [4]}          # B x 1: 0.105, 0.181
     - {mu: [0.35, 0.55], B: [0.0838456], seeds: [5, 6]}             # and 0.138 d at
     - {mu: [0.35], B: [0.0838456], seeds: [7, 8, 9, 10]}            # mu = 0.15, 0.35, 0.55

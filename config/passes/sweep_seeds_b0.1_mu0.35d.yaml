@@ -3,7 +3,7 @@
 # mu = 0.35 (glass, 1/beta_he = 0.14), whose 27 seeds gave a transition interval of +-0.102 d
 # with fit.n_boot 4000: seeds 28-30 (the 1/sqrt(seeds) estimate and one seed of margin).
 # Refined as in paper.yaml (the full study's run ids), in a results folder of its own;
-# about XXXX CPU-s on 2 cores (an estimate from the line's cost per seed,
+# about 1 549 CPU-s, 13 min on 2 cores (an estimate from the line's cost per seed,
 # benchmarks/paper_passes.py). Its target is its fit alone:
 #   snakemake --cores 2 --configfile config/paper.yaml config/passes/sweep_seeds_b0.1_mu0.35d.yaml \
 #     -- results/paper/passes/sweep_seeds_b0.1_mu0.35d/beta_he_sweep/critical_spacing.nc

@@ -3,7 +3,7 @@
 # line at mu = 0.45 (glass, 1/beta_he = 0.14) after sweep_seeds_b0.1b had left it at
 # +-0.201 d with 13 seeds, and sweep_seeds_b0.1_mu0.45 at +-0.138 d with 18: seeds 34-35
 # (part 4 of 4 of seeds 14-35). Refined as in paper.yaml (the full study's run ids), in a
-# results folder of its own; about 1 060 CPU-s, 9 min on 2 cores (an estimate from the
+# results folder of its own; about 1 167 CPU-s, 10 min on 2 cores (an estimate from the
 # line's cost per seed, benchmarks/paper_passes.py). Its target is its fit alone:
 #   snakemake --cores 2 --configfile config/paper.yaml config/passes/sweep_seeds_b0.1_mu0.45c.yaml \
 #     -- results/paper/passes/sweep_seeds_b0.1_mu0.45c/beta_he_sweep/critical_spacing.nc

@@ -3,7 +3,7 @@
 # 1/beta_he = 1.4), whose 3 seeds gave a transition interval of +-0.101 d
 # with fit.n_boot 4000: seeds 4-5 (the 1/sqrt(seeds) estimate and one seed of margin).
 # Refined as in paper.yaml (the full study's run ids), in a results folder of its own;
-# about XXXX CPU-s on 2 cores (an estimate from the line's cost per seed,
+# about 1 627 CPU-s, 14 min on 2 cores (an estimate from the line's cost per seed,
 # benchmarks/paper_passes.py). Its target is its fit alone:
 #   snakemake --cores 2 --configfile config/paper.yaml config/passes/sweep_seeds_b1_mu0.25.yaml \
 #     -- results/paper/passes/sweep_seeds_b1_mu0.25/beta_he_sweep/critical_spacing.nc
