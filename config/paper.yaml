@@ -32,6 +32,7 @@ grid:                      # the authors' regime: 70 kg/m3 grains, 1/beta_he = 5
   - {mu: [0.35], seeds: [4, 5]}          # +-0.102 d at 3 seeds with fit.n_boot 4000
                            # (+-0.0997 d on the 400-resample draw): 4 by the estimate, and
                            # one more seed as a margin for the new seeds' own scatter
+                           # (+-0.0996 d at 5)
 
 refine:                    # per (mu, B, seed) and in the sweep: bisect each seed's bracket
   tolerance: 0.15          # [d]: two rounds from the 0.5 d start grid
