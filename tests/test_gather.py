@@ -124,6 +124,20 @@ def test_appendix_a_maps_the_crossing_back_with_the_h_i_of_n_s():
     assert float(c["S_c_over_d"]) == pytest.approx(13.9 / 35, abs=2e-3)
 
 
+def test_the_fit_records_its_bootstrap_and_another_rng_seed_redraws_it():
+    # the intervals are one bootstrap draw: n_boot and its rng seed travel with them, and
+    # the point estimates do not depend on the draw
+    h = synthetic_heights([0.35, 0.45, 0.5], [[0.3, 0.4, 0.5, 0.6, 0.7, 0.8]] * 3,
+                          collapsed=lambda N: 0.2 + 0.02 * N)
+    a, b = (gather.fit_all(h, n_boot=200, min_points=3, rng_seed=k) for k in (0, 7))
+    assert (a.attrs["n_boot"], a.attrs["bootstrap_rng_seed"]) == (200, 0)
+    assert b.attrs["bootstrap_rng_seed"] == 7
+    for v in ("S_c_transition_over_d", "S_c_over_d"):
+        np.testing.assert_array_equal(a[v].values, b[v].values)
+    assert not np.array_equal(a["S_c_transition_lo_over_d"].values,
+                              b["S_c_transition_lo_over_d"].values)
+
+
 def test_appendix_a_past_the_data_is_a_bound_not_a_value():
     # Every spacing collapses to a flat heap (the low-friction case): a fit of that branch
     # extrapolates to S_c far below the smallest spacing; it must be NaN with '<' S_min.

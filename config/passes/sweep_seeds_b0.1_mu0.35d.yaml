@@ -1,7 +1,8 @@
 # A pass of the paper study's beta_he sweep: the seeds that
-# scenes.beta_he_sweep.more_seeds of config/paper.yaml adds to the B = 0.1 x the authors' line at
-# mu = 0.35 (glass, 1/beta_he = 0.14), whose 27 seeds gave a transition interval of +-0.102 d
-# with fit.n_boot 4000: seeds 28-30 (the 1/sqrt(seeds) estimate and one seed of margin).
+# scenes.beta_he_sweep.more_seeds of config/paper.yaml adds to the B = 0.1 x the authors'
+# line at mu = 0.35 (glass, 1/beta_he = 0.14), whose 27 seeds gave a transition interval
+# of +-0.102 d with fit.n_boot 4000: seeds 28-30 (the 1/sqrt(seeds) estimate and one seed
+# of margin).
 # Refined as in paper.yaml (the full study's run ids), in a results folder of its own;
 # about 1 549 CPU-s, 13 min on 2 cores (an estimate from the line's cost per seed,
 # benchmarks/paper_passes.py). Its target is its fit alone:

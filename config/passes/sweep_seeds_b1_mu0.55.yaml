@@ -1,6 +1,6 @@
 # A pass of the paper study's beta_he sweep: the seeds that
-# scenes.beta_he_sweep.more_seeds of config/paper.yaml adds to the authors' B line at mu = 0.55 (glass,
-# 1/beta_he = 1.4), whose 6 seeds gave a transition interval of +-0.101 d
+# scenes.beta_he_sweep.more_seeds of config/paper.yaml adds to the authors' B line at
+# mu = 0.55 (glass, 1/beta_he = 1.4), whose 6 seeds gave a transition interval of +-0.101 d
 # with fit.n_boot 4000: seeds 7-8 (the 1/sqrt(seeds) estimate and one seed of margin).
 # Refined as in paper.yaml (the full study's run ids), in a results folder of its own;
 # about 1 515 CPU-s, 13 min on 2 cores (an estimate from the line's cost per seed,

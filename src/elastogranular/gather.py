@@ -192,8 +192,8 @@ def merge(passes: list[xr.Dataset], sources: list[str]) -> xr.Dataset:
 
 
 def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_POINTS,
-            n_boot: int = 400, phi_rlp: float = theory.PHI_RLP, level: float = 0.9
-            ) -> xr.Dataset:
+            n_boot: int = 400, phi_rlp: float = theory.PHI_RLP, level: float = 0.9,
+            rng_seed: int = 0) -> xr.Dataset:
     """Per (mu, B): the transition estimate (refine.transition) and the Appendix-A fit with
     its seed bootstrap, both at confidence ``level``, and the theory with the runs' geometry.
 
@@ -229,7 +229,7 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
             # with that same H_i: S_c/d = (H_i/d)/N_c (the measured H_i is 1-4 % lower)
             H_d = geo["H_i"] / geo["d"]
             # Transition estimate and each seed's bracket.
-            t = refine.transition(s_idx, ratio, seed_idx, gamma, n_boot, level)
+            t = refine.transition(s_idx, ratio, seed_idx, gamma, n_boot, level, rng_seed)
             res["tr"][i, j], res["tr_lo"][i, j], res["tr_hi"][i, j] = t["S_c"], t["lo"], t["hi"]
             res["tr_bound_value"][i, j] = t["bound_value"]
             text["tr_bound"][i, j], text["tr_reason"][i, j] = t["bound"], t["reason"]
@@ -245,8 +245,8 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
                 res["env_hi"][i, j] = np.nanmax(seed_hi[i, j][br])
             # Appendix A, kept inside the sampled spacings.
             r = fit.critical_spacing(N_S, ratio, H_d, gamma, min_points, group=s_idx)
-            lo_q, hi_q = fit.bootstrap(N_S, ratio, seed_idx, H_d, gamma, n_boot, group=s_idx,
-                                       min_points=min_points, level=level)
+            lo_q, hi_q = fit.bootstrap(N_S, ratio, seed_idx, H_d, gamma, n_boot, rng_seed,
+                                       level=level, group=s_idx, min_points=min_points)
             S_min = float(s_idx[ok].min()) if ok.any() else np.nan
             S_max = float(s_idx[ok].max()) if ok.any() else np.nan
             S_fit = r["S_c_over_d"]
@@ -349,7 +349,7 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
     ds.attrs["level"] = level
     # the intervals are one bootstrap draw: its size and rng seed make them reproducible
     ds.attrs["n_boot"] = n_boot
-    ds.attrs["bootstrap_rng_seed"] = 0
+    ds.attrs["bootstrap_rng_seed"] = rng_seed
     for k in ("package_version", "lammps_version", "config_hash"):
         ds.attrs[k] = heights.attrs.get(k, "")
     ds.attrs.update({k: v for k, v in provenance.attrs().items() if k != "lammps_version"})
