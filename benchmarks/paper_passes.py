@@ -19,6 +19,9 @@ seeds that would narrow it there if its half-width falls as 1/sqrt(seeds), and t
 is one bootstrap draw (rng seed 0, the fit's n_boot); where other draws of the same data
 put it on the other side of the target, their spread is printed beside it.
 
+Gamma: per line, the standing plateau (H_f/H_i at the smallest start spacing) against the
+fit's gamma, and the transition S_c refitted at lower gammas on the same runs.
+
     python benchmarks/paper_passes.py
 """
 
@@ -181,9 +184,7 @@ def _half_width_draws(h: xr.Dataset, fit: dict, draws: int) -> np.ndarray:
     """The transition half-width of one line (``h``: its heights) over bootstrap rng
     seeds 0 .. draws-1, with the study's own gamma, n_boot and level (gather.fit_all's
     inputs; draw 0 is the committed value)."""
-    ratio = h["H_f_over_H_i"].values.ravel()
-    seed = np.broadcast_to(h["seed"].values, h["N_S"].shape).ravel()
-    S = np.broadcast_to(h["S_i"].values[:, None], h["N_S"].shape).ravel()
+    S, ratio, seed = _flat(h)
     out = np.empty(draws)
     for k in range(draws):
         t = refine.transition(S, ratio, seed, fit["gamma"], fit["n_boot"], fit["level"],
@@ -233,7 +234,51 @@ def seeds_needed(target: float = 0.1, draws: int = 50) -> None:
           f"{total / 3600:.1f} core-h, {total / 7200:.1f} h on 2 cores (an estimate)")
 
 
+def _flat(h: xr.Dataset) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A line's heights as flat (S_i, H_f/H_i, seed) arrays over its runs."""
+    ratio = h["H_f_over_H_i"].values.ravel()
+    seed = np.broadcast_to(h["seed"].values, h["N_S"].shape).ravel()
+    S = np.broadcast_to(h["S_i"].values[:, None], h["N_S"].shape).ravel()
+    return S, ratio, seed
+
+
+def gamma_sensitivity(gammas: tuple = (0.85, 0.8), near: float = 0.03) -> None:
+    """What the transition S_c owes to gamma (the paper's 0.9 for simulations, chosen as
+    the fraction of H_i that most columns surpass at S_i << S_c). Per line: the standing
+    plateau, H_f/H_i at the smallest start spacing over seeds (median, lowest, and the
+    seeds within ``near`` of gamma or below it there), and the transition S_c refitted at
+    each of ``gammas`` on the same runs, with its seeds' mean bracket width (the study
+    refines around gamma = 0.9, so other gammas' brackets are coarser)."""
+    fit = _fit()
+    g0 = fit["gamma"]
+    print(f"gamma sensitivity (plateau: H_f/H_i at the smallest start spacing; transition "
+          f"S_c/d [{fit['level']:.0%}], mean bracket width w):")
+    for name in ("", "beta_he_sweep/"):
+        hs = xr.open_dataset(ROOT / f"results/paper/{name}heights.nc")
+        rho = float(hs.attrs["geometry_rho_g"])
+        for B in hs["B"].values:
+            for mu in hs["mu"].values:
+                h = hs.sel(mu=mu, B=B)
+                plateau = h["H_f_over_H_i"].isel(S_i=0).values
+                plateau = plateau[np.isfinite(plateau)]
+                if not plateau.size or np.median(plateau) < g0:
+                    continue  # not run, or nothing stands
+                cols = []
+                for g in (g0, *gammas):
+                    t = refine.transition(*_flat(h), g, fit["n_boot"], fit["level"])
+                    w = [b["hi"] - b["lo"] for b in t["brackets"].values()
+                         if b["kind"] == "bracket"]
+                    val = (f"{t['bound']} {t['bound_value']:.2f}" if t["bound"] else
+                           f"{t['S_c']:.2f} [{t['lo']:.2f}, {t['hi']:.2f}]")
+                    cols.append(f"gamma {g:g}: {val} (w {np.mean(w):.2f})")
+                print(f"  rho_g={rho:4.0f} B={B:.3g} mu={mu:.2f}: plateau "
+                      f"{np.median(plateau):.3f} (lowest {plateau.min():.3f}; "
+                      f"{int(np.sum(plateau < g0 + near))} of {plateau.size} seeds below "
+                      f"{g0 + near:g}); " + "; ".join(cols))
+
+
 if __name__ == "__main__":
     cost()
     differences()
     seeds_needed()
+    gamma_sensitivity()

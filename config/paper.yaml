@@ -152,6 +152,14 @@ scenes:                    # the paper's other scenes in the same regime
                            # 6 seeds, mu = 0.25, 0.55), B x 0.1 at +-0.102 d (27, 0.35): 4,
                            # 7 and 29 by the same estimate, each with one seed more as a
                            # margin for the new seeds' own scatter
+    - {mu: [0.25], B: [0.0838456], seeds: [6, 7, 8, 9]}             # then +-0.125 d at 5
+                           # (B x 1, 0.25; seed 5 switched at 1.375-1.5 d): 8 by the same
+                           # estimate, and one of margin
+    - {mu: [0.55], B: [0.0838456], seeds: [9, 10, 11, 12, 13, 14, 15, 16]}   # then
+                           # +-0.138 d at 8 (B x 1, 0.55; seed 7 switched at 2.0-2.125 d):
+                           # 16 by the same estimate
+    - {mu: [0.25], B: [0.0838456], seeds: [10, 11, 12, 13]}         # then +-0.112 d at 9
+                           # (B x 1, 0.25): 12 by the same estimate, and one of margin
     scene:
       rho_g: 2500.0        # glass [kg/m3]; every other value is the authors' (scene: above)
     numerics:

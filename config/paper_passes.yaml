@@ -47,6 +47,12 @@ passes:
   - results/paper/passes/sweep_seeds_b0.1_mu0.45 # more_seeds: B x 0.1, mu = 0.45 seeds 14-18
   - results/paper/passes/sweep_seeds_b0.1_mu0.45e # more_seeds: B x 0.1, mu = 0.45 seeds 19-23
   - results/paper/passes/sweep_seeds_b0.1_mu0.45b # more_seeds: B x 0.1, mu = 0.45 seeds 24-33
+  - results/paper/passes/sweep_seeds_b0.1_mu0.45c # more_seeds: B x 0.1, mu = 0.45 seeds 34-35
+  - results/paper/passes/sweep_seeds_b0.1_mu0.45f # more_seeds: B x 0.1, mu = 0.45 seeds 36-39
+  - results/paper/passes/sweep_seeds_b1_mu0.25 # more_seeds: B x 1, mu = 0.25 to 5 seeds
+  - results/paper/passes/sweep_seeds_b1_mu0.55 # more_seeds: B x 1, mu = 0.55 to 8 seeds
+  - results/paper/passes/sweep_seeds_b1_mu0.25b # more_seeds: B x 1, mu = 0.25 to 9 seeds
+  - results/paper/passes/sweep_seeds_b0.1_mu0.35d # more_seeds: B x 0.1, mu = 0.35 to 30 seeds
 
   rigid_rings:              # the rigid rings, on the light strings' pours
   - results/paper/passes/rigid_low
