@@ -4,7 +4,7 @@
 # gave a transition interval of +-0.112 d with fit.n_boot 4000: seeds 10-13 (the
 # 1/sqrt(seeds) estimate, 12, and one seed of margin).
 # Refined as in paper.yaml (the full study's run ids), in a results folder of its own;
-# about ESTIMATE CPU-s (an estimate from the line's cost per seed,
+# about 3 261 CPU-s, 27 min on 2 cores (an estimate from the line's cost per seed,
 # benchmarks/paper_passes.py). Its target is its fit alone:
 #   snakemake --cores 2 --configfile config/paper.yaml config/passes/sweep_seeds_b1_mu0.25c.yaml \
 #     -- results/paper/passes/sweep_seeds_b1_mu0.25c/beta_he_sweep/critical_spacing.nc
