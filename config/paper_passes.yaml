@@ -53,6 +53,7 @@ passes:
   - results/paper/passes/sweep_seeds_b1_mu0.55 # more_seeds: B x 1, mu = 0.55 to 8 seeds
   - results/paper/passes/sweep_seeds_b1_mu0.25b # more_seeds: B x 1, mu = 0.25 to 9 seeds
   - results/paper/passes/sweep_seeds_b0.1_mu0.35d # more_seeds: B x 0.1, mu = 0.35 to 30 seeds
+  - results/paper/passes/sweep_seeds_b1_mu0.25c # more_seeds: B x 1, mu = 0.25 to 13 seeds
 
   rigid_rings:              # the rigid rings, on the light strings' pours
   - results/paper/passes/rigid_low
