@@ -33,7 +33,7 @@ import numpy as np
 import xarray as xr
 import yaml
 
-from elastogranular import accuracy, config, refine, study
+from elastogranular import accuracy, config, gather, refine, study
 
 ROOT = Path(__file__).resolve().parents[1]
 TARGET_S = 90 * 60 * 2  # core-seconds in 90 minutes on 2 cores
@@ -184,7 +184,7 @@ def _half_width_draws(h: xr.Dataset, fit: dict, draws: int) -> np.ndarray:
     """The transition half-width of one line (``h``: its heights) over bootstrap rng
     seeds 0 .. draws-1, with the study's own gamma, n_boot and level (gather.fit_all's
     inputs; draw 0 is the committed value)."""
-    S, ratio, seed = _flat(h)
+    S, ratio, seed = gather.line_runs(h)
     out = np.empty(draws)
     for k in range(draws):
         t = refine.transition(S, ratio, seed, fit["gamma"], fit["n_boot"], fit["level"],
@@ -234,14 +234,6 @@ def seeds_needed(target: float = 0.1, draws: int = 50) -> None:
           f"{total / 3600:.1f} core-h, {total / 7200:.1f} h on 2 cores (an estimate)")
 
 
-def _flat(h: xr.Dataset) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """A line's heights as flat (S_i, H_f/H_i, seed) arrays over its runs."""
-    ratio = h["H_f_over_H_i"].values.ravel()
-    seed = np.broadcast_to(h["seed"].values, h["N_S"].shape).ravel()
-    S = np.broadcast_to(h["S_i"].values[:, None], h["N_S"].shape).ravel()
-    return S, ratio, seed
-
-
 def gamma_sensitivity(gammas: tuple = (0.85, 0.8), near: float = 0.03) -> None:
     """What the transition S_c owes to gamma (the paper's 0.9 for simulations, chosen as
     the fraction of H_i that most columns surpass at S_i << S_c). Per line: the standing
@@ -265,7 +257,7 @@ def gamma_sensitivity(gammas: tuple = (0.85, 0.8), near: float = 0.03) -> None:
                     continue  # not run, or nothing stands
                 cols = []
                 for g in (g0, *gammas):
-                    t = refine.transition(*_flat(h), g, fit["n_boot"], fit["level"])
+                    t = refine.transition(*gather.line_runs(h), g, fit["n_boot"], fit["level"])
                     w = [b["hi"] - b["lo"] for b in t["brackets"].values()
                          if b["kind"] == "bracket"]
                     val = (f"{t['bound']} {t['bound_value']:.2f}" if t["bound"] else

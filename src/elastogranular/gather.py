@@ -191,6 +191,15 @@ def merge(passes: list[xr.Dataset], sources: list[str]) -> xr.Dataset:
     return out
 
 
+def line_runs(line: xr.Dataset) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """One (mu, B) line of a heights dataset as flat (S_i [d], H_f/H_i, seed) arrays over
+    its (S_i, seed) runs (NaN ratio: not run), as refine.transition takes them."""
+    ratio = line["H_f_over_H_i"].values.ravel()
+    seed = np.broadcast_to(line["seed"].values, line["N_S"].shape).ravel()
+    S = np.broadcast_to(line["S_i"].values[:, None], line["N_S"].shape).ravel()
+    return S, ratio, seed
+
+
 def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_POINTS,
             n_boot: int = 400, phi_rlp: float = theory.PHI_RLP, level: float = 0.9,
             rng_seed: int = 0) -> xr.Dataset:
@@ -220,10 +229,8 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
     for i, mu in enumerate(mus):
         for j, B in enumerate(Bs):
             sub = heights.sel(mu=mu, B=B)
-            ratio = sub["H_f_over_H_i"].values.ravel()
+            s_idx, ratio, seed_idx = line_runs(sub)
             N_S = sub["N_S"].values.ravel()
-            seed_idx = np.broadcast_to(sub["seed"].values, sub["N_S"].shape).ravel()
-            s_idx = np.broadcast_to(sub["S_i"].values[:, None], sub["N_S"].shape).ravel()
             ok = np.isfinite(ratio)
             # N_S = H_i/(S_i d) with the nominal H_i (runner), so N_c maps back to a spacing
             # with that same H_i: S_c/d = (H_i/d)/N_c (the measured H_i is 1-4 % lower)
