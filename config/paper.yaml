@@ -160,6 +160,9 @@ scenes:                    # the paper's other scenes in the same regime
                            # 16 by the same estimate
     - {mu: [0.25], B: [0.0838456], seeds: [10, 11, 12, 13]}         # then +-0.112 d at 9
                            # (B x 1, 0.25): 12 by the same estimate, and one of margin
+    - {mu: [0.55], B: [0.0838456], seeds: [17, 18, 19, 20, 21, 22]}   # then
+                           # +-0.112 d at 16 (B x 1, 0.55): 21 by the same estimate, and
+                           # one of margin
     scene:
       rho_g: 2500.0        # glass [kg/m3]; every other value is the authors' (scene: above)
     numerics:

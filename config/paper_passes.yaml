@@ -54,6 +54,10 @@ passes:
   - results/paper/passes/sweep_seeds_b1_mu0.25b # more_seeds: B x 1, mu = 0.25 to 9 seeds
   - results/paper/passes/sweep_seeds_b0.1_mu0.35d # more_seeds: B x 0.1, mu = 0.35 to 30 seeds
   - results/paper/passes/sweep_seeds_b1_mu0.25c # more_seeds: B x 1, mu = 0.25 to 13 seeds
+  - results/paper/passes/sweep_seeds_b1_mu0.55b # more_seeds: B x 1, mu = 0.55 to 12 seeds
+  - results/paper/passes/sweep_seeds_b1_mu0.55c # more_seeds: B x 1, mu = 0.55 to 16 seeds
+  - results/paper/passes/sweep_seeds_b1_mu0.55d # more_seeds: B x 1, mu = 0.55 to 19 seeds
+  - results/paper/passes/sweep_seeds_b1_mu0.55e # more_seeds: B x 1, mu = 0.55 to 22 seeds
 
   rigid_rings:              # the rigid rings, on the light strings' pours
   - results/paper/passes/rigid_low

@@ -334,7 +334,7 @@ def test_the_side_passes_run_every_line_of_their_study_once(name, glob, n, seeds
         assert n_seeds[(0.35, 0.00838456)] == 30 and n_seeds[(0.55, 0.838456)] == 16
         assert n_seeds[(0.45, 0.00838456)] == 39 and n_seeds[(0.25, 0.00838456)] == 14
         assert n_seeds[(0.05, 0.0838456)] == 3 and n_seeds[(0.45, 0.0838456)] == 3
-        assert n_seeds[(0.25, 0.0838456)] == 13 and n_seeds[(0.55, 0.0838456)] == 16
+        assert n_seeds[(0.25, 0.0838456)] == 13 and n_seeds[(0.55, 0.0838456)] == 22
 
 
 def test_more_seeds_give_some_lines_seeds_of_their_own():
@@ -436,10 +436,10 @@ def test_a_refined_side_study_plans_its_rounds_in_its_own_folder_with_its_scene(
     assert {r["round"] for r in runs} == {0}
     # every column stands below 1.2 d: each chain's bracket is [1.0, 1.5] d
     st = study.refine_round(cfg, runs, _stand_below(runs), 0, "beta_he_sweep")
-    # one chain per (mu, B, seed): 3 seeds on each of the 18 lines, and the 163 seed lines
-    # its more_seeds adds (93, 39 and 31 at B x 0.1, 1 and 10)
-    assert len({(r["mu"], r["B"], r["seed"]) for r in runs}) == 6 * 3 * 3 + 163
-    assert len(st["next"]) == len(st["chains"]) == 6 * 3 * 3 + 163
+    # one chain per (mu, B, seed): 3 seeds on each of the 18 lines, and the 169 seed lines
+    # its more_seeds adds (93, 45 and 31 at B x 0.1, 1 and 10)
+    assert len({(r["mu"], r["B"], r["seed"]) for r in runs}) == 6 * 3 * 3 + 169
+    assert len(st["next"]) == len(st["chains"]) == 6 * 3 * 3 + 169
     assert {r["S_i"] for r in st["next"]} == {1.25} and {r["round"] for r in st["next"]} == {1}
     assert all(r["path"].startswith("beta_he_sweep/runs/standard/") for r in st["next"])
     assert {_resolved(r)["rho_g"] for r in st["next"]} == {2500.0}

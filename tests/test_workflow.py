@@ -321,9 +321,9 @@ def test_paper_config_plans(tmp_path):
     assert jobs["simulate"] == light
     # the beta_he sweep: three B at glass density, on pours of its own (rho_g is a pour key)
     jobs = job_counts(smk(tmp_path, "-n", "beta_he_sweep", "--configfile", "config/paper.yaml"))
-    # its more_seeds add 93, 39 and 31 seed lines (B x 0.1, 1, 10) of 5 start columns, on
+    # its more_seeds add 93, 45 and 31 seed lines (B x 0.1, 1, 10) of 5 start columns, on
     # 3, 11, 27, 36 and 19 new glass pours at mu = 0.15-0.55
-    more = (93 + 39 + 31) * 5 + (3 + 11 + 27 + 36 + 19)
+    more = (93 + 45 + 31) * 5 + (3 + 11 + 27 + 36 + 19)
     assert jobs["simulate"] == light + 3 * (6 * 5 * 3) + 6 * 3 + more
     assert jobs["refine"] == 2 and jobs["s_c_map_table"] == 1 and jobs["figure_s_c_map"] == 1
 
