@@ -255,14 +255,15 @@ def gamma_sensitivity(gammas: tuple = (0.85, 0.8), near: float = 0.03) -> None:
                 plateau = plateau[np.isfinite(plateau)]
                 if not plateau.size or np.median(plateau) < g0:
                     continue  # not run, or nothing stands
-                cols = []
+                runs, cols = gather.line_runs(h), []
                 for g in (g0, *gammas):
-                    t = refine.transition(*gather.line_runs(h), g, fit["n_boot"], fit["level"])
+                    t = refine.transition(*runs, g, fit["n_boot"], fit["level"])
                     w = [b["hi"] - b["lo"] for b in t["brackets"].values()
                          if b["kind"] == "bracket"]
                     val = (f"{t['bound']} {t['bound_value']:.2f}" if t["bound"] else
                            f"{t['S_c']:.2f} [{t['lo']:.2f}, {t['hi']:.2f}]")
-                    cols.append(f"gamma {g:g}: {val} (w {np.mean(w):.2f})")
+                    width = f"w {np.mean(w):.2f}" if w else "no seed bracketed"
+                    cols.append(f"gamma {g:g}: {val} ({width})")
                 print(f"  rho_g={rho:4.0f} B={B:.3g} mu={mu:.2f}: plateau "
                       f"{np.median(plateau):.3f} (lowest {plateau.min():.3f}; "
                       f"{int(np.sum(plateau < g0 + near))} of {plateau.size} seeds below "
