@@ -4,7 +4,8 @@ grain density change in S_c.
 Cost: per pass listed in config/paper_passes.yaml, the columns and CPU seconds in its
 heights.nc (``cpu_seconds``, and ``pour_cpu_seconds`` once per pour); a pass in
 config/passes/ not yet listed is estimated from its plan, each of its (mu, B, seed) chains
-at its line's measured cost a seed, against the 90-minute target on 2 cores.
+at its line's measured cost a seed, against the 90-minute target on 2 cores; a pass that
+has run, against the estimate its pass file recorded when it was planned.
 
 Differences: transition S_c(X) - S_c(R) with its 90 % interval or bound
 (accuracy.difference, at the study's fit.n_boot and level) between the merged lines,
@@ -27,6 +28,7 @@ fit's gamma, and the transition S_c refitted at lower gammas on the same runs.
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -90,13 +92,28 @@ def _estimate(pass_file: Path, h: xr.Dataset) -> float:
     return sum(per.get(_key(mu, B), mean) for mu, B, _ in chains)
 
 
+def _planned(pass_file: Path) -> float | None:
+    """The CPU seconds a pass file says it was planned at ("about N CPU-s" in its header
+    comment, which may wrap), or None where it records none."""
+    text = " ".join(ln.lstrip("# ") for ln in pass_file.read_text().splitlines()
+                    if ln.startswith("#"))
+    m = re.search(r"about ((?:\d{1,3} )*\d+) CPU-s", text)
+    return float(m.group(1).replace(" ", "")) if m else None
+
+
 def cost() -> None:
     listed = yaml.safe_load((ROOT / "config/paper_passes.yaml").read_text())["passes"]
     rows = {Path(p).name: run_cost(xr.open_dataset(_heights(ROOT / p, study)))
             for study, dirs in listed.items() for p in dirs}
+    ratios = {}
     for name, (n, cpu, pour) in rows.items():
+        plan = (_planned(ROOT / f"config/passes/{name}.yaml")
+                if (ROOT / f"config/passes/{name}.yaml").exists() else None)
+        if plan:
+            ratios[name] = (cpu + pour) / plan
+        vs = f", {ratios[name]:.2f}x its plan ({plan:.0f})" if plan else ""
         print(f"{name:16s} {n:4d} columns {cpu:8.0f} CPU-s ({cpu / n:4.0f} a column), "
-              f"pours {pour:5.0f} CPU-s")
+              f"pours {pour:5.0f} CPU-s{vs}")
     n = sum(r[0] for r in rows.values())
     cpu = sum(r[1] for r in rows.values())
     pour = sum(r[2] for r in rows.values())
@@ -105,6 +122,11 @@ def cost() -> None:
         for what, st in SHARES)
     print(f"measured: {len(rows)} passes, {n} columns, {cpu:.0f} CPU-s + {pour:.0f} of "
           f"pours = {(cpu + pour) / 3600:.1f} core-h ({share})")
+    if ratios:
+        r = np.array(list(ratios.values()))
+        print(f"against their plans: {len(r)} passes took {r.min():.2f}-{r.max():.2f}x "
+              f"(median {np.median(r):.2f}); above 1.1x: "
+              + ", ".join(k for k, v in ratios.items() if v > 1.1))
     left = sorted(p for p in (ROOT / "config/passes").glob("*.yaml") if p.stem not in rows)
     if left:
         merged = {st: xr.open_dataset(_heights(ROOT / "results/paper", st))
