@@ -28,10 +28,18 @@ run:
   ranks: 1                 # MPI ranks per run [1]; runs already fill the cores in parallel
   timeout_s: 1800          # wall-time limit per run [s]
 
-fit:
-  gamma: 0.9               # S_c is where the fit reaches H_f = gamma*H_i [1] (paper: 0.9)
+fit:                       # how S_c is read (docs/s_c_reading.md)
+  gamma: 0.9               # fixed gamma [1] (paper's simulations: 0.9): what the refinement
+                           # bisects by, the transition and Appendix-A estimates, and the
+                           # fallback of a line with no plateau
+  gamma_rule: plateau      # each line's own gamma by the paper's rule: plateau | fixed
+  gamma_quantile: 0.1      # ... the 10 % quantile of H_f/H_i on the line's plateau [1]
+  plateau_fraction: 0.6    # ... the plateau: columns at S_i <= 0.6 x S_c by escape [1]
+  keep: 0.9                # escape criterion: a column stands while it keeps 90 % of its
+                           # grains on its footprint [1]
+  measured_alpha: true     # join the pile's measured angle of repose (runs the pile first)
   min_points: 3            # collapsed points (H_f < gamma H_i) needed for a fit [1]
-  n_boot: 400              # seed-bootstrap resamples for the S_c intervals [1]
+  n_boot: 400              # seed-bootstrap resamples for the transition intervals [1]
   level: 0.9               # confidence level of the S_c intervals [1]
 
 snapshots:                 # final columns across S_i (the paper's Fig. 1a), from the grid's runs

@@ -38,6 +38,13 @@ refine:                    # per (mu, B, seed) and in the sweep: bisect each see
   tolerance: 0.15          # [d]: two rounds from the 0.5 d start grid
   max_rounds: 3            # [1]
 
+# The authors' input in its two public versions (params.AUTHORS_INPUT_VERSIONS): both use
+# angle_style cosine/shift, whose bending coefficient is U_min/2, with loops pre-bent to
+# theta_0 = pi - pi/N, fix viscous on grains and loops, and a frictional mold removed at once.
+#   437cc8b (2021-02-24): U_min = 0.5 E_l pi h^3/64, B = 0.02096 J (4x softer), 1/beta_he = 12.5
+#   3f08202 (2021-02-25): U_min = 2 E_l pi h^3/64,   B = 0.08385 J (the paper's),  1/beta_he = 49.9
+# (1/beta_he at 70 kg/m3, H_i 0.16 m, R 0.04 m, h 1.506 mm; tests/test_study.py checks them.)
+# This study takes the second (grid.B); which one the paper's figures came from is not known.
 scene:                     # the authors' input (LAMMPSStructures 1d/ColumnWithLoops, Feb 2021)
   d: 0.01143               # grain diameter [m]
   rho_g: 70.0              # grain density [kg/m3]

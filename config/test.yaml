@@ -29,6 +29,7 @@ fit:
   gamma: 0.9               # tolerance factor [1]
   min_points: 2            # collapsed points needed [1]
   n_boot: 50               # bootstrap resamples [1]
+  measured_alpha: false    # no pile in the test study
 
 snapshots:                 # final columns across S_i (the paper's Fig. 1a), from the grid's runs
   mu: 0.5                  # which runs: this mu [1], B [J] and seed, every S_i

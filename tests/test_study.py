@@ -480,3 +480,21 @@ def test_compression_loads_strings_and_rigid_rings_on_the_same_pours():
     # the strings run at their true stretching stiffness, the rings need none
     assert {_resolved(r)["bond_stiffness_scale"] for r in strings} == {1.0}
     assert all(r["B"] is None and r["path"].startswith("compression/runs/") for r in rigid)
+
+
+def test_both_versions_of_the_authors_input_are_recorded_with_their_beta_he():
+    """params.AUTHORS_INPUT_VERSIONS and config/paper.yaml's header agree on B and 1/beta_he."""
+    text = (ROOT / "config" / "paper.yaml").read_text()
+    a = params.AUTHORS_INPUT
+    for version, v in params.AUTHORS_INPUT_VERSIONS.items():
+        B = params.authors_bending(version)
+        # cosine/shift's coefficient is U_min/2
+        assert B == pytest.approx(v["U_min_factor"] / 2 * params.bending_coefficient(
+            a["E_l"], a["h"]), rel=1e-12)
+        inv = 1 / theory.beta_he(B, a["rho_g"], 9.81, a["H_i"], a["R_mold"], a["h"])
+        assert f"{version} ({v['date']})" in text
+        assert f"B = {B:.4g} J" in text and f"1/beta_he = {inv:.3g}" in text
+    assert params.authors_bending("437cc8b") == pytest.approx(
+        params.authors_bending("3f08202") / 4, rel=1e-12)
+    assert merged("paper.yaml")["grid"]["B"] == [pytest.approx(params.authors_bending(
+        "3f08202"), rel=1e-6)]

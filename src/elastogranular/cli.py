@@ -110,22 +110,37 @@ def cmd_fit(a) -> int:
 
     from . import gather
 
+    for key in ("gamma", "gamma_quantile", "plateau_fraction", "keep"):
+        if not 0 < getattr(a, key) < 1 + (key == "plateau_fraction"):
+            raise SystemExit(f"fit: --{key.replace('_', '-')} = {getattr(a, key)} is outside "
+                             f"(0, 1{']' if key == 'plateau_fraction' else ')'}")
+    reading_cfg = {"rule": a.gamma_rule, "quantile": a.gamma_quantile,
+                   "plateau_fraction": a.plateau_fraction, "keep": a.keep}
+    repose = xr.load_dataset(a.repose) if a.repose else None
     with xr.open_dataset(a.heights) as h:
         ds = gather.fit_all(h.load(), gamma=a.gamma, min_points=a.min_points, n_boot=a.n_boot,
-                            level=a.level)
+                            level=a.level, reading_cfg=reading_cfg, repose=repose)
     gather.write_netcdf(ds, a.out)
     for mu in ds["mu"].values:
         for B in ds["B"].values:
             s = ds.sel(mu=mu, B=B)
-            print(f"mu={mu:.3f} B={B:.3g} J: transition S_c/d {estimate_text(s, 'transition')};"
-                  f" Appendix A {estimate_text(s, 'fit')}; theory "
+            print(f"mu={mu:.3f} B={B:.3g} J: gamma {float(s.gamma_line):.3f}; "
+                  f"S_c/d by height {estimate_text(s, 'S_c_mle')}, by escape "
+                  f"{estimate_text(s, 'S_c_escape')}; transition "
+                  f"{estimate_text(s, 'transition')}; Appendix A {estimate_text(s, 'fit')}; theory "
                   f"{float(s.theory_S_c_over_d):.3f} ({str(s.theory_branch.values)})")
     return 0
 
 
 def estimate_text(s, which: str) -> str:
     """One (mu, B) estimate of critical_spacing.nc as text: value [interval], or a bound."""
-    if which == "transition":
+    from . import reading
+
+    if which in reading.READINGS:
+        val, lo, hi = (float(s[f"{which}{k}_over_d"]) for k in ("", "_lo", "_hi"))
+        bound, bval = str(s[f"{which}_bound"].values), float(s[f"{which}_bound_over_d"])
+        why = str(s[f"{which}_reason"].values)
+    elif which == "transition":
         val, lo, hi = (float(s[f"S_c_transition{k}_over_d"]) for k in ("", "_lo", "_hi"))
         bound, bval = str(s.S_c_transition_bound.values), float(s.S_c_transition_bound_over_d)
         why = str(s.S_c_transition_reason.values)
@@ -139,6 +154,15 @@ def estimate_text(s, which: str) -> str:
     if val != val:
         return f"n/a ({why})"
     return f"{val:.2f} [{lo:.2f}, {hi:.2f}]" if lo == lo else f"{val:.2f} ({why})"
+
+
+def cmd_reading_report(a) -> int:
+    from . import reading_report
+
+    Path(a.out).parent.mkdir(parents=True, exist_ok=True)
+    Path(a.out).write_text(reading_report.from_files(a.root))
+    print(f"wrote {a.out}")
+    return 0
 
 
 def cmd_table(a) -> int:
@@ -428,7 +452,23 @@ def parser() -> argparse.ArgumentParser:
     f.add_argument("--min-points", type=int, default=3)
     f.add_argument("--n-boot", type=int, default=400)
     f.add_argument("--level", type=float, default=0.9, help="confidence level of intervals")
+    f.add_argument("--gamma-rule", choices=("plateau", "fixed"), default="plateau",
+                   help="each line's gamma: the paper's rule from its plateau, or --gamma")
+    f.add_argument("--gamma-quantile", type=float, default=0.1,
+                   help="plateau gamma: this quantile of the plateau's H_f/H_i")
+    f.add_argument("--plateau-fraction", type=float, default=0.6,
+                   help="plateau: columns at S_i <= this x the escape S_c")
+    f.add_argument("--keep", type=float, default=0.9,
+                   help="escape criterion: a column stands while it keeps this fraction of "
+                        "its grains on its footprint")
+    f.add_argument("--repose", help="the pile study's repose.nc (same grains): adds the "
+                   "measured alpha and the theory at it")
     f.set_defaults(func=cmd_fit)
+    rr = sub.add_parser("reading-report", help="the committed critical_spacing.nc files and "
+                        "the coverage and design-replay benchmarks -> docs/s_c_reading.md")
+    rr.add_argument("--root", default=".", help="the repository root (results/ below it)")
+    rr.add_argument("--out", default="docs/s_c_reading.md")
+    rr.set_defaults(func=cmd_reading_report)
     tb = sub.add_parser("table", help="critical_spacing.nc -> the README's S_c table (markdown)")
     tb.add_argument("--critical", required=True, nargs="+")
     tb.add_argument("--heights", required=True, nargs="+")

@@ -202,15 +202,25 @@ def line_runs(line: xr.Dataset) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_POINTS,
             n_boot: int = 400, phi_rlp: float = theory.PHI_RLP, level: float = 0.9,
-            rng_seed: int = 0) -> xr.Dataset:
+            rng_seed: int = 0, reading_cfg: dict | None = None,
+            repose: xr.Dataset | None = None) -> xr.Dataset:
     """Per (mu, B): the transition estimate (refine.transition) and the Appendix-A fit with
     its seed bootstrap, both at confidence ``level``, and the theory with the runs' geometry.
 
     Appendix A is reported only inside the sampled spacings: a fitted S_c below the
     smallest (an extrapolation past the largest sampled N_S) or above the largest is NaN,
     with its reason and the bound it implies. Its flag ``S_c_in_bracket`` says whether it
-    lies where the seeds switch from standing to collapsed."""
-    from . import refine
+    lies where the seeds switch from standing to collapsed.
+
+    ``reading_cfg`` (rule, keep, plateau_fraction, quantile: reading.read_line) adds each
+    line's gamma and its S_c by height at that gamma, by escape and at the fixed gamma
+    (the censored MLE, reading.READINGS); ``repose`` (repose.nc of the same grains) adds
+    the measured angle of repose and the theory at it."""
+    from . import reading, refine
+
+    rc = {"rule": "plateau", "keep": 0.9, "plateau_fraction": 0.6, "quantile": 0.1,
+          **(reading_cfg or {})}
+    lines = {}
 
     geo = {k: heights.attrs[f"geometry_{k}"] for k in GEOMETRY if f"geometry_{k}" in heights.attrs}
     mus, Bs, seeds = heights["mu"].values, heights["B"].values, heights["seed"].values
@@ -232,6 +242,10 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
             s_idx, ratio, seed_idx = line_runs(sub)
             N_S = sub["N_S"].values.ravel()
             ok = np.isfinite(ratio)
+            kept = ((sub["n_remaining"] / sub["n_grains"]).values.ravel()
+                    if "n_remaining" in sub else np.full_like(ratio, np.nan))
+            lines[i, j] = reading.read_line(s_idx, ratio, kept, seed_idx, gamma, level=level,
+                                            **rc)
             # N_S = H_i/(S_i d) with the nominal H_i (runner), so N_c maps back to a spacing
             # with that same H_i: S_c/d = (H_i/d)/N_c (the measured H_i is 1-4 % lower)
             H_d = geo["H_i"] / geo["d"]
@@ -347,6 +361,10 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
         },
         coords={"mu": heights["mu"], "B": heights["B"], "seed": heights["seed"]},
     )
+    ds = ds.assign(reading.variables(lines, mus, Bs, level, rc["keep"]))
+    ds = ds.assign(measured_alpha(repose, mus, Bs, geo, phi_rlp, level))
+    for k, v_ in rc.items():
+        ds.attrs[f"reading_{k}"] = v_
     for k, units in (("d", "m"), ("R_mold", "m"), ("H_i", "m"), ("h", "m"), ("rho_g", "kg m-3"),
                      ("g", "m s-2")):
         ds.attrs[f"theory_{k}"] = geo[k]
@@ -361,6 +379,44 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
         ds.attrs[k] = heights.attrs.get(k, "")
     ds.attrs.update({k: v for k, v in provenance.attrs().items() if k != "lammps_version"})
     return ds
+
+
+def measured_alpha(repose: xr.Dataset | None, mus, Bs, geo: dict, phi_rlp: float,
+                   level: float) -> dict:
+    """The measured angle of repose per mu (seed mean of repose.nc, with its t-interval
+    over seeds) and the theory at it; NaN where no pile of that mu was run."""
+    from scipy import stats
+
+    n = len(mus)
+    a, lo, hi, ns = (np.full(n, np.nan) for _ in range(4))
+    for i, mu in enumerate(mus):
+        if repose is None or not np.isclose(repose["mu"].values, mu).any():
+            continue
+        x = repose["repose_angle"].sel(mu=mu, method="nearest").values
+        x = x[np.isfinite(x)]
+        ns[i] = len(x)
+        if len(x):
+            a[i] = x.mean()
+        if len(x) > 1:
+            h = stats.t.ppf((1 + level) / 2, len(x) - 1) * x.std(ddof=1) / np.sqrt(len(x))
+            lo[i], hi[i] = a[i] - h, a[i] + h
+    th = theory.critical_spacing_at_alpha(np.radians(a)[:, None], np.asarray(Bs)[None, :],
+                                          geo["rho_g"], geo["g"], geo["H_i"], geo["R_mold"],
+                                          geo["h"], phi_rlp)
+    lev = f"{100 * level:g} %"
+    return {
+        "alpha_measured": ("mu", a, {"units": "degree", "long_name": "measured angle of "
+                                     "repose (seed mean of the piles, repose.nc)"}),
+        "alpha_measured_lo": ("mu", lo, {"units": "degree", "long_name": f"lower end of the "
+                                         f"{lev} t-interval of alpha_measured over seeds"}),
+        "alpha_measured_hi": ("mu", hi, {"units": "degree", "long_name": f"upper end of the "
+                                         f"{lev} t-interval of alpha_measured over seeds"}),
+        "alpha_measured_n_piles": ("mu", ns, {"units": "1", "long_name": "piles behind "
+                                              "alpha_measured"}),
+        "theory_S_c_at_alpha_measured_over_d": (("mu", "B"), th, {
+            "units": "1", "long_name": "theory S_c/d = max of branches at the measured angle "
+                                       "of repose"}),
+    }
 
 
 def write_netcdf(ds: xr.Dataset, path) -> None:

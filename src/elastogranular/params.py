@@ -79,6 +79,29 @@ AUTHORS_INPUT: dict[str, float] = {
 }
 AUTHORS_MU = tuple(round(0.05 * i, 2) for i in range(1, 12))  # its mu_s = mu_r sweep [1]
 
+# The two public versions of that input. Both use angle_style cosine/shift, whose energy
+# LAMMPS documents as -(U_min/2)[1 + cos(theta - theta_0)]: its bending coefficient in the
+# paper's B (1 + cos theta) form is U_min/2. Both set theta_0 = pi - 0.0198835 rad, half the
+# ring's own turning angle at its N = 158 beads (2 pi/N), so their loops start pre-bent,
+# and both damp loops (0.025 g m_bead) and grains (0.2 g m_grain) with fix viscous and
+# remove a frictional mold at once. Which version the paper's figures came from is not
+# known. ``bending_factor``: their B over E_l pi h^3/64 (the paper's B).
+AUTHORS_INPUT_VERSIONS: dict[str, dict] = {
+    "437cc8b": {"date": "2021-02-24", "U_min_factor": 0.5, "bending_factor": 0.25,
+                "note": "U_min = 0.5 E_l pi h^3/64: loops 4x softer than the paper's B"},
+    "3f08202": {"date": "2021-02-25", "U_min_factor": 2.0, "bending_factor": 1.0,
+                "note": "U_min = 2 E_l pi h^3/64: the paper's B (this project's paper.yaml)"},
+}
+AUTHORS_INPUT_FILE = "LAMMPSStructures 1d/ColumnWithLoops/in.columnWithLoops"
+AUTHORS_THETA0_DEFICIT = 0.019883497807529  # rad: pi - theta_0 in both versions
+
+
+def authors_bending(version: str) -> float:
+    """B [J] of the authors' input ``version`` (a key of AUTHORS_INPUT_VERSIONS)."""
+    a = AUTHORS_INPUT
+    return AUTHORS_INPUT_VERSIONS[version]["bending_factor"] * bending_coefficient(a["E_l"],
+                                                                                   a["h"])
+
 
 def bending_coefficient(E_l: float, h: float) -> float:
     """The paper's B = E_l pi h^3 / 64 [J] (so that the ring's EI = B h)."""

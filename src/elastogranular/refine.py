@@ -51,7 +51,9 @@ def bracket(S, ratio, gamma: float = 0.9) -> dict:
     if n == 0:
         return out
     stand = ratio >= gamma
-    margin = np.abs(ratio - gamma)
+    # every contradiction costs something: a point exactly at gamma (a plateau's own
+    # order statistic, when gamma is read from it) is not free to contradict
+    margin = np.abs(ratio - gamma) + 1e-9
     # cost[k]: threshold between S[k-1] and S[k]; points below it should stand, above fall
     fall_below = np.concatenate([[0.0], np.cumsum(np.where(~stand, margin, 0.0))])
     stand_above = np.concatenate([np.cumsum(np.where(stand, margin, 0.0)[::-1])[::-1], [0.0]])

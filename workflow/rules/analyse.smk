@@ -74,7 +74,8 @@ for _study in STUDIES:
             name:
                 f"fit{_sfx}"
             input:
-                _out[0],
+                heights=_out[0],
+                repose=repose_input(_study),
             output:
                 _out[1],
             log:
@@ -91,12 +92,18 @@ for _study in STUDIES:
                 min_points=config["fit"]["min_points"],
                 n_boot=config["fit"]["n_boot"],
                 level=config["fit"].get("level", 0.9),
+                reading=reading_args(),
+                repose=lambda wc, input: (
+                    f"--repose {input.repose}" if input.repose else ""
+                ),
             message:
-                "fit S_c of {input} (Appendix A, gamma = {params.gamma}) and the theory"
+                "read S_c of {input.heights} (each line's gamma, escape, censored MLE; "
+                "Appendix A) and the theory"
             shell:
-                "elastogranular fit --heights {input} --out {output} "
+                "elastogranular fit --heights {input.heights} --out {output} "
                 "--gamma {params.gamma} --min-points {params.min_points} "
-                "--n-boot {params.n_boot} --level {params.level} > {log} 2>&1"
+                "--n-boot {params.n_boot} --level {params.level} {params.reading} "
+                "{params.repose} > {log} 2>&1"
 
     else:
 

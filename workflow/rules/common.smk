@@ -156,3 +156,30 @@ def result_files(names):
 
 def study_target(name):
     return result_files(eg_study.targets(config, PLAN, name))
+
+
+# Studies whose grains are the pile's (the pile pours the main study's grains): their
+# fit joins the measured angle of repose when fit.measured_alpha is on.
+MEASURED_ALPHA = ("main", "rigid_rings")
+
+
+def repose_input(study):
+    """The pile study's repose.nc for a fit that compares at the measured alpha, or none."""
+    if (
+        config["fit"].get("measured_alpha")
+        and study in MEASURED_ALPHA
+        and "pile" in PLAN
+    ):
+        return result_files(eg_study.STUDIES["pile"].outputs)[0]
+    return []
+
+
+def reading_args():
+    """The fit's reading options (criteria, the line's gamma) as CLI flags."""
+    f = config["fit"]
+    return (
+        f"--gamma-rule {f.get('gamma_rule', 'plateau')} "
+        f"--gamma-quantile {f.get('gamma_quantile', 0.1)} "
+        f"--plateau-fraction {f.get('plateau_fraction', 0.6)} "
+        f"--keep {f.get('keep', 0.9)}"
+    )

@@ -394,6 +394,39 @@ properties:
         exclusiveMaximum: 1
         default: 0.9
         description: confidence level of the S_c intervals (seed bootstrap) [1]
+      gamma_rule:
+        type: string
+        enum: [plateau, fixed]
+        default: plateau
+        description: 'the gamma each line is read at: plateau = the paper''s rule (the
+          gamma_quantile of H_f/H_i over the columns at S_i <= plateau_fraction S_c), fixed =
+          gamma on every line'
+      gamma_quantile:
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 0.1
+        description: 'plateau gamma: the quantile of the plateau''s H_f/H_i (0.1: nine
+          columns in ten surpass it) [1]'
+      plateau_fraction:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        default: 0.6
+        description: 'plateau gamma: columns at S_i <= this x the escape S_c count as S_i <<
+          S_c [1]'
+      keep:
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 0.9
+        description: 'escape criterion: a column stands while this fraction of its grains
+          stays on its footprint [1]'
+      measured_alpha:
+        type: boolean
+        default: false
+        description: 'join the pile study''s measured angle of repose (repose.nc) into
+          critical_spacing.nc and compare the theory at it (runs the pile scene first)'
   refine:
     description: 'adaptive refinement of S_i per (mu, B, seed): the grid''s S_i are the start spacings;
       each round bisects every seed''s bracket (largest standing spacing below its first collapsed one,

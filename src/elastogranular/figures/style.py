@@ -31,8 +31,12 @@ def save(fig, out: str, s: dict) -> None:
     plt.close(fig)
 
 
-# The two S_c estimates of critical_spacing.nc: value, interval ends, bound and its value.
+# The S_c estimates of critical_spacing.nc: value, interval ends, bound and its value.
 ESTIMATES = {
+    "height": ("S_c_mle_over_d", "S_c_mle_lo_over_d", "S_c_mle_hi_over_d", "S_c_mle_bound",
+               "S_c_mle_bound_over_d", "by height at the line's γ"),
+    "escape": ("S_c_escape_over_d", "S_c_escape_lo_over_d", "S_c_escape_hi_over_d",
+               "S_c_escape_bound", "S_c_escape_bound_over_d", "by escape"),
     "transition": ("S_c_transition_over_d", "S_c_transition_lo_over_d",
                    "S_c_transition_hi_over_d", "S_c_transition_bound",
                    "S_c_transition_bound_over_d", "transition (seed brackets)"),

@@ -1,0 +1,103 @@
+"""Synthetic studies: a line's seeds bracketed by a design, for coverage checks and replays.
+
+A design is how a line's spacings are chosen: a start grid (fixed, or placed around a
+pilot estimate of S_c) and then refine.chain_step per seed, exactly as the workflow's
+refinement checkpoint runs it, until each chain ends (converged, censored, out of
+rounds). A seed is its switch point x: its column stands at S_i < x and collapses at
+S_i >= x, the idealised, noise-free packing (H_f/H_i = 1 or 0). Pure and seeded.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import refine, switch_mle
+
+
+@dataclass(frozen=True)
+class Design:
+    """A line's spacing plan. ``start``: start spacings [d], absolute, or offsets from a
+    pilot S_c when ``around_pilot``; ``tolerance`` [d] and ``max_rounds``: the bisection;
+    ``expand``: a censored chain steps out past its range (refine.chain_step) rather than
+    ending as a bound; ``floor`` [d]: the smallest spacing it may step down to."""
+
+    name: str
+    start: tuple[float, ...]
+    tolerance: float
+    max_rounds: int
+    around_pilot: bool = False
+    expand: bool = False
+    floor: float = 0.25
+
+    def start_grid(self, pilot: float = np.nan) -> np.ndarray:
+        g = np.asarray(self.start, float)
+        if self.around_pilot:
+            g = np.maximum(np.round(pilot + g, 3), self.floor)
+        return np.unique(g)
+
+
+def chain(x: float, design: Design, pilot: float = np.nan) -> dict:
+    """One seed with switch point ``x`` [d] run through ``design``: its bracket (lo, hi,
+    kind, as refine.bracket) and n_runs, the columns it took."""
+    S = list(design.start_grid(pilot))
+    rounds = 0
+    while True:
+        ratio = [1.0 if s < x else 0.0 for s in S]
+        nxt, b, _ = refine.chain_step(S, ratio, ["ok"] * len(S), [""] * len(S), 0.5,
+                                      design.tolerance, rounds, design.max_rounds,
+                                      expand=design.expand, floor=design.floor)
+        if nxt is None:
+            return {**b, "n_runs": len(S), "S_min": min(S), "S_max": max(S)}
+        S.append(nxt)
+        rounds += 1
+
+
+def study(xs, design: Design, pilot: float = np.nan) -> dict:
+    """A line of seeds with switch points ``xs`` [d]: each seed's bracket (lo, hi as
+    switch_mle.fit takes them), the columns run, and the sampled range [d]."""
+    chains = [chain(float(x), design, pilot) for x in xs]
+    lo = np.array([c["lo"] for c in chains])
+    hi = np.array([c["hi"] for c in chains])
+    return {"lo": lo, "hi": hi, "n_runs": int(sum(c["n_runs"] for c in chains)),
+            "S_range": (min(c["S_min"] for c in chains), max(c["S_max"] for c in chains))}
+
+
+def coverage(mean: float, sd: float, n_seeds: int, design: Design, n_studies: int,
+             level: float = 0.9, rng_seed: int = 0) -> dict:
+    """Synthetic studies with switch points N(mean, sd): how often switch_mle's interval
+    covers ``mean``, and what they cost. A study reported as a bound counts as covering
+    when the truth lies on the bound's side. Returns coverage, n_bound (studies reported
+    as bounds), n_none (neither), the median half-width [d] and the mean columns a study."""
+    rng = np.random.default_rng(rng_seed)
+    hit, n_bound, n_none, half, runs = 0, 0, 0, [], []
+    for _ in range(n_studies):
+        st = study(rng.normal(mean, sd, n_seeds), design, pilot=mean)
+        r = switch_mle.fit(st["lo"], st["hi"], level, st["S_range"])
+        runs.append(st["n_runs"])
+        if r["bound"]:
+            n_bound += 1
+            hit += (mean > r["bound_value"]) if r["bound"] == ">" else (
+                mean < r["bound_value"])
+        elif np.isfinite(r["lo"]):
+            hit += r["lo"] <= mean <= r["hi"]
+            half.append((r["hi"] - r["lo"]) / 2)
+        else:
+            n_none += 1
+    return {"coverage": hit / n_studies, "n_bound": n_bound, "n_none": n_none,
+            "half_width": float(np.median(half)) if half else np.nan,
+            "columns": float(np.mean(runs))}
+
+
+def seeds_for(sd: float, target: float, level: float = 0.9, n_max: int = 200) -> int:
+    """Seeds to fix in advance for a ``level`` half-width of at most ``target`` [d] when
+    the switch points spread by ``sd`` [d] (a pilot's fitted spread, switch_mle's sigma):
+    the smallest n with t_{n-1} sd / sqrt(n) <= target (Stein's two-stage rule), n_max
+    where none is."""
+    from scipy import stats
+
+    for n in range(2, n_max + 1):
+        if stats.t.ppf((1 + level) / 2, n - 1) * sd / np.sqrt(n) <= target:
+            return n
+    return n_max

@@ -1,0 +1,138 @@
+"""How a line's runs are read into S_c: both criteria, the line's gamma, the censored MLE.
+
+Per (mu, B) line: each seed's bracket by the escape criterion (kept fraction >= keep),
+then the line's gamma by the paper's rule from its plateau (criteria.line_gamma, placed by
+the escape S_c), then each seed's bracket by height at that gamma, and at the fixed gamma
+for comparison; each set of brackets gives S_c by switch_mle.fit (an interval that
+covers, or a bound). ``variables`` lays a grid of lines out as critical_spacing.nc
+variables. Pure.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import criteria, refine, switch_mle
+
+# the three readings of a line, as variable-name prefixes of critical_spacing.nc
+READINGS = {
+    "S_c_mle": "S_c / d by height at the line's gamma (censored normal MLE of the seeds' "
+               "switch points)",
+    "S_c_escape": "S_c / d by escape: a column stands while it keeps `keep` of its grains on "
+                  "the footprint (censored normal MLE)",
+    "S_c_mle_fixed_gamma": "S_c / d by height at the fixed gamma (censored normal MLE)",
+}
+WHY = ("settled", "lost cap", "bulged")
+
+
+def brackets(S, value, seed, threshold: float) -> tuple[np.ndarray, np.ndarray, list[str]]:
+    """Each seed's switch (refine.bracket) of ``value >= threshold``: lo, hi (NaN where
+    censored), kind, for the seeds with a finished run."""
+    S, value, seed = (np.asarray(x) for x in (S, value, seed))
+    seeds = [s for s in np.unique(seed) if np.isfinite(value[seed == s]).any()]
+    br = [refine.bracket(S[seed == s], value[seed == s], threshold) for s in seeds]
+    return (np.array([b["lo"] for b in br]), np.array([b["hi"] for b in br]),
+            [b["kind"] for b in br])
+
+
+def estimate(S, value, seed, threshold: float, level: float) -> dict:
+    """S_c of a line whose columns stand where ``value >= threshold`` (switch_mle.fit on
+    each seed's bracket, inside the line's sampled spacings)."""
+    S, value = np.asarray(S, float), np.asarray(value, float)
+    ok = np.isfinite(value)
+    if not ok.any():
+        return {**switch_mle.fit([], [], level), "n_bracketed": 0}
+    lo, hi, kinds = brackets(S, value, seed, threshold)
+    r = switch_mle.fit(lo, hi, level, (float(S[ok].min()), float(S[ok].max())))
+    return {**r, "n_bracketed": kinds.count("bracket")}
+
+
+def _reference(e: dict) -> float:
+    """The S_c that places a line's plateau: the estimate, or its lower bound."""
+    if np.isfinite(e["S_c"]):
+        return e["S_c"]
+    return e["bound_value"] if e["bound"] == ">" else np.nan
+
+
+def read_line(S, ratio, kept, seed, gamma: float = 0.9, rule: str = "plateau",
+              keep: float = 0.9, plateau_fraction: float = 0.6, quantile: float = 0.1,
+              level: float = 0.9) -> dict:
+    """One line read both ways (see the module docstring). Flat arrays over runs: ``S``
+    [d], ``ratio`` H_f/H_i, ``kept`` n_remaining/n_grains (NaN: not run), ``seed``.
+    ``rule``: 'plateau' (the paper's gamma from the line's plateau; the fixed ``gamma``
+    where it has none) or 'fixed'. Returns the readings (READINGS), gamma (its value,
+    interval, plateau and source) and the columns on which the criteria disagree, by why."""
+    esc = estimate(S, kept, seed, keep, level)
+    if rule == "fixed":
+        g = {"gamma": gamma, "lo": np.nan, "hi": np.nan, "n_plateau": 0,
+             "S_plateau_max": np.nan, "reason": "fixed gamma (fit.gamma_rule: fixed)"}
+    else:
+        g = criteria.line_gamma(S, ratio, _reference(esc), plateau_fraction, quantile, level)
+    source = "plateau" if np.isfinite(g["gamma"]) else "fixed"
+    g_use = g["gamma"] if source == "plateau" else gamma
+    why = criteria.disagreement(ratio, kept, g_use, keep)
+    return {"S_c_mle": estimate(S, ratio, seed, g_use, level), "S_c_escape": esc,
+            "S_c_mle_fixed_gamma": estimate(S, ratio, seed, gamma, level),
+            "gamma": {**g, "value": g_use, "source": source if rule == "plateau" else "fixed"},
+            "disagree": {w: int(np.sum(why == w)) for w in WHY}}
+
+
+def variables(lines: dict, mus, Bs, level: float, keep: float) -> dict:
+    """critical_spacing.nc variables from ``lines`` {(i, j): read_line(...)} over (mu, B)."""
+    shape, dims = (len(mus), len(Bs)), ("mu", "B")
+    lev = f"{100 * level:g} %"
+
+    def grid(get, dtype=float, fill=np.nan):
+        a = np.full(shape, fill, dtype=dtype)
+        for (i, j), r in lines.items():
+            a[i, j] = get(r)
+        return a
+
+    def v(a, units, long):
+        return (dims, a.astype(str) if a.dtype == object else a,
+                {"units": units, "long_name": long})
+
+    out = {}
+    for p, what in READINGS.items():
+        what = what.replace("`keep`", f"{keep:g}")
+        out |= {
+            f"{p}_over_d": v(grid(lambda r, p=p: r[p]["S_c"]), "1", what),
+            f"{p}_lo_over_d": v(grid(lambda r, p=p: r[p]["lo"]), "1",
+                                f"lower end of the {lev} t-calibrated profile-likelihood "
+                                f"interval of {p}"),
+            f"{p}_hi_over_d": v(grid(lambda r, p=p: r[p]["hi"]), "1",
+                                f"upper end of the {lev} interval of {p}"),
+            f"{p}_bound": v(grid(lambda r, p=p: r[p]["bound"], object, ""), "",
+                            f"'<' or '>': {p} is only bounded (its value is NaN)"),
+            f"{p}_bound_over_d": v(grid(lambda r, p=p: r[p]["bound_value"]), "1",
+                                   f"the bound on {p} / d (a one-sided "
+                                   f"{100 * (1 + level) / 2:g} % bound)"),
+            f"{p}_sigma_over_d": v(grid(lambda r, p=p: r[p]["sigma"]), "1",
+                                   "fitted spread (sd) of the seeds' switch points / d"),
+            f"{p}_n_censored": v(grid(lambda r, p=p: r[p]["n_censored"], int, 0), "1",
+                                 "seeds that stand at every or collapse at the smallest "
+                                 "sampled spacing (censored, kept in the likelihood)"),
+            f"{p}_reason": v(grid(lambda r, p=p: r[p]["reason"], object, ""), "",
+                             f"why {p} is NaN or has no interval"),
+        }
+    out |= {
+        "gamma_line": v(grid(lambda r: r["gamma"]["value"]), "1",
+                        "gamma the line is read at: the quantile of H_f/H_i on its plateau "
+                        "(S_i << S_c), the paper's rule; the fixed gamma where it has none"),
+        "gamma_line_lo": v(grid(lambda r: r["gamma"]["lo"]), "1",
+                           f"lower end of the {lev} order-statistic interval of gamma_line"),
+        "gamma_line_hi": v(grid(lambda r: r["gamma"]["hi"]), "1",
+                           f"upper end of the {lev} order-statistic interval of gamma_line"),
+        "gamma_line_source": v(grid(lambda r: r["gamma"]["source"], object, ""), "",
+                               "plateau | fixed"),
+        "gamma_n_plateau": v(grid(lambda r: r["gamma"]["n_plateau"], int, 0), "1",
+                             "columns on the plateau gamma_line is read from"),
+        "gamma_plateau_max_S_over_d": v(grid(lambda r: r["gamma"]["S_plateau_max"]), "1",
+                                        "largest spacing on the plateau / d"),
+    }
+    for w in WHY:
+        key = "n_disagree_" + w.replace(" ", "_")
+        out[key] = v(grid(lambda r, w=w: r["disagree"][w], int, 0), "1",
+                     f"columns the height criterion scores collapsed and the escape "
+                     f"criterion standing, or the reverse: '{w}' (criteria.disagreement)")
+    return out

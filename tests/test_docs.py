@@ -1,0 +1,48 @@
+"""Every result file the README, results/README.md and docs/ cite exists in git, so each
+quoted number can be checked without a rerun."""
+
+import re
+import subprocess
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+# files a user's own run writes, named as outputs rather than cited as results
+OUTPUTS = {"record.nc": "every run's record", "report.html": "snakemake --report",
+           "lift_animation.gif": "the animation target", "critical_spacing_v2.nc":
+           "a benchmark's output, named by its user", "traj.dump": "a run's dump"}
+TOKEN = re.compile(r"`([\w./-]+\.(?:nc|png|json|gif))`")
+
+
+def _tracked() -> list[str]:
+    try:
+        out = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True,
+                             check=True).stdout
+    except (OSError, subprocess.CalledProcessError):
+        pytest.skip("not a git checkout")
+    return out.split()
+
+
+def _cited(text: str) -> set[str]:
+    return {t for t in TOKEN.findall(text) if "*" not in t}
+
+
+def test_every_cited_result_file_is_in_git():
+    files = _tracked()
+    docs = [ROOT / "README.md", ROOT / "results" / "README.md",
+            *sorted((ROOT / "docs").glob("*.md"))]
+    missing = []
+    for doc in docs:
+        for t in sorted(_cited(doc.read_text())):
+            name = t.split("/")[-1]
+            if name in OUTPUTS or t.startswith(("DIR/", "OUT/", "runs/")):
+                continue
+            rel = t.lstrip("./")
+            if not any(f == rel or f.endswith("/" + rel) for f in files):
+                missing.append(f"{doc.relative_to(ROOT)}: {t}")
+    assert not missing, "cited but not in git:\n" + "\n".join(missing)
+
+
+def test_the_check_sees_a_missing_file():
+    assert _cited("see `results/nowhere.nc` and `a.png`") == {"results/nowhere.nc", "a.png"}
