@@ -84,6 +84,9 @@ fit:
                            # lines near the +-0.1 d target; 4000 cuts that ~3x (a merge
                            # takes about 1 min a study longer)
   level: 0.9               # confidence level [1]
+  measured_alpha: false    # the pile in this regime is not run yet: at 70 kg/m3 a pile
+                           # took 564 s of wall time for 2.75 s of its 10.7 s lift (about
+                           # 35 min a pile, 7 h for the 12), so the fit compares at arctan mu
 
 snapshots:                 # final columns across S_i (the paper's Fig. 1a), from the grid's runs
   mu: 0.25                 # which runs: this mu [1], B [J] and seed, every S_i

@@ -86,8 +86,23 @@ def test_a_line_settling_below_the_fixed_gamma_is_read_at_its_own():
 def test_readings_become_dataset_variables():
     S, ratio, kept, seed = _line(1.2, 0.2, 5, 0.95, np.random.default_rng(2))
     lines = {(0, 0): reading.read_line(S, ratio, kept, seed)}
-    out = reading.variables(lines, [0.3], [0.166], 0.9, 0.9)
+    out = reading.variables(lines, [0.3], [0.166], 0.9, 0.9, seeds=np.unique(seed))
     for p in reading.READINGS:
         assert out[f"{p}_over_d"][1].shape == (1, 1)
         assert out[f"{p}_lo_over_d"][2]["units"] == "1"
     assert np.isfinite(out["gamma_line"][1][0, 0])
+    lo, hi = out["S_c_escape_seed_lo_over_d"][1], out["S_c_escape_seed_hi_over_d"][1]
+    assert lo.shape == (1, 1, 5) and np.all(lo <= hi)
+
+
+def test_a_paired_difference_cancels_the_packings_spread():
+    """Two readings of the same 12 packings, the second switching 0.3 d later on each: the
+    paired difference is +0.3 d with an interval far narrower than the packings' spread."""
+    rng = np.random.default_rng(4)
+    x = rng.normal(1.4, 0.3, 12)
+    design = designs.Design("t", (0.5, 1.0, 1.5, 2.0, 2.5, 3.0), 0.05, 6)
+    a, b = (designs.study(x + shift, design) for shift in (0.3, 0.0))
+    est = [{"seed_brackets": dict(enumerate(zip(st["lo"], st["hi"], strict=True)))}
+           for st in (a, b)]
+    d = reading.paired_difference(*est)
+    assert d["lo"] <= 0.3 <= d["hi"] and d["hi"] - d["lo"] < 0.15

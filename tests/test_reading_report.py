@@ -55,3 +55,29 @@ def test_the_page_reads_an_injected_s_c():
     row = next(r for r in page.splitlines() if r.startswith("| 0.3 |"))
     assert reading_report._cell(line, "S_c_escape") in row
     assert "0.950" in row  # the line's gamma
+
+
+def test_a_measured_alpha_moves_the_theory_to_it():
+    h = _heights(1.4, 4, np.random.default_rng(6))
+    rep = xr.Dataset({"repose_angle": (("mu", "seed"), [[28.0, 30.0, 29.0]])},
+                     coords={"mu": [0.3], "seed": [1, 2, 3]})
+    c = gather.fit_all(h, n_boot=50, repose=rep).isel(mu=0, B=0)
+    assert float(c["alpha_measured"]) == pytest.approx(29.0)
+    half = 2.919986 * 1.0 / np.sqrt(3)  # t(0.95, 2) x sd / sqrt(n)
+    assert float(c["alpha_measured_hi"]) == pytest.approx(29.0 + half, rel=1e-5)
+    from elastogranular import theory
+    at = theory.critical_spacing_at_alpha(np.radians(29.0), 0.166, 2500.0, 9.81, 0.16, 0.04,
+                                          0.0015)
+    assert float(c["theory_S_c_at_alpha_measured_over_d"]) == pytest.approx(float(at))
+    assert float(at) > float(c["theory_S_c_over_d"])  # 29 deg is steeper than arctan 0.3
+    none = gather.fit_all(h, n_boot=50).isel(mu=0, B=0)
+    assert np.isnan(float(none["alpha_measured"]))
+
+
+def test_theory_at_arctan_mu_is_the_theory_of_mu():
+    from elastogranular import theory
+    mu = np.array([0.1, 0.3, 0.55])
+    a = theory.critical_spacing(mu, 0.166, 2500.0, 9.81, 0.16, 0.04, 0.0015)["S_c_over_d"]
+    b = theory.critical_spacing_at_alpha(np.arctan(mu), 0.166, 2500.0, 9.81, 0.16, 0.04,
+                                         0.0015)
+    assert np.allclose(a, b)

@@ -80,3 +80,13 @@ def test_seeds_for_a_half_width_follow_the_t_quantile():
     t = stats.t.ppf(0.95, np.array([n - 2, n - 1]))
     assert t[1] * 0.3 / np.sqrt(n) <= 0.1 < t[0] * 0.3 / np.sqrt(n - 1)
     assert designs.seeds_for(0.3, 0.1) > designs.seeds_for(0.15, 0.1)
+
+
+def test_bounds_hold_where_many_seeds_are_censored():
+    """Switch points N(2.4, 0.3) d on the paper's grid up to 2.5 d: about a third of the
+    seeds stand at every spacing; what is reported (an interval, or a bound on the side
+    the data support) still holds the truth about nine times in ten."""
+    paper = designs.Design("paper", (0.5, 1.0, 1.5, 2.0, 2.5), 0.15, 3)
+    r = designs.coverage(2.4, 0.3, 10, paper, 400, level=0.9, rng_seed=7)
+    assert r["n_bound"] > 100
+    assert r["coverage"] >= 0.86, r

@@ -361,7 +361,7 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
         },
         coords={"mu": heights["mu"], "B": heights["B"], "seed": heights["seed"]},
     )
-    ds = ds.assign(reading.variables(lines, mus, Bs, level, rc["keep"]))
+    ds = ds.assign(reading.variables(lines, mus, Bs, level, rc["keep"], seeds))
     ds = ds.assign(measured_alpha(repose, mus, Bs, geo, phi_rlp, level))
     for k, v_ in rc.items():
         ds.attrs[f"reading_{k}"] = v_

@@ -25,14 +25,14 @@ READINGS = {
 WHY = ("settled", "lost cap", "bulged")
 
 
-def brackets(S, value, seed, threshold: float) -> tuple[np.ndarray, np.ndarray, list[str]]:
+def brackets(S, value, seed, threshold: float) -> tuple[np.ndarray, np.ndarray, list, list]:
     """Each seed's switch (refine.bracket) of ``value >= threshold``: lo, hi (NaN where
-    censored), kind, for the seeds with a finished run."""
+    censored), kind and the seed, for the seeds with a finished run."""
     S, value, seed = (np.asarray(x) for x in (S, value, seed))
     seeds = [s for s in np.unique(seed) if np.isfinite(value[seed == s]).any()]
     br = [refine.bracket(S[seed == s], value[seed == s], threshold) for s in seeds]
     return (np.array([b["lo"] for b in br]), np.array([b["hi"] for b in br]),
-            [b["kind"] for b in br])
+            [b["kind"] for b in br], seeds)
 
 
 def estimate(S, value, seed, threshold: float, level: float) -> dict:
@@ -41,10 +41,26 @@ def estimate(S, value, seed, threshold: float, level: float) -> dict:
     S, value = np.asarray(S, float), np.asarray(value, float)
     ok = np.isfinite(value)
     if not ok.any():
-        return {**switch_mle.fit([], [], level), "n_bracketed": 0}
-    lo, hi, kinds = brackets(S, value, seed, threshold)
+        return {**switch_mle.fit([], [], level), "n_bracketed": 0, "seed_brackets": {}}
+    lo, hi, kinds, seeds = brackets(S, value, seed, threshold)
     r = switch_mle.fit(lo, hi, level, (float(S[ok].min()), float(S[ok].max())))
-    return {**r, "n_bracketed": kinds.count("bracket")}
+    return {**r, "n_bracketed": kinds.count("bracket"),
+            "seed_brackets": dict(zip(seeds, zip(lo, hi, strict=True), strict=True))}
+
+
+def paired_difference(a: dict, b: dict, level: float = 0.9) -> dict:
+    """S_c(a) - S_c(b) from two readings on the same pours (``estimate`` results): each
+    shared seed's switch difference lies in [lo_a - hi_b, hi_a - lo_b] (open where either
+    is censored); switch_mle.fit on those brackets gives the mean difference with its
+    interval, or a bound. Paired, so the packings' own spread cancels."""
+    shared = sorted(set(a["seed_brackets"]) & set(b["seed_brackets"]))
+    lo = np.array([a["seed_brackets"][s][0] - b["seed_brackets"][s][1] for s in shared])
+    hi = np.array([a["seed_brackets"][s][1] - b["seed_brackets"][s][0] for s in shared])
+    with np.errstate(invalid="ignore"):
+        lo, hi = np.where(np.isnan(lo), -np.inf, lo), np.where(np.isnan(hi), np.inf, hi)
+    # a seed censored on opposite sides in the two readings says nothing of the difference
+    keep = np.isfinite(lo) | np.isfinite(hi)
+    return switch_mle.fit(lo[keep], hi[keep], level)
 
 
 def _reference(e: dict) -> float:
@@ -77,9 +93,11 @@ def read_line(S, ratio, kept, seed, gamma: float = 0.9, rule: str = "plateau",
             "disagree": {w: int(np.sum(why == w)) for w in WHY}}
 
 
-def variables(lines: dict, mus, Bs, level: float, keep: float) -> dict:
-    """critical_spacing.nc variables from ``lines`` {(i, j): read_line(...)} over (mu, B)."""
+def variables(lines: dict, mus, Bs, level: float, keep: float, seeds=()) -> dict:
+    """critical_spacing.nc variables from ``lines`` {(i, j): read_line(...)} over (mu, B);
+    each reading's per-seed brackets over ``seeds`` too (for paired comparisons)."""
     shape, dims = (len(mus), len(Bs)), ("mu", "B")
+    seeds = list(seeds)
     lev = f"{100 * level:g} %"
 
     def grid(get, dtype=float, fill=np.nan):
@@ -95,6 +113,14 @@ def variables(lines: dict, mus, Bs, level: float, keep: float) -> dict:
     out = {}
     for p, what in READINGS.items():
         what = what.replace("`keep`", f"{keep:g}")
+        for end, k in (("lo", 0), ("hi", 1)):
+            a = np.full(shape + (len(seeds),), np.nan)
+            for (i, j), r in lines.items():
+                for sd, br in r[p]["seed_brackets"].items():
+                    a[i, j, seeds.index(sd)] = br[k]
+            out[f"{p}_seed_{end}_over_d"] = (dims + ("seed",), a, {
+                "units": "1", "long_name": f"each seed's bracket of its switch, {end} end / d "
+                f"({p}; NaN: censored there, or not run)"})
         out |= {
             f"{p}_over_d": v(grid(lambda r, p=p: r[p]["S_c"]), "1", what),
             f"{p}_lo_over_d": v(grid(lambda r, p=p: r[p]["lo"]), "1",

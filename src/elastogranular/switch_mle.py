@@ -91,9 +91,9 @@ def fit(lo, hi, level: float = 0.9, S_range: tuple[float, float] | None = None) 
     out = {"S_c": np.nan, "lo": np.nan, "hi": np.nan, "bound": "", "bound_value": np.nan,
            "sigma": np.nan, "n_seeds": n,
            "n_censored": int(np.sum(~np.isfinite(lo) | ~np.isfinite(hi))), "reason": ""}
-    if n == 0:
-        return {**out, "reason": "no seed"}
     ends = np.concatenate([lo[np.isfinite(lo)], hi[np.isfinite(hi)]])
+    if n == 0 or not len(ends):
+        return {**out, "reason": "no seed" if n == 0 else "no seed has a finite bracket end"}
     s_min, s_max = S_range if S_range is not None else (ends.min(), ends.max())
     if n == 1:
         if np.isfinite(lo[0]) and np.isfinite(hi[0]):
