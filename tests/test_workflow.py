@@ -179,6 +179,13 @@ def test_rerun_scope_fit_setting(study):
                     "figure_critical_vs_alpha": 1, "figure_sim_vs_theory": 1}
 
 
+def test_rerun_scope_reading_setting(study):
+    # how a column is read (escape threshold): the fit and what reads it, no new runs
+    jobs = dry_run_with(study, lambda c: c["fit"].update(keep=0.8))
+    assert jobs == {"fit": 1, "critical_spacing_table": 1, "figure_heights_vs_spacings": 1,
+                    "figure_critical_vs_alpha": 1, "figure_sim_vs_theory": 1}
+
+
 def test_rerun_scope_bootstrap_setting(study):
     jobs = dry_run_with(study, lambda c: c["fit"].update(n_boot=60))
     assert jobs == {"fit": 1, "critical_spacing_table": 1, "figure_heights_vs_spacings": 1,
@@ -411,6 +418,16 @@ def test_invalid_config_rejected_before_any_run(tmp_path, edit, needle):
     assert proc.returncode != 0
     assert needle in proc.stdout + proc.stderr
     assert not (wd / "results").exists()
+
+
+def test_a_config_typo_names_the_key_without_the_schema(tmp_path):
+    for edit, needle in ((lambda c: c.update(gird={"mu": [0.3]}), "'gird' was unexpected"),
+                         (lambda c: c["fit"].update(keep=1.5), "['fit']['keep']")):
+        wd = make_workdir(tmp_path / needle[:4].strip("'[]"), edit)
+        proc = smk(wd, "-n", "--configfile", "study.yaml", check=False)
+        out = proc.stdout + proc.stderr
+        assert proc.returncode != 0 and needle in out
+        assert len(out.splitlines()) < 40  # not the schema
 
 
 def test_large_grid_commands_stay_far_below_the_argument_limit(tmp_path):

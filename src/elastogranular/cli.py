@@ -31,7 +31,9 @@ import signal
 import sys
 from pathlib import Path
 
-from . import config, params, presets
+import numpy as np
+
+from . import __version__, config, params, presets
 
 
 def _sigterm(signum, frame):  # turn SIGTERM (e.g. from snakemake) into a clean interrupt
@@ -67,10 +69,19 @@ def cmd_run(a) -> int:
 def cmd_theory(a) -> int:
     from . import theory
 
-    base = params.defaults()
-    r = theory.critical_spacing(a.mu, a.B, a.rho or base["rho_g"], a.g or base["g"],
-                                a.H or base["H_i"], a.R or base["R_mold"], a.h or base["h"])
-    print(json.dumps({k: (v.item() if hasattr(v, "item") else v) for k, v in r.items()}))
+    given = {k: v for k, v in (("mu", a.mu), ("B", a.B), ("rho_g", a.rho), ("g", a.g),
+                               ("H_i", a.H), ("R_mold", a.R), ("h", a.h)) if v is not None}
+    p = params.validate(given, scene="pile")  # ranges only: the theory has no loops to place
+    if p["B"] <= 0:
+        raise params.ParameterError(f"B = {p['B']:g} J; allowed: 0 < B <= 100 J (the bending "
+                                    "branch needs a bending coefficient)")
+    r = theory.critical_spacing(p["mu"], p["B"], p["rho_g"], p["g"], p["H_i"], p["R_mold"],
+                                p["h"])
+
+    def plain(v):
+        v = v.item() if hasattr(v, "item") else v
+        return None if isinstance(v, float) and not np.isfinite(v) else v  # valid JSON
+    print(json.dumps({k: plain(v) for k, v in r.items()}))
     return 0
 
 
@@ -110,10 +121,6 @@ def cmd_fit(a) -> int:
 
     from . import gather
 
-    for key in ("gamma", "gamma_quantile", "plateau_fraction", "keep"):
-        if not 0 < getattr(a, key) < 1 + (key == "plateau_fraction"):
-            raise SystemExit(f"fit: --{key.replace('_', '-')} = {getattr(a, key)} is outside "
-                             f"(0, 1{']' if key == 'plateau_fraction' else ')'}")
     reading_cfg = {"rule": a.gamma_rule, "quantile": a.gamma_quantile,
                    "plateau_fraction": a.plateau_fraction, "keep": a.keep}
     repose = xr.load_dataset(a.repose) if a.repose else None
@@ -400,10 +407,39 @@ def cmd_params(a) -> int:
     return 0
 
 
+def _bounded(kind, lo=None, hi=None, lo_open=False, hi_open=False):
+    """An argparse type: ``kind`` within [lo, hi] (open where said), or a clear error."""
+    def check(text):
+        try:
+            v = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a {kind.__name__}") from None
+        bad = ((lo is not None and (v <= lo if lo_open else v < lo))
+               or (hi is not None and (v >= hi if hi_open else v > hi)))
+        if bad:
+            rng = (f"{'(' if lo_open else '['}{'-inf' if lo is None else lo}, "
+                   f"{'inf' if hi is None else hi}{')' if hi_open else ']'}")
+            raise argparse.ArgumentTypeError(f"{text} is outside {rng}")
+        return v
+    check.__name__ = kind.__name__
+    return check
+
+
+POSITIVE_INT = _bounded(int, 1)
+FRACTION = _bounded(float, 0, 1, lo_open=True, hi_open=True)
+
+
+class _Help(argparse.ArgumentDefaultsHelpFormatter, argparse.RawDescriptionHelpFormatter):
+    """Help that shows each option's default and keeps the description's lines."""
+
+
 def parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="elastogranular", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+                                 formatter_class=_Help)
+    ap.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     sub = ap.add_subparsers(dest="cmd", required=True)
+    _add = sub.add_parser
+    sub.add_parser = lambda *x, **k: _add(*x, formatter_class=_Help, **k)
     r = sub.add_parser("run", help="simulate one scene and write DIR/record.nc")
     r.add_argument("--scene", choices=params.SCENES, default="column",
                    help="column (default), rigid_rings, pedestal, pile, ring_compression")
@@ -422,9 +458,10 @@ def parser() -> argparse.ArgumentParser:
                    help="override any parameter (repeatable)")
     r.add_argument("--pour", help="the pour record.nc to start from (shared_pour; without "
                    "it the run pours into OUT/pour first)")
-    r.add_argument("--ranks", type=int, default=1, help="MPI ranks")
-    r.add_argument("--threads", type=int, default=1, help="OpenMP threads per rank")
-    r.add_argument("--timeout", type=float, default=None, help="wall-time limit [s]")
+    r.add_argument("--ranks", type=POSITIVE_INT, default=1, help="MPI ranks")
+    r.add_argument("--threads", type=POSITIVE_INT, default=1, help="OpenMP threads per rank")
+    r.add_argument("--timeout", type=_bounded(float, 0, lo_open=True), default=None,
+                   help="wall-time limit [s]")
     r.add_argument("--strict", action="store_true", help="exit 3 if the run failed")
     r.set_defaults(func=cmd_run)
     t = sub.add_parser("theory", help="the paper's reduced-order S_c/d")
@@ -448,17 +485,19 @@ def parser() -> argparse.ArgumentParser:
     f = sub.add_parser("fit", help="heights.nc -> critical_spacing.nc")
     f.add_argument("--heights", required=True)
     f.add_argument("--out", required=True)
-    f.add_argument("--gamma", type=float, default=0.9)
-    f.add_argument("--min-points", type=int, default=3)
-    f.add_argument("--n-boot", type=int, default=400)
-    f.add_argument("--level", type=float, default=0.9, help="confidence level of intervals")
+    f.add_argument("--gamma", type=FRACTION, default=0.9, help="the fixed gamma")
+    f.add_argument("--min-points", type=_bounded(int, 2), default=3,
+                   help="collapsed points an Appendix-A fit needs")
+    f.add_argument("--n-boot", type=POSITIVE_INT, default=400,
+                   help="bootstrap resamples of the transition and Appendix-A intervals")
+    f.add_argument("--level", type=FRACTION, default=0.9, help="confidence level of intervals")
     f.add_argument("--gamma-rule", choices=("plateau", "fixed"), default="plateau",
                    help="each line's gamma: the paper's rule from its plateau, or --gamma")
-    f.add_argument("--gamma-quantile", type=float, default=0.1,
+    f.add_argument("--gamma-quantile", type=FRACTION, default=0.1,
                    help="plateau gamma: this quantile of the plateau's H_f/H_i")
-    f.add_argument("--plateau-fraction", type=float, default=0.6,
+    f.add_argument("--plateau-fraction", type=_bounded(float, 0, 1, lo_open=True), default=0.6,
                    help="plateau: columns at S_i <= this x the escape S_c")
-    f.add_argument("--keep", type=float, default=0.9,
+    f.add_argument("--keep", type=FRACTION, default=0.9,
                    help="escape criterion: a column stands while it keeps this fraction of "
                         "its grains on its footprint")
     f.add_argument("--repose", help="the pile study's repose.nc (same grains): adds the "
@@ -549,6 +588,15 @@ def main(argv=None) -> int:
     except params.ParameterError as exc:
         print(f"elastogranular: invalid parameter: {exc}", file=sys.stderr)
         return 2
+    except FileNotFoundError as exc:
+        print(f"elastogranular {a.cmd}: no such file: {exc.filename}", file=sys.stderr)
+        return 2
+    except json.JSONDecodeError as exc:
+        print(f"elastogranular {a.cmd}: not valid JSON ({exc})", file=sys.stderr)
+        return 2
+    except BrokenPipeError:  # e.g. `elastogranular params | head`
+        sys.stderr.close()
+        return 0
     except KeyboardInterrupt:
         print("elastogranular: interrupted; no record written", file=sys.stderr)
         return 130

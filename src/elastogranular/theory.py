@@ -26,16 +26,17 @@ def beta_he(B, rho, g, H, R, h, phi_rlp=PHI_RLP):
 def critical_spacing(mu, B, rho, g, H, R, h, phi_rlp=PHI_RLP) -> dict:
     """S_c/d of both branches, their max and the controlling branch ('friction'/'bending'),
     at alpha = arctan(mu)."""
-    return _branches(repose_angle(mu), B, rho, g, H, R, h, phi_rlp)
+    return branches(repose_angle(mu), B, rho, g, H, R, h, phi_rlp)
 
 
 def critical_spacing_at_alpha(alpha, B, rho, g, H, R, h, phi_rlp=PHI_RLP) -> np.ndarray:
     """The theory's S_c/d at a given angle of repose ``alpha`` [rad] (e.g. a measured one,
     as the paper plots it); NaN where alpha is NaN."""
-    return _branches(np.asarray(alpha, float), B, rho, g, H, R, h, phi_rlp)["S_c_over_d"]
+    return branches(np.asarray(alpha, float), B, rho, g, H, R, h, phi_rlp)["S_c_over_d"]
 
 
-def _branches(alpha, B, rho, g, H, R, h, phi_rlp) -> dict:
+def branches(alpha, B, rho, g, H, R, h, phi_rlp=PHI_RLP) -> dict:
+    """Both branches, their max and the controlling one at the angle ``alpha`` [rad]."""
     s = np.sin(alpha)
     beta = beta_he(B, rho, g, H, R, h, phi_rlp)
     f = 3 * s

@@ -15,7 +15,16 @@ for _off in [k for k, v in config.items() if v is None]:
     del config[_off]
 for _off in [k for k, v in (config.get("scenes") or {}).items() if v is None]:
     del config["scenes"][_off]  # a side study switched off the same way
-validate(config, workflow.source_path("../schemas/config.schema.yaml"))
+try:
+    validate(config, workflow.source_path("../schemas/config.schema.yaml"))
+except WorkflowError as exc:
+    # the validator's message, without the schema it dumps after it (thousands of lines)
+    text = str(exc).split("\n\nFailed validating")[0].strip()
+    where = [x for x in str(exc).splitlines() if x.startswith("On instance")]
+    raise WorkflowError(
+        f"{text}\n{where[0] if where else ''}\n"
+        "(allowed keys and ranges: workflow/schemas/config.schema.yaml)"
+    ) from None
 
 RESULTS = config["results_dir"]
 try:

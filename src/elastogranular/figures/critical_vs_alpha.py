@@ -35,13 +35,16 @@ def draw(fig, ax, s, datasets) -> None:
     norm = LogNorm(vmin=lo, vmax=hi)
     cmap = st.plt.get_cmap(s["cmap"])
     mu_max = max(float(c["mu"].max()) for c in datasets)
-    mu_line = np.linspace(0, max(0.6, mu_max * 1.1), 200)
-    a_line = np.degrees(np.arctan(mu_line))
-    ax.plot(a_line, 3 * np.sin(np.arctan(mu_line)), "k-", lw=1.6, label="$S_c^f$")
+    a_meas = [np.nanmax(c["alpha_measured"].values) for c in datasets
+              if "alpha_measured" in c and np.isfinite(c["alpha_measured"].values).any()]
+    a_max = max([np.degrees(np.arctan(max(0.6, mu_max * 1.1)))] + [a + 2 for a in a_meas])
+    a_line = np.linspace(0, a_max, 200)
+    ax.plot(a_line, theory.branches(np.radians(a_line), 1.0, 1, 1, 1, 1, 1)["S_c_f_over_d"],
+            "k-", lw=1.6, label="$S_c^f$")  # no B in the friction branch
     for n, ((c, B), r) in enumerate(zip(lines, ratio, strict=True)):
         col = cmap(norm(r))
         geo = [c.attrs[f"theory_{k}"] for k in ("rho_g", "g", "H_i", "R_mold", "h")]
-        th = theory.critical_spacing(mu_line, B, *geo)
+        th = theory.branches(np.radians(a_line), B, *geo)
         ax.plot(a_line, th["S_c_B_over_d"], "-", lw=0.8, color=col,
                 label=f"$S_c^B$, B/ρ = {r:.2g}" if len(lines) <= 3 else None)
         sub = c.sel(B=B)
