@@ -4,8 +4,10 @@ committed lines.
 Ground truth per line: the seeds' switch points of a committed line, N(m, s) with m and s
 its censored-MLE fit at the refinement's gamma (critical_spacing.nc, S_c_mle_fixed_gamma:
 the criterion the chains were bisected by). Each design (designs.Design) brackets
-synthetic seeds as the refinement checkpoint would; a design placed around a pilot gets
-the pilot a 3-seed study of today's design would give (m plus its scatter, s/sqrt(3)).
+synthetic seeds as the refinement checkpoint would. A design placed around a pilot runs
+as refine.design staircase does: its first 3 seeds on today's default design, their
+censored-MLE S_c as the pilot, the other seeds around it; the pilot's columns count, and
+its seeds enter the estimate.
 Per design and line: the columns a seed costs, the seeds for a median MLE half-width of at
 most ``--target`` d (predicted from 8 seeds as 1/sqrt(seeds), then checked by replay and
 raised until met), the columns and CPU per S_c (CPU: the line's measured mean per column,
@@ -26,6 +28,7 @@ import xarray as xr
 from elastogranular import designs, switch_mle
 
 MAX_SEEDS = 80
+PILOT = 3  # pilot seeds of the designs placed around a pilot (refine.pilot_seeds)
 DESIGNS = (
     designs.Design("today (default): 6 start spacings 0.5-4 d, bisection to 0.1 d",
                    (0.5, 1.0, 1.5, 2.0, 3.0, 4.0), 0.1, 4),
@@ -51,11 +54,27 @@ LINES = (
 )
 
 
+def two_stage(xs, design):
+    """A design placed around a pilot, as refine.design staircase runs it: the first
+    PILOT seeds on today's design, their censored-MLE S_c (or bound) as the pilot, the
+    others placed around it; every seed's bracket and every column counted."""
+    first = designs.study(xs[:PILOT], DESIGNS[0])
+    r = switch_mle.fit(first["lo"], first["hi"], 0.9, first["S_range"])
+    pilot = r["S_c"] if np.isfinite(r["S_c"]) else r["bound_value"]
+    if not np.isfinite(pilot):
+        pilot = float(np.nanmean(np.r_[first["lo"], first["hi"]]))
+    rest = designs.study(xs[PILOT:], design, pilot)
+    return {"lo": np.r_[first["lo"], rest["lo"]], "hi": np.r_[first["hi"], rest["hi"]],
+            "n_runs": first["n_runs"] + rest["n_runs"],
+            "S_range": (min(first["S_range"][0], rest["S_range"][0]),
+                        max(first["S_range"][1], rest["S_range"][1]))}
+
+
 def replay(m, s, design, n, studies, rng):
     half, hit, cols = [], 0, []
     for _ in range(studies):
-        pilot = m + rng.normal(0, s / np.sqrt(3))
-        st = designs.study(rng.normal(m, s, n), design, pilot)
+        xs = rng.normal(m, s, n)
+        st = two_stage(xs, design) if design.around_pilot else designs.study(xs, design)
         r = switch_mle.fit(st["lo"], st["hi"], 0.9, st["S_range"])
         cols.append(st["n_runs"] / n)
         ok = np.isfinite(r["lo"])

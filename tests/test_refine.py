@@ -136,3 +136,60 @@ def test_a_marginal_point_does_not_move_the_switch():
     assert refine.bracket([0.5, 1.0], [0.85, 0.3])["kind"] == "all_fall"
     assert refine.bracket([0.5, 1.0], [0.95, 0.92])["kind"] == "all_stand"
     assert not refine.bracket([0.5, 1.0, 2.0], [0.95, 0.92, 0.5])["non_monotone"]
+
+
+def test_staircase_pilot_then_stairs_from_its_estimate():
+    """Three pilot seeds bisect from the start grid; the five others start at the pilot's
+    S_c (rounded to the 0.25 d step) only once the pilot has ended, and each climbs to a
+    0.25 d bracket around its own switch in a few runs."""
+    switches = {1: 1.41, 2: 1.52, 3: 1.33, 4: 1.45, 5: 1.9, 6: 1.2, 7: 1.6, 8: 1.38}
+    curves = {s: column(x) for s, x in switches.items()}
+    st = {"line_seeds": {(0.3, 0.166): sorted(switches)}, "pilot_seeds": 3, "step": 0.25,
+          "max_steps": 8, "floor": 0.25}
+    rows = [{"mu": 0.3, "B": 0.166, "seed": s, "S_i": S, "ratio": curves[s](S),
+             "status": "ok", "run_id": f"s{s}_S{S}"} for s in (1, 2, 3) for S in START]
+    k, first_stair_round = 0, None
+    while True:
+        new, chains = refine.step(rows, GAMMA, 0.1, k, 10, st)
+        stair_new = [n for n in new if n["seed"] > 3]
+        if stair_new and first_stair_round is None:
+            first_stair_round = k
+            pilot = [c for c in chains if c["seed"] <= 3]
+            assert all(c["end"] for c in pilot)  # the pilot ended first
+            est = refine.pilot_estimate(pilot)
+            assert {n["S_i"] for n in stair_new} == {round(round(est / 0.25) * 0.25, 3)}
+        if not new:
+            break
+        k += 1
+        assert k < 20
+        rows += [{**n, "ratio": curves[n["seed"]](n["S_i"]), "status": "ok",
+                  "run_id": f"s{n['seed']}_S{n['S_i']}"} for n in new]
+    ends = {c["seed"]: c for c in chains}
+    assert sorted(ends) == sorted(switches)
+    for s, x in switches.items():
+        c = ends[s]
+        assert c["kind"] == "bracket" and c["lo"] < x <= c["hi"], (s, c)
+        assert c["hi"] - c["lo"] <= (0.1 if s <= 3 else 0.25) + 1e-9
+    stair_runs = [sum(r["seed"] == s for r in rows) for s in range(4, 9)]
+    # two to five runs a seed (the step doubles while censored), against 6 + 3 bisected
+    assert max(stair_runs) <= 5 and sum(stair_runs) <= 15
+
+
+def test_staircase_plans_only_the_pilot_in_the_start_grid_then_the_stairs():
+    from test_study import merged
+
+    stairs = {"tolerance": 0.1, "max_rounds": 4, "design": "staircase", "pilot_seeds": 2}
+    cfg = merged(edit=lambda c: c.update(refine=stairs))
+    full = study.plan_study(merged(), "main")
+    runs = study.plan_study(cfg, "main")
+    assert {r["seed"] for r in runs} == {1, 2} and {r["seed"] for r in full} == {1, 2, 3}
+    assert len(runs) == len(full) * 2 // 3
+    # every pilot chain ends at once (its runs all collapse): seed 3 starts at the bound
+    results = {r["path"]: {"ratio": 0.3, "status": "ok"} for r in runs}
+    state = study.refine_round(cfg, runs, results, 0)
+    third = [n for n in state["next"] if n["seed"] == 3]
+    assert {(n["mu"], n["S_i"]) for n in third} == {(mu, 0.5) for mu in (0.1, 0.3, 0.55)}
+    assert all(n["pour"] and n["round"] == 1 for n in third)
+    with pytest.raises(study.params.ParameterError, match="refine.pilot_seeds"):
+        study.refine_settings({"refine": {"tolerance": 0.1, "max_rounds": 4,
+                                          "pilot_seeds": 0}})

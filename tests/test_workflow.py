@@ -420,6 +420,18 @@ def test_invalid_config_rejected_before_any_run(tmp_path, edit, needle):
     assert not (wd / "results").exists()
 
 
+def test_a_staircase_study_starts_with_its_pilot_alone(tmp_path):
+    """refine.design staircase, one pilot seed: the start grid runs seed 1 only (4 main
+    columns, 1 pour, against 8 and 2), before any LAMMPS run."""
+    def stairs(c):
+        c["refine"].update(design="staircase", pilot_seeds=1)
+    bisect = job_counts(smk(make_workdir(tmp_path / "b"), "-n", "--configfile", "study.yaml",
+                            "--", "results/test/heights.nc"))
+    stair = job_counts(smk(make_workdir(tmp_path / "s", stairs), "-n", "--configfile",
+                           "study.yaml", "--", "results/test/heights.nc"))
+    assert bisect["simulate"] - stair["simulate"] == 5  # seed 2's 4 columns and its pour
+
+
 def test_a_config_typo_names_the_key_without_the_schema(tmp_path):
     for edit, needle in ((lambda c: c.update(gird={"mu": [0.3]}), "'gird' was unexpected"),
                          (lambda c: c["fit"].update(keep=1.5), "['fit']['keep']")):

@@ -171,8 +171,8 @@ def replay_table(rows: list[dict]) -> str:
     out = [f"Columns and CPU for a median MLE half-width of at most {t:g} d, per committed "
            "line (`python benchmarks/design_replay.py`, `results/benchmarks/"
            "design_replay.json`).", "",
-           "| line | switch points N(m, s) (d) | design | columns a seed | seeds | columns "
-           "| core-h | covers |", "|---|---|---|---|---|---|---|---|"]
+           "| line | switch points N(m, s) (d) | design | columns a seed (pilot included) "
+           "| seeds | columns | core-h | covers |", "|---|---|---|---|---|---|---|---|"]
     for r in rows:
         if r.get("seeds"):
             tail = (f"{r['seeds']} | {r['columns']:.0f} | {r['cpu_s'] / 3600:.2f} | "

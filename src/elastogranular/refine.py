@@ -117,16 +117,22 @@ def chain_step(S, ratio, status, run_ids, gamma: float, tolerance: float, rounds
     return nxt, b, ""
 
 
-def step(rows: list[dict], gamma: float, tolerance: float, round_k: int, max_rounds: int
-         ) -> tuple[list[dict], list[dict]]:
+def step(rows: list[dict], gamma: float, tolerance: float, round_k: int, max_rounds: int,
+         staircase: dict | None = None) -> tuple[list[dict], list[dict]]:
     """One refinement round from the runs so far.
 
     ``rows``: one per run, with mu, B, seed, S_i [d], ratio (H_f/H_i), status and run_id.
+    ``staircase`` (optional): {line_seeds: {(mu, B): seeds}, pilot_seeds, step, max_steps,
+    floor}; then only each line's pilot seeds bisect from the start grid, and its other
+    seeds climb a staircase from the pilot's S_c once the pilot has ended (``stair``).
     Returns (new runs: mu, B, seed, S_i of round ``round_k + 1``; chains: mu, B, seed, lo,
     hi, kind, non_monotone, n_runs and ``end``, '' while the chain goes on)."""
     keys = sorted({(r["mu"], r["B"], r["seed"]) for r in rows})
     new, chains = [], []
+    pilots = pilot_keys(staircase)
     for mu, B, seed in keys:
+        if staircase and (mu, B, seed) not in pilots:
+            continue  # a stair chain: planned below, once its line's pilot has ended
         mine = [r for r in rows if (r["mu"], r["B"], r["seed"]) == (mu, B, seed)]
         nxt, b, end = chain_step([r["S_i"] for r in mine], [r["ratio"] for r in mine],
                                  [r["status"] for r in mine], [r["run_id"] for r in mine],
@@ -134,7 +140,68 @@ def step(rows: list[dict], gamma: float, tolerance: float, round_k: int, max_rou
         if nxt is not None:
             new.append({"mu": mu, "B": B, "seed": seed, "S_i": nxt})
         chains.append({"mu": mu, "B": B, "seed": seed, **b, "n_runs": len(mine), "end": end})
+    if staircase:
+        n, c = stair(rows, chains, gamma, staircase)
+        new, chains = new + n, chains + c
     return new, chains
+
+
+def pilot_keys(staircase: dict | None) -> set:
+    """(mu, B, seed) of every line's pilot: its first ``pilot_seeds`` seeds."""
+    if not staircase:
+        return set()
+    k = int(staircase["pilot_seeds"])
+    return {(mu, B, sd) for (mu, B), seeds in staircase["line_seeds"].items()
+            for sd in sorted(seeds)[:k]}
+
+
+def pilot_estimate(chains: list[dict], gamma_level: float = 0.9) -> float:
+    """Where a line's stair chains start: the pilot's censored-MLE S_c, or the bound where
+    it only bounds it; NaN where the pilot bounds nothing."""
+    from . import switch_mle
+
+    lo = np.array([c["lo"] for c in chains], float)
+    hi = np.array([c["hi"] for c in chains], float)
+    r = switch_mle.fit(lo, hi, gamma_level)
+    return r["S_c"] if np.isfinite(r["S_c"]) else r["bound_value"]
+
+
+def stair(rows: list[dict], chains: list[dict], gamma: float, staircase: dict
+          ) -> tuple[list[dict], list[dict]]:
+    """The non-pilot seeds' next runs: each line's stair seeds start at its pilot's S_c
+    (rounded to the step, at least ``floor``) once every pilot chain of the line has ended,
+    then step out by ``step`` (doubling while censored) and bisect to ``step``
+    (chain_step with expand), each for at most ``max_steps`` runs after its first."""
+    pilots = pilot_keys(staircase)
+    h, floor = float(staircase["step"]), float(staircase.get("floor", 0.25))
+    new, out = [], []
+    for (mu, B), seeds in sorted(staircase["line_seeds"].items()):
+        pilot = [c for c in chains if (c["mu"], c["B"]) == (mu, B)]
+        pilot_done = bool(pilot) and all(c["end"] for c in pilot)
+        start = pilot_estimate(pilot) if pilot_done else np.nan
+        for seed in sorted(seeds):
+            if (mu, B, seed) in pilots:
+                continue
+            mine = [r for r in rows if (r["mu"], r["B"], r["seed"]) == (mu, B, seed)]
+            base = {"mu": mu, "B": B, "seed": seed}
+            if not mine:
+                if not pilot_done:
+                    continue  # waits for its pilot
+                if not np.isfinite(start):
+                    out.append({**base, "lo": np.nan, "hi": np.nan, "kind": "no_data",
+                                "non_monotone": False, "n_runs": 0,
+                                "end": "stopped: the pilot bounds no S_c to start from"})
+                    continue
+                new.append({**base, "S_i": round(max(floor, round(start / h) * h), 3)})
+                continue
+            nxt, b, end = chain_step([r["S_i"] for r in mine], [r["ratio"] for r in mine],
+                                     [r["status"] for r in mine],
+                                     [r["run_id"] for r in mine], gamma, h, len(mine) - 1,
+                                     int(staircase["max_steps"]), expand=True, floor=floor)
+            if nxt is not None:
+                new.append({**base, "S_i": nxt})
+            out.append({**base, **b, "n_runs": len(mine), "end": end})
+    return new, out
 
 
 def transition(S, ratio, seed, gamma: float = 0.9, n_boot: int = 400, level: float = 0.9,

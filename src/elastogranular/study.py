@@ -266,7 +266,34 @@ def pour_run(run: dict) -> dict:
 
 
 def plan_study(cfg: dict, name: str) -> list[dict]:
-    """The runs of one study (see plan)."""
+    """The runs of one study (see plan): with refine.design staircase, a refined study's
+    start grid holds only each line's pilot seeds (the others start later, refine.stair)."""
+    runs = _plan_all(cfg, name)
+    st = staircase(cfg, name, runs)
+    if st is None:
+        return runs
+    from . import refine
+
+    pilots = refine.pilot_keys(st)
+    return [r for r in runs if (r["mu"], r["B"], r["seed"]) in pilots]
+
+
+def staircase(cfg: dict, name: str, runs: list[dict] | None = None) -> dict | None:
+    """A refined study's staircase settings for refine.step (each line's seeds from its
+    full start grid), or None where it bisects every seed."""
+    rs = refine_settings(cfg)
+    if rs is None or rs["design"] != "staircase" or name not in ("main", *REFINED_SIDE) or (
+            name != "main" and not _side_refined(cfg, name)):
+        return None
+    runs = _plan_all(cfg, name) if runs is None else runs
+    lines: dict = {}
+    for r in runs:
+        lines.setdefault((r["mu"], r["B"]), set()).add(r["seed"])
+    return {"line_seeds": {k: sorted(v) for k, v in lines.items()},
+            **{k: rs[k] for k in ("pilot_seeds", "step", "max_steps", "floor")}}
+
+
+def _plan_all(cfg: dict, name: str) -> list[dict]:
     block = study_blocks(cfg)[name]
     s = STUDIES[name]
     keys = config.SCENE_KEYS[s.scene]
@@ -326,8 +353,14 @@ def _side_refined(cfg: dict, name: str) -> bool:
     return name not in OPT_IN_REFINED or bool(study_blocks(cfg)[name].get("refine"))
 
 
+# refine: keys of the staircase design, with their defaults and allowed ranges
+STAIRCASE = {"pilot_seeds": (3, 1, 1000), "step": (0.25, 0.01, 5.0),
+             "max_steps": (8, 1, 20), "floor": (0.25, 0.0, 10.0)}
+
+
 def refine_settings(cfg: dict) -> dict | None:
-    """The refine: block (tolerance [d], max_rounds), or None for the fixed grid."""
+    """The refine: block (tolerance [d], max_rounds; design bisect | staircase and the
+    staircase's keys), or None for the fixed grid."""
     r = cfg.get("refine") or None
     if r is None:
         return None
@@ -335,7 +368,18 @@ def refine_settings(cfg: dict) -> dict | None:
         if k not in r or not lo <= r[k] <= hi:
             raise params.ParameterError(f"refine.{k} = {r.get(k)!r}; allowed: {lo:g} <= "
                                         f"refine.{k} <= {hi:g}")
-    return {"tolerance": float(r["tolerance"]), "max_rounds": int(r["max_rounds"])}
+    design = r.get("design", "bisect")
+    if design not in ("bisect", "staircase"):
+        raise params.ParameterError(f"refine.design = {design!r}; allowed: bisect, staircase")
+    out = {"tolerance": float(r["tolerance"]), "max_rounds": int(r["max_rounds"]),
+           "design": design}
+    for k, (default, lo, hi) in STAIRCASE.items():
+        v = r.get(k, default)
+        if not lo <= v <= hi:
+            raise params.ParameterError(f"refine.{k} = {v!r}; allowed: {lo:g} <= "
+                                        f"refine.{k} <= {hi:g}")
+        out[k] = type(default)(v)
+    return out
 
 
 def main_blocks(cfg: dict) -> dict:
@@ -366,7 +410,7 @@ def refine_round(cfg: dict, runs: list[dict], results: dict[str, dict], round_k:
     rows = [{"mu": r["mu"], "B": r["B"], "seed": r["seed"], "S_i": r["S_i"],
              "run_id": r["run_id"], **results[r["path"]]} for r in runs]
     new, chains = refine.step(rows, float(cfg["fit"]["gamma"]), rs["tolerance"], round_k,
-                              rs["max_rounds"])
+                              rs["max_rounds"], staircase(cfg, name))
     nxt = plan_round(cfg, new, round_k + 1, name)
     return {"round": round_k, "runs": runs, "next": nxt, "chains": chains, "done": not nxt,
             "tolerance": rs["tolerance"], "max_rounds": rs["max_rounds"]}

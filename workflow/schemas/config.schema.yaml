@@ -452,6 +452,37 @@ properties:
           minimum: 0
           maximum: 10
           description: bisection rounds after the start grid [1]
+        design:
+          type: string
+          enum: [bisect, staircase]
+          default: bisect
+          description: 'bisect: every seed runs the start grid and bisects; staircase: only
+            each line''s first pilot_seeds seeds do (the pilot), the others start at the
+            pilot''s S_c and step by step (docs/s_c_reading.md, the design replay)'
+        pilot_seeds:
+          type: integer
+          minimum: 1
+          maximum: 1000
+          default: 3
+          description: 'staircase: seeds of each line that run the start grid [1]'
+        step:
+          type: number
+          minimum: 0.01
+          maximum: 5
+          default: 0.25
+          description: 'staircase: the step and final bracket width of the other seeds [d]'
+        max_steps:
+          type: integer
+          minimum: 1
+          maximum: 20
+          default: 8
+          description: 'staircase: runs a seed may take after its first [1]'
+        floor:
+          type: number
+          minimum: 0
+          maximum: 10
+          default: 0.25
+          description: 'staircase: the smallest spacing a seed steps down to [d]'
   figures:
     type: object
     additionalProperties: false
