@@ -170,7 +170,14 @@ def replay_table(rows: list[dict]) -> str:
     t = rows[0]["target_half_width_d"]
     out = [f"Columns and CPU for a median MLE half-width of at most {t:g} d, per committed "
            "line (`python benchmarks/design_replay.py`, `results/benchmarks/"
-           "design_replay.json`).", "",
+           "design_replay.json`). Seeds is the smallest count whose median half-width "
+           "meets the target; the designs placed around a pilot are two-stage, as "
+           "`refine.design: staircase` runs them (3 pilot seeds on today's default design, "
+           "their columns counted). Each seed's columns are noise-free (stand below its "
+           "switch point, collapse above), so the packings' spread is the only noise: a "
+           "misread column costs a coarse design more than a fine one, and where the step "
+           "is coarse against the spread (0.25 d against 0.11 d) the interval covers less.",
+           "",
            "| line | switch points N(m, s) (d) | design | columns a seed (pilot included) "
            "| seeds | columns | core-h | covers |", "|---|---|---|---|---|---|---|---|"]
     for r in rows:
