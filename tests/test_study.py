@@ -498,3 +498,18 @@ def test_both_versions_of_the_authors_input_are_recorded_with_their_beta_he():
         params.authors_bending("3f08202") / 4, rel=1e-12)
     assert merged("paper.yaml")["grid"]["B"] == [pytest.approx(params.authors_bending(
         "3f08202"), rel=1e-6)]
+
+
+def test_the_pile_takes_more_seeds_on_the_lines_it_names():
+    cfg = merged(edit=lambda c: c["scenes"]["pile"].update(
+        seeds=[1, 2], more_seeds=[{"mu": [0.3, 0.55], "seeds": [3, 4, 5]}]))
+    runs = study.plan_study(cfg, "pile")
+    by_mu = {}
+    for r in runs:
+        by_mu.setdefault(r["mu"], set()).add(r["seed"])
+    assert by_mu[0.3] == by_mu[0.55] == {1, 2, 3, 4, 5}
+    assert all(v == {1, 2} for mu, v in by_mu.items() if mu not in (0.3, 0.55))
+    bad = merged(edit=lambda c: c["scenes"]["pile"].update(
+        more_seeds=[{"mu": [0.35], "seeds": [3]}]))
+    with pytest.raises(params.ParameterError, match="not the block's lines"):
+        study.plan_study(bad, "pile")

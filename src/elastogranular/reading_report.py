@@ -286,19 +286,38 @@ def pedestal_table(pairs: list[tuple[str, xr.Dataset, xr.Dataset]]) -> str:
             mu, B = float(r["mu"]), float(r["B"])
             c = crit.sel(mu=mu, B=B, method="nearest")
             sf = float(r["spacing_median_over_d"])
-            cells = []
-            for p in READ:
-                v = float(c[f"{p}_over_d"])
-                if np.isfinite(v):
-                    cells.append(f"{sf / v:.2f} [{sf / float(c[f'{p}_hi_over_d']):.2f}, "
-                                 f"{sf / float(c[f'{p}_lo_over_d']):.2f}]")
-                elif str(c[f"{p}_bound"].values):
-                    inv = {"<": ">", ">": "<"}[str(c[f"{p}_bound"].values)]
-                    cells.append(f"{inv} {sf / float(c[f'{p}_bound_over_d']):.2f}")
-                else:
-                    cells.append("n/a")
+            cells = [_ratio_cell(sf, c, p) for p in READ]
             rows.append(f"| {label} | {mu:g} | {int(r['seed'])} | {sf:.2f} | "
                         + " | ".join(cells) + " |")
+    return "\n".join(rows) + "\n"
+
+
+def _ratio_cell(x: float, c, p: str) -> str:
+    """x / S_c of reading ``p`` with the interval S_c's gives it, or what its bound says."""
+    v = float(c[f"{p}_over_d"])
+    if np.isfinite(v):
+        return (f"{x / v:.2f} [{x / float(c[f'{p}_hi_over_d']):.2f}, "
+                f"{x / float(c[f'{p}_lo_over_d']):.2f}]")
+    b = str(c[f"{p}_bound"].values)
+    if b:
+        return f"{ {'<': '>', '>': '<'}[b]} {x / float(c[f'{p}_bound_over_d']):.2f}"
+    return "n/a"
+
+
+def compression_table(comp: xr.Dataset, crit: xr.Dataset) -> str:
+    """The compression study's string spacings against S_c of each reading: which of its
+    columns are below S_c, as the study meant them to be."""
+    rows = ["| μ | S_i/d | strings' runs (stood) | " + " | ".join(
+        f"S_i / S_c {v}" for v in READ.values()) + " |", "|" + "---|" * (3 + len(READ))]
+    strings = comp.where(comp["rigid"] == 0, drop=True) if "rigid" in comp else comp
+    pairs = sorted({(float(m), float(b), float(x)) for m, b, x in zip(
+        strings["mu"].values, strings["B"].values, strings["S_i"].values, strict=True)})
+    for mu, B, S in pairs:
+        sel = (strings["mu"].values == mu) & (strings["S_i"].values == S)
+        stood = int(np.sum(strings["stood"].values[sel].astype(bool)))
+        c = crit.sel(mu=mu, B=B, method="nearest")
+        rows.append(f"| {mu:g} | {S:g} | {int(sel.sum())} ({stood}) | "
+                    + " | ".join(_ratio_cell(S, c, p) for p in READ) + " |")
     return "\n".join(rows) + "\n"
 
 
@@ -375,4 +394,9 @@ def from_files(root) -> str:
            for lab, f in STUDIES.items() if (root / f / "pedestal.nc").exists() and lab in crit]
     if ped:
         claims["The pedestal: final spacing against S_c (pedestal.nc)"] = pedestal_table(ped)
+    comp = root / "results" / "compression.nc"
+    main = crit.get("Default study (glass, B = 0.166 J)")
+    if comp.exists() and main is not None:
+        claims["The compression study: its spacings against S_c (compression.nc)"] = (
+            compression_table(xr.load_dataset(comp), main))
     return report(studies, rows["coverage"], rows["design_replay"], claims)

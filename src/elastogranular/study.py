@@ -194,7 +194,7 @@ def _sweep_rows(block: dict, keys: tuple[str, ...]) -> list[dict]:
 
 
 # Blocks whose lines can take seeds of their own (more_seeds): the refined, gathered ones.
-MORE_SEEDS = ("main", "beta_he_sweep", "rigid_rings")
+MORE_SEEDS = ("main", "beta_he_sweep", "rigid_rings", "pile")
 
 
 def _more_seeds_rows(block: dict, keys: tuple[str, ...], where: str) -> list[dict]:

@@ -780,6 +780,10 @@ properties:
               type: integer
               minimum: 0
             description: packing seeds
+          more_seeds:
+            $ref: '#/$defs/more_seeds'
+            description: 'seeds for some mu lines only (the lines the S_c comparison reads),
+              fixed from a pilot''s spread'
           scene:
             type: object
             default: {}
