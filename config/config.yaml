@@ -74,9 +74,13 @@ scenes:                    # side studies; each is its own target: snakemake --c
     seeds: [1, 2]          # [1]
     scene: {}
     numerics: {}
-  pile:                    # no loops: angle of repose vs mu (mu_r = mu_s): 10 runs
+  pile:                    # no loops: angle of repose vs mu (mu_r = mu_s): 16 runs
     mu: [0.1, 0.2, 0.3, 0.4, 0.55]   # [1]
-    seeds: [1, 2]          # [1]
+    seeds: [1, 2]          # [1] the pilot
+    more_seeds:            # the lines fit.measured_alpha compares (mu 0.1 heaps have no
+                           # flank): 5 seeds, fixed from the pilot's pooled spread
+                           # (python benchmarks/pile_seeds.py: for +-1 deg at 90 %)
+    - {mu: [0.3, 0.55], seeds: [3, 4, 5]}
     scene:
       R_mold: 0.06         # [m] a wider mold: 2.25x the grains, a heap with a longer flank
     numerics:
