@@ -362,7 +362,7 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
         coords={"mu": heights["mu"], "B": heights["B"], "seed": heights["seed"]},
     )
     ds = ds.assign(reading.variables(lines, mus, Bs, level, rc["keep"], seeds))
-    ds = ds.assign(measured_alpha(repose, mus, Bs, geo, phi_rlp, level))
+    ds = ds.assign(reading.measured_alpha(repose, mus, Bs, geo, phi_rlp, level))
     for k, v_ in rc.items():
         ds.attrs[f"reading_{k}"] = v_
     for k, units in (("d", "m"), ("R_mold", "m"), ("H_i", "m"), ("h", "m"), ("rho_g", "kg m-3"),
@@ -379,44 +379,6 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
         ds.attrs[k] = heights.attrs.get(k, "")
     ds.attrs.update({k: v for k, v in provenance.attrs().items() if k != "lammps_version"})
     return ds
-
-
-def measured_alpha(repose: xr.Dataset | None, mus, Bs, geo: dict, phi_rlp: float,
-                   level: float) -> dict:
-    """The measured angle of repose per mu (seed mean of repose.nc, with its t-interval
-    over seeds) and the theory at it; NaN where no pile of that mu was run."""
-    from scipy import stats
-
-    n = len(mus)
-    a, lo, hi, ns = (np.full(n, np.nan) for _ in range(4))
-    for i, mu in enumerate(mus):
-        if repose is None or not np.isclose(repose["mu"].values, mu).any():
-            continue
-        x = repose["repose_angle"].sel(mu=mu, method="nearest").values
-        x = x[np.isfinite(x)]
-        ns[i] = len(x)
-        if len(x):
-            a[i] = x.mean()
-        if len(x) > 1:
-            h = stats.t.ppf((1 + level) / 2, len(x) - 1) * x.std(ddof=1) / np.sqrt(len(x))
-            lo[i], hi[i] = a[i] - h, a[i] + h
-    th = theory.critical_spacing_at_alpha(np.radians(a)[:, None], np.asarray(Bs)[None, :],
-                                          geo["rho_g"], geo["g"], geo["H_i"], geo["R_mold"],
-                                          geo["h"], phi_rlp)
-    lev = f"{100 * level:g} %"
-    return {
-        "alpha_measured": ("mu", a, {"units": "degree", "long_name": "measured angle of "
-                                     "repose (seed mean of the piles, repose.nc)"}),
-        "alpha_measured_lo": ("mu", lo, {"units": "degree", "long_name": f"lower end of the "
-                                         f"{lev} t-interval of alpha_measured over seeds"}),
-        "alpha_measured_hi": ("mu", hi, {"units": "degree", "long_name": f"upper end of the "
-                                         f"{lev} t-interval of alpha_measured over seeds"}),
-        "alpha_measured_n_piles": ("mu", ns, {"units": "1", "long_name": "piles behind "
-                                              "alpha_measured"}),
-        "theory_S_c_at_alpha_measured_over_d": (("mu", "B"), th, {
-            "units": "1", "long_name": "theory S_c/d = max of branches at the measured angle "
-                                       "of repose"}),
-    }
 
 
 def write_netcdf(ds: xr.Dataset, path) -> None:

@@ -1,4 +1,5 @@
-"""How a line's runs are read into S_c: both criteria, the line's gamma, the censored MLE.
+"""How a line's runs are read into S_c: both criteria, the line's gamma, the censored MLE,
+and the measured angle of repose the theory is compared at.
 
 Per (mu, B) line: each seed's bracket by the escape criterion (kept fraction >= keep),
 then the line's gamma by the paper's rule from its plateau (criteria.line_gamma, placed by
@@ -11,8 +12,9 @@ variables. Pure.
 from __future__ import annotations
 
 import numpy as np
+from scipy import stats
 
-from . import criteria, refine, switch_mle
+from . import criteria, refine, switch_mle, theory
 
 # the three readings of a line, as variable-name prefixes of critical_spacing.nc
 READINGS = {
@@ -162,3 +164,39 @@ def variables(lines: dict, mus, Bs, level: float, keep: float, seeds=()) -> dict
                      f"columns the height criterion scores collapsed and the escape "
                      f"criterion standing, or the reverse: '{w}' (criteria.disagreement)")
     return out
+
+
+def measured_alpha(repose, mus, Bs, geo: dict, phi_rlp: float, level: float) -> dict:
+    """The measured angle of repose per mu (seed mean of ``repose``, the pile study's
+    repose.nc or None, with its t-interval over seeds) and the theory at it, as
+    critical_spacing.nc variables; NaN where no pile of that mu has a flank."""
+    n = len(mus)
+    a, lo, hi, ns = (np.full(n, np.nan) for _ in range(4))
+    for i, mu in enumerate(mus):
+        if repose is None or not np.isclose(repose["mu"].values, mu).any():
+            continue
+        x = repose["repose_angle"].sel(mu=mu, method="nearest").values
+        x = x[np.isfinite(x)]
+        ns[i] = len(x)
+        if len(x):
+            a[i] = x.mean()
+        if len(x) > 1:
+            h = stats.t.ppf((1 + level) / 2, len(x) - 1) * x.std(ddof=1) / np.sqrt(len(x))
+            lo[i], hi[i] = a[i] - h, a[i] + h
+    th = theory.critical_spacing_at_alpha(np.radians(a)[:, None], np.asarray(Bs)[None, :],
+                                          geo["rho_g"], geo["g"], geo["H_i"], geo["R_mold"],
+                                          geo["h"], phi_rlp)
+    lev = f"{100 * level:g} %"
+    return {
+        "alpha_measured": ("mu", a, {"units": "degree", "long_name": "measured angle of "
+                                     "repose (seed mean of the piles, repose.nc)"}),
+        "alpha_measured_lo": ("mu", lo, {"units": "degree", "long_name": f"lower end of the "
+                                         f"{lev} t-interval of alpha_measured over seeds"}),
+        "alpha_measured_hi": ("mu", hi, {"units": "degree", "long_name": f"upper end of the "
+                                         f"{lev} t-interval of alpha_measured over seeds"}),
+        "alpha_measured_n_piles": ("mu", ns, {"units": "1", "long_name": "piles behind "
+                                              "alpha_measured"}),
+        "theory_S_c_at_alpha_measured_over_d": (("mu", "B"), th, {
+            "units": "1", "long_name": "theory S_c/d = max of branches at the measured angle "
+                                       "of repose"}),
+    }
