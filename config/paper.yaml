@@ -196,6 +196,7 @@ scenes:                    # the paper's other scenes in the same regime
   pile:                    # angle of repose vs mu
     mu: [0.05, 0.15, 0.25, 0.35, 0.45, 0.55]   # [1]
     seeds: [1, 2]          # [1]
+    more_seeds: []         # (config.yaml's name the default study's lines)
     scene:
       R_mold: 0.06         # [m] a wider mold, as the default study's
     numerics:

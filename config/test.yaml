@@ -66,6 +66,7 @@ scenes:                    # tiny side studies (each its own target)
   pile:                    # (nested keys merge into config.yaml's: set them here)
     mu: [0.5]              # [1]
     seeds: [1]             # [1]
+    more_seeds: []         # (config.yaml's name its own lines)
     scene: {R_mold: 0.025} # [m]
     numerics: {lift_speed: 0.2}   # [m/s]
   ring_compression:
