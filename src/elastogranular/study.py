@@ -324,10 +324,12 @@ def _plan_all(cfg: dict, name: str) -> list[dict]:
         sweeps = _sweep_rows(block, keys)
     except params.ParameterError as exc:
         raise params.ParameterError(f"{name}: {exc}") from None
-    sweeps += _more_seeds_rows(block, keys, f"scenes.{name}")
     extra = {"round": 0} if _side_refined(cfg, name) else {}
+    # the block's own runs are checked first: a bad value is named before its more_seeds
     runs = [_run(cfg, name, s.scene, r, b, f"{s.prefix}runs/{b['preset']}", **extra)
             for r in sweeps]
+    runs += [_run(cfg, name, s.scene, r, b, f"{s.prefix}runs/{b['preset']}", **extra)
+             for r in _more_seeds_rows(block, keys, f"scenes.{name}")]
     if name == "compression" and block.get("rigid_S_i"):
         # rigid rings at the same (mu, seed): the same pours, so rings and strings pair
         rigid = _sweep_rows({**block, "S_i": block["rigid_S_i"]},
