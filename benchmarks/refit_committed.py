@@ -41,6 +41,11 @@ STUDIES = {
 }
 
 
+# the variables the reading adds (reading.variables, reading.measured_alpha)
+READING_VARS = ("S_c_mle", "S_c_escape", "gamma_", "n_disagree_", "alpha_measured",
+                "theory_S_c_at_alpha")
+
+
 def merged(files) -> dict:
     out: dict = {}
 
@@ -73,6 +78,8 @@ def refit(heights: str, cfg_files, repose: str | None) -> tuple[xr.Dataset, list
     changed = []
     if old is not None:
         for v in old.data_vars:
+            if v.startswith(READING_VARS):
+                continue  # the reading's own: they follow its inputs (repose.nc, say)
             a, b = old[v].values, new[v].values
             # least squares may differ in the last bit between BLAS builds
             same = (np.allclose(a, b, rtol=1e-12, atol=1e-12, equal_nan=True)
@@ -113,7 +120,8 @@ def main() -> int:
     for heights, (cfgs, repose) in STUDIES.items():
         new, changed = refit(heights, cfgs, repose)
         print(f"{heights}: {len(new.data_vars)} variables; "
-              + (f"CHANGED: {', '.join(changed)}" if changed else "old variables identical"))
+              + (f"CHANGED: {', '.join(changed)}" if changed
+                 else "the earlier estimates' variables identical"))
         bad += bool(changed)
         if not a.check:
             gather.write_netcdf(new, ROOT / heights.replace("heights.nc", "critical_spacing.nc"))

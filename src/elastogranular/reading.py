@@ -183,9 +183,11 @@ def measured_alpha(repose, mus, Bs, geo: dict, phi_rlp: float, level: float) -> 
         if len(x) > 1:
             h = stats.t.ppf((1 + level) / 2, len(x) - 1) * x.std(ddof=1) / np.sqrt(len(x))
             lo[i], hi[i] = a[i] - h, a[i] + h
-    th = theory.critical_spacing_at_alpha(np.radians(a)[:, None], np.asarray(Bs)[None, :],
-                                          geo["rho_g"], geo["g"], geo["H_i"], geo["R_mold"],
-                                          geo["h"], phi_rlp)
+    def at(x):
+        return theory.critical_spacing_at_alpha(
+            np.radians(x)[:, None], np.asarray(Bs)[None, :], geo["rho_g"], geo["g"],
+            geo["H_i"], geo["R_mold"], geo["h"], phi_rlp)
+    th = at(a)
     lev = f"{100 * level:g} %"
     return {
         "alpha_measured": ("mu", a, {"units": "degree", "long_name": "measured angle of "
@@ -199,4 +201,9 @@ def measured_alpha(repose, mus, Bs, geo: dict, phi_rlp: float, level: float) -> 
         "theory_S_c_at_alpha_measured_over_d": (("mu", "B"), th, {
             "units": "1", "long_name": "theory S_c/d = max of branches at the measured angle "
                                        "of repose"}),
+        # the theory rises with alpha: its values at the interval's ends bound it
+        "theory_S_c_at_alpha_measured_lo_over_d": (("mu", "B"), at(lo), {
+            "units": "1", "long_name": "the theory at alpha_measured_lo"}),
+        "theory_S_c_at_alpha_measured_hi_over_d": (("mu", "B"), at(hi), {
+            "units": "1", "long_name": "the theory at alpha_measured_hi"}),
     }

@@ -92,7 +92,8 @@ def line_table(crit: xr.Dataset, heights: xr.Dataset) -> str:
     """Every (mu, B) line of one study, read every way."""
     rows = ["| μ | B (J) | arctan μ (°) | measured α (°) | γ [90 %] (plateau) | S_c/d by "
             "height at γ | by escape | by height at fixed γ | earlier transition | theory at "
-            "arctan μ | theory at measured α | disagree: settled / lost cap / bulged | seeds "
+            "arctan μ | theory at measured α [at its interval] "
+            "| disagree: settled / lost cap / bulged | seeds "
             "(censored, height) |", "|" + "---|" * 13]
     for mu in crit["mu"].values:
         for B in crit["B"].values:
@@ -102,12 +103,17 @@ def line_table(crit: xr.Dataset, heights: xr.Dataset) -> str:
                 continue
             th_m = (float(c["theory_S_c_at_alpha_measured_over_d"])
                     if "theory_S_c_at_alpha_measured_over_d" in c else np.nan)
+            th_lo, th_hi = (float(c[f"theory_S_c_at_alpha_measured_{e}_over_d"])
+                            if f"theory_S_c_at_alpha_measured_{e}_over_d" in c else np.nan
+                            for e in ("lo", "hi"))
+            th_cell = (f"{th_m:.2f} [{th_lo:.2f}, {th_hi:.2f}]" if np.isfinite(th_lo)
+                       else f"{th_m:.2f}" if np.isfinite(th_m) else "–")
             rows.append(
                 f"| {mu:g} | {B:.3g} | {float(c['alpha']):.1f} | {_alpha(c)} | {_gamma(c)} | "
                 f"{_cell(c, 'S_c_mle')} | {_cell(c, 'S_c_escape')} | "
                 f"{_cell(c, 'S_c_mle_fixed_gamma')} | {_old(c)} | "
                 f"{float(c['theory_S_c_over_d']):.2f} | "
-                f"{f'{th_m:.2f}' if np.isfinite(th_m) else '–'} | "
+                f"{th_cell} | "
                 f"{int(c['n_disagree_settled'])} / {int(c['n_disagree_lost_cap'])} / "
                 f"{int(c['n_disagree_bulged'])} | {n} ({int(c['S_c_mle_n_censored'])}) |")
     return "\n".join(rows) + "\n"

@@ -66,7 +66,8 @@ def draw(fig, ax, s, datasets) -> None:
         fig.colorbar(sm, ax=ax, label=r"$B/\rho$ (J m$^3$ kg$^{-1}$)")
     any_measured = any("alpha_measured" in c and np.isfinite(c["alpha_measured"].values).any()
                        for c in datasets)
-    ax.set_xlabel(r"$\alpha$, measured angle of repose (degrees)" if any_measured
+    ax.set_xlabel(r"$\alpha$: measured angle of repose, else $\arctan\mu$ (degrees)"
+                  if any_measured
                   else r"$\alpha = \arctan\mu$ (degrees)")
     ax.set_ylabel("$S_c/d$")
     ax.set_ylim(bottom=0)
