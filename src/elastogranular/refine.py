@@ -15,6 +15,11 @@ gets its midpoint; a chain ends (with its reason) once converged, censored, out 
 rounds, or when one of its runs failed (the run's status is named). Every round halves
 each open bracket, so a chain ends after at most log2(width/tolerance) rounds.
 
+With a ``staircase`` (refine.design: staircase), only each line's pilot seeds bisect
+from the start grid; once they have all ended, the line's other seeds start at the
+pilot's censored-MLE S_c (``pilot_estimate``) and step out and bisect to the step
+(``stair``), each chain counting its own runs against ``max_steps``.
+
 ``transition`` is the ensemble estimate: S_c as the mean over seeds of each seed's
 crossing, the crossing of a seed drawn uniformly inside its bracket; its interval is a
 seed bootstrap (seeds resampled with replacement, each crossing redrawn in its bracket),
@@ -155,14 +160,14 @@ def pilot_keys(staircase: dict | None) -> set:
             for sd in sorted(seeds)[:k]}
 
 
-def pilot_estimate(chains: list[dict], gamma_level: float = 0.9) -> float:
+def pilot_estimate(chains: list[dict], level: float = 0.9) -> float:
     """Where a line's stair chains start: the pilot's censored-MLE S_c, or the bound where
     it only bounds it; NaN where the pilot bounds nothing."""
     from . import switch_mle
 
     lo = np.array([c["lo"] for c in chains], float)
     hi = np.array([c["hi"] for c in chains], float)
-    r = switch_mle.fit(lo, hi, gamma_level)
+    r = switch_mle.fit(lo, hi, level)
     return r["S_c"] if np.isfinite(r["S_c"]) else r["bound_value"]
 
 
