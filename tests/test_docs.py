@@ -5,8 +5,6 @@ import re
 import subprocess
 from pathlib import Path
 
-import pytest
-
 ROOT = Path(__file__).resolve().parents[1]
 # files a user's own run writes, named as outputs rather than cited as results
 OUTPUTS = {"record.nc": "every run's record", "report.html": "snakemake --report",
@@ -16,11 +14,9 @@ TOKEN = re.compile(r"`([\w./-]+\.(?:nc|png|json|gif))`")
 
 
 def _tracked() -> list[str]:
-    try:
-        out = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True,
-                             check=True).stdout
-    except (OSError, subprocess.CalledProcessError):
-        pytest.skip("not a git checkout")
+    # CI and the README's test command run in a clone: git knows what is committed
+    out = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True,
+                         check=True).stdout
     return out.split()
 
 
