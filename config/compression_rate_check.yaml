@@ -3,7 +3,7 @@
 # deterministic), in a results folder of its own. Its target is the collected dataset alone:
 #   snakemake --cores 2 --configfile config/compression_rate_check.yaml \
 #     -- results/compression_rate_check/compression.nc
-# against results/compression.nc at 0.01 m/s (README, "A standing column under load").
+# against results/compression.nc at 0.01 m/s (docs/compression.md).
 
 results_dir: results/compression_rate_check
 

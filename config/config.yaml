@@ -1,5 +1,5 @@
 # Default study: a real, small sweep (54 columns on 9 shared pours, then bisection of each
-# seed's standing/collapsed bracket), sized for one session on 2 cores (see README). Units:
+# seed's standing/collapsed bracket), sized for one session on 2 cores (see README.md). Units:
 # SI, except S_i in units of the grain diameter d. Every key is checked
 # against workflow/schemas/config.schema.yaml (ranges and defaults live there and in
 # src/elastogranular/params.py).
@@ -131,7 +131,7 @@ accuracy_cost:             # what S_c's accuracy costs (target: accuracy_cost): 
   refine:                  # per chain: its bracket width [d] and rounds after its first runs
     tolerance: 0.25        # (the base's from its start grid; every other variant's from
     max_rounds: 4          # the base's bracket, which it may first have to step out of).
-    max_rounds_started: 3  # 0.25 d: the brackets ~8 core-hours buy (see README); a finer
+    max_rounds_started: 3  # 0.25 d: the brackets ~8 core-hours buy (docs/numerics_and_cost.md); a finer
                            # tolerance refines every chain further on the next run
   min_S_i: 0.35            # a chain stepping down stops here [d] (below: ~50+ loops a column)
   base: standard           # the preset under test: its chains bisect from the start grids;

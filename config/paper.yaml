@@ -3,17 +3,17 @@
 # bending branch of the theory to the friction branch. Units: SI, except S_i in units of d.
 #   snakemake --cores 2 --configfile config/paper.yaml                  the authors' regime
 #   snakemake --cores 2 beta_he_sweep --configfile config/paper.yaml    + the sweep and map
-# Cost (README, "The paper's regime"; benchmarks/paper_cost.py): at most about 34
+# Cost (docs/paper_study.md; benchmarks/paper_cost.py): at most about 34
 # core-hours, 17 h on 2 cores with the more_seeds below, measured per column and
 # extrapolated; a cluster profile is in workflow/profiles/slurm. It also runs in passes of
 # about a session each: every file in config/passes/ runs a part of it (one mu line, three
 # lines of the sweep or the rigid rings, or the seeds more_seeds adds),
-# config/paper_passes.yaml merges those run (README, "The authors' regime in passes").
+# config/paper_passes.yaml merges those run (docs/paper_study.md, "The authors' regime in passes").
 # Snakemake deep-merges this file over config/config.yaml, so every block the default
 # config switches on is set here too.
 
 results_dir: results/paper # output folder
-preset: standard           # the numerics the accuracy study kept (README, What accuracy costs)
+preset: standard           # the numerics the accuracy study kept (docs/numerics_and_cost.md)
 
 grid:                      # the authors' regime: 70 kg/m3 grains, 1/beta_he = 50
   mu: [0.05, 0.15, 0.25, 0.35, 0.45, 0.55]   # [1] on the authors' 0.05-0.55 sweep: alpha
@@ -63,7 +63,7 @@ numerics:                  # the preset's, and two knobs for the light grains:
   ke_rest: 2.8e-8          # [J] at rest at the glass runs' mean speed: the default 1e-6 J
                            # x 70/2500 (1e-6 J is 0.19 m/s for these grains, 0.032 m/s for
                            # glass: their settles stopped while the columns still fell;
-                           # README, "The rest criterion")
+                           # docs/paper_study.md, "The rest criterion")
   max_overlap: 3.0e-4      # [d] grains no stiffer than the glass runs' under their own weight:
                            # E_g x 0.029 at 70 kg/m3 (dt 4.1e-6 s, not 7.0e-7 s: 5.9x fewer steps,
                            # benchmarks/paper_cost.py);

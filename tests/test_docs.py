@@ -1,4 +1,4 @@
-"""Every result file the README, results/README.md and docs/ cite exists in git, so each
+"""Every result file README.md, results/README.md and docs/ cite exists in git, so each
 quoted number can be checked without a rerun."""
 
 import re

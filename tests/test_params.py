@@ -96,7 +96,7 @@ def test_cli_rejects_bad_parameter_before_lammps(tmp_path):
 
 
 def test_readme_parameter_table_is_current():
-    readme = (ROOT / "README.md").read_text()
+    readme = (ROOT / "docs" / "parameters.md").read_text()
     block = readme.split("<!-- parameter-table:start")[1].split("<!-- parameter-table:end")[0]
     assert cli.parameter_table() in block
 

@@ -257,11 +257,13 @@ def test_rerun_scope_figure_module_edit(study):
     assert jobs == {"figure_sim_vs_theory": 1}
 
 
-def test_accuracy_cost_study_runs_and_writes_the_readme_table(study):
+def test_accuracy_cost_study_runs_and_writes_its_docs_table(study):
     """The CI-sized accuracy-cost study runs for real: the base's chains bisect, every
     other variant starts from the base's brackets on the same pours; its table, generated
-    from accuracy_cost.nc, lands between the README's markers by the splice step."""
-    shutil.copy(ROOT / "README.md", study / "README.md")
+    from accuracy_cost.nc, lands between its page's markers by the splice step."""
+    (study / "docs").mkdir(exist_ok=True)
+    page = study / "docs" / "numerics_and_cost.md"
+    shutil.copy(ROOT / "docs" / "numerics_and_cost.md", page)
     args = ["accuracy_cost", "--configfile", "study.yaml", "config/accuracy_cost_test.yaml"]
     smk(study, "--cores", "2", *args)
     res = study / "results/accuracy_test"
@@ -289,9 +291,9 @@ def test_accuracy_cost_study_runs_and_writes_the_readme_table(study):
     assert len(records) == int(n.sum()) and len(pours) == 2  # one pour per seed, shared
     table = (res / "accuracy_cost_table.md").read_text()
     subprocess.run([sys.executable, "-m", "elastogranular.cli", "splice", "--table",
-                    str(res / "accuracy_cost_table.md"), "--readme", "README.md"],
+                    str(res / "accuracy_cost_table.md")],
                    cwd=study, check=True, capture_output=True)
-    readme = (study / "README.md").read_text()
+    readme = page.read_text()
     start = readme.index("<!-- accuracy-cost-table:start")
     assert table in readme[start:readme.index("<!-- accuracy-cost-table:end")]
     assert (res / "figures/accuracy_cost.png").stat().st_size > 5000

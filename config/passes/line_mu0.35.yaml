@@ -2,7 +2,7 @@
 # regime, all three seeds, refined as in paper.yaml (the same run ids as the full study's),
 # in a results folder of its own; 20-60 min on 2 cores here. Merged over paper.yaml:
 #   snakemake --cores 2 --configfile config/paper.yaml config/passes/line_mu0.35.yaml
-# config/paper_passes.yaml merges the passes (README, "The authors' regime in passes").
+# config/paper_passes.yaml merges the passes (docs/paper_study.md, "The authors' regime in passes").
 
 results_dir: results/paper/passes/line_mu0.35
 

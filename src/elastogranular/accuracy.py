@@ -608,7 +608,7 @@ def _signed(value, lo, hi, bound, bound_value) -> str:
 
 
 def table_markdown(ds) -> str:
-    """The README's tables: every variant's S_c and its difference from its reference per
+    """The tables of docs/numerics_and_cost.md: every variant's S_c and its difference from its reference per
     line; then the budget (seeds and core-hours to know S_c within each target)."""
     ref = ds.attrs["numerics_reference"]
     head = ("| variant | part | paired | line | S_c/d transition [90 %] | S_c/d Appendix A | "

@@ -17,7 +17,7 @@
                                   --out accuracy_cost.nc
   elastogranular accuracy partial --config-json CFG --results DIR --out accuracy_cost.nc
   elastogranular accuracy table --data accuracy_cost.nc --out TABLE.md
-  elastogranular splice --table results/accuracy_cost_table.md --readme README.md
+  elastogranular splice --table results/accuracy_cost_table.md --into docs/numerics_and_cost.md
   elastogranular schema           (JSON schema of scene/numerics, from params.py)
 
 S_i is in units of the grain diameter d everywhere (CLI, config, records, heights.nc).
@@ -372,9 +372,9 @@ def cmd_splice(a) -> int:
     """Put a generated table between a markdown file's markers (a step the user runs)."""
     from . import accuracy
 
-    path = Path(a.readme)
+    path = Path(a.into)
     path.write_text(accuracy.splice(path.read_text(), Path(a.table).read_text(), a.mark))
-    print(f"spliced {a.table} into {a.readme} between its {a.mark} markers")
+    print(f"spliced {a.table} into {a.into} between its {a.mark} markers")
     return 0
 
 
@@ -388,7 +388,7 @@ def cmd_schema(a) -> int:
 
 
 def parameter_table() -> str:
-    """Markdown table of every run parameter (the README embeds it; a test keeps it current)."""
+    """Markdown table of every run parameter (docs/parameters.md embeds it; a test keeps it current)."""
     rows = ["| key | default | allowed | units | meaning | default's source |",
             "|---|---|---|---|---|---|"]
     for block, table in (("physics", params.PHYSICS), ("numerics", params.NUMERICS)):
@@ -508,7 +508,7 @@ def parser() -> argparse.ArgumentParser:
     rr.add_argument("--root", default=".", help="the repository root (results/ below it)")
     rr.add_argument("--out", default="docs/s_c_reading.md")
     rr.set_defaults(func=cmd_reading_report)
-    tb = sub.add_parser("table", help="critical_spacing.nc -> the README's S_c table (markdown)")
+    tb = sub.add_parser("table", help="critical_spacing.nc -> the S_c table of docs/critical_spacing.md (markdown)")
     tb.add_argument("--critical", required=True, nargs="+")
     tb.add_argument("--heights", required=True, nargs="+")
     tb.add_argument("--map", action="store_true", help="the S_c map table over (mu, B, "
@@ -516,8 +516,8 @@ def parser() -> argparse.ArgumentParser:
                     "with more than one --critical)")
     tb.add_argument("--out", required=True)
     tb.set_defaults(func=cmd_table)
-    ct = sub.add_parser("compression-table", help="compression.nc -> the README's "
-                        "compression table (markdown)")
+    ct = sub.add_parser("compression-table", help="compression.nc -> the "
+                        "compression table of docs/compression.md (markdown)")
     ct.add_argument("--data", required=True, help="compression.nc")
     ct.add_argument("--critical", required=True, help="the main study's critical_spacing.nc")
     ct.add_argument("--out", required=True)
@@ -568,9 +568,10 @@ def parser() -> argparse.ArgumentParser:
     ac.add_argument("--out", required=True)
     ac.set_defaults(func=cmd_accuracy)
     sp = sub.add_parser("splice", help="put a generated table between a markdown file's "
-                        "markers (README.md's accuracy-cost-table)")
+                        "markers (docs/numerics_and_cost.md's accuracy-cost-table)")
     sp.add_argument("--table", required=True, help="e.g. results/accuracy_cost_table.md")
-    sp.add_argument("--readme", default="README.md")
+    sp.add_argument("--into", "--readme", dest="into", default="docs/numerics_and_cost.md",
+                    help="the markdown file holding the markers")
     sp.add_argument("--mark", default="accuracy-cost-table")
     sp.set_defaults(func=cmd_splice)
     pt = sub.add_parser("params", help="print the parameter table (markdown)")

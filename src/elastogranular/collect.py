@@ -356,7 +356,7 @@ def compression(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
 
 
 def compression_table(ds: xr.Dataset, critical: xr.Dataset) -> str:
-    """The README's compression table (markdown): per run, by mu, spacing and loops, the
+    """The compression table of docs/compression.md (markdown): per run, by mu, spacing and loops, the
     column's H_f/H_i before the plate came ('collapsed' below gamma: the plate then pressed
     a partly fallen column), the peak plate stress ('>=' where only a bound), the strain
     there, the failure mode, grains escaped, the largest bond tension and the CPU time."""

@@ -413,7 +413,7 @@ def _row(c: xr.Dataset, h: xr.Dataset) -> dict:
 
 
 def critical_table(crit: xr.Dataset, heights: xr.Dataset) -> str:
-    """critical_spacing.nc as a markdown table (the README's): per (mu, B) both estimates
+    """critical_spacing.nc as a markdown table (docs/critical_spacing.md's): per (mu, B) both estimates
     with their intervals or bounds, the theory and its branch, and the runs behind them."""
     lev = f"{100 * float(crit.attrs.get('level', 0.9)):g} %"
     rows = [f"| μ | α (°) | transition S_c/d [{lev}] | half-width | seeds bracketed "

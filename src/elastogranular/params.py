@@ -122,7 +122,7 @@ def _authors(key: str) -> str:
 
 
 # Where every physical default comes from: the paper, the authors' public simulation input,
-# or a choice of this project (with its reason). The README's parameter table shows it.
+# or a choice of this project (with its reason). docs/parameters.md's table shows it.
 SOURCE: dict[str, str] = {
     "mu": "choice: inside the paper's simulated range mu_s = 0.1-0.55 (a sweep key)",
     "B": "choice: E_l pi h^3/64 (the paper's B) at this table's E_l and h (a sweep key)",

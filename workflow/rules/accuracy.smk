@@ -2,8 +2,8 @@
 # (mu, B) lines, refined chain by chain (refine.smk) on shared pours, scored against a
 # numerics and a protocol reference into an error budget. Its runs are planned by
 # elastogranular.study / accuracy (folders accuracy_cost/<variant>/<run id>) and simulated
-# by the one simulate rule. The README's table is spliced by a separate step:
-# elastogranular splice (see README).
+# by the one simulate rule. docs/numerics_and_cost.md's table is spliced by a separate step:
+# elastogranular splice (see docs/README.md).
 
 if "accuracy_cost" in PLAN:
 

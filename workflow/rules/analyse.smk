@@ -134,7 +134,7 @@ for _study in STUDIES:
 
 
 # The main study's S_c table (markdown; `elastogranular splice --mark critical-spacing-table`
-# puts it into the README).
+# puts it into docs/critical_spacing.md).
 rule critical_spacing_table:
     input:
         critical=f"{RESULTS}/critical_spacing.nc",
@@ -184,7 +184,7 @@ if "beta_he_sweep" in STUDIES:
             "--heights {input.heights} --out {output} > {log} 2>&1"
 
 
-# The compression study's per-run table beside S_i / S_c (markdown; spliced into the README
+# The compression study's per-run table beside S_i / S_c (markdown; spliced into docs/compression.md
 # by `elastogranular splice --mark compression-table`).
 if "compression" in STUDIES:
 
