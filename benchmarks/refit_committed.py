@@ -8,7 +8,7 @@ over it) by gather.fit_all, exactly as the fit rule runs it, and the main studie
 their pile's repose.nc where it is committed. Every variable the old file had must come
 back identical, to 1e-12 (the transition and Appendix-A estimates: same code, same
 bootstrap draw, its n_boot read from the old file); the reading's variables are new. Writes
-the files in place, and redraws the committed figures that read S_c.
+the files in place, and redraws every committed figure made from committed files.
 
     python benchmarks/refit_committed.py [--check]   # --check: compare only, write nothing
 """
@@ -89,19 +89,19 @@ def refit(heights: str, cfg_files, repose: str | None) -> tuple[xr.Dataset, list
     return new, changed
 
 
-# the figures that read S_c, re-drawn from the refitted files (results dir -> its configs)
+# the committed figures drawn from committed files (not from runs), re-drawn from the
+# refitted files (results dir -> its configs)
 FIGURE_DIRS = {"results": ("config/config.yaml",),
                "results/paper": ("config/config.yaml", "config/paper.yaml")}
-S_C_FIGURES = ("critical_vs_alpha", "sim_vs_theory", "s_c_map", "s_c_map_theory")
 
 
 def redraw(results: str, cfg_files) -> list[str]:
-    """Re-render the committed S_c figures of a results folder from its files."""
+    """Re-render every committed figure of a results folder that its files make."""
     from elastogranular import figures, study
 
     fig_cfg = merged(cfg_files)["figures"]
     done = []
-    for name in S_C_FIGURES:
+    for name in study.FIGURE_INPUTS:
         out = ROOT / results / "figures" / name
         inputs = {k: ROOT / results / f for k, f in study.FIGURE_INPUTS[name].items()}
         if not out.with_suffix(".png").exists() or not all(f.exists() for f in inputs.values()):

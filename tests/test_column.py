@@ -24,6 +24,7 @@ def standing(tmp_path_factory):
                                          progress=lambda s: None))
 
 
+@pytest.mark.smoke
 def test_dense_loops_stand(standing):
     assert standing.attrs["status"] == "ok"
     assert float(standing["H_f_over_H_i"]) >= 0.9
@@ -31,6 +32,7 @@ def test_dense_loops_stand(standing):
     assert float(standing["max_bond_strain"]) < 0.05
 
 
+@pytest.mark.smoke
 def test_sparse_loops_collapse(tmp_path, small):
     ds = run(tmp_path, "collapse", **small, mu=0.5, S_i=4.0, seed=1)
     assert ds.attrs["status"] == "ok"
@@ -57,12 +59,14 @@ def test_same_seed_same_result_and_record_round_trip(tmp_path, small, standing):
     assert "drop_impact" not in effects
 
 
+@pytest.mark.smoke
 def test_loop_beads_do_not_spin(standing):
     """Beads are integrated without rotation (no ball bearings), by decision."""
     assert standing.attrs["beads_spin"] == 0
     assert float(standing["max_bead_omega"]) == 0.0
 
 
+@pytest.mark.smoke
 def test_blown_up_run_is_marked_failed_not_complete(tmp_path, small):
     ds = run(tmp_path, "boom", **small, mu=0.5, S_i=1.0, seed=1, dt=2e-4, dt_override=True,
              shared_pour=False)  # inline: this run's own monitors stop it
@@ -72,6 +76,7 @@ def test_blown_up_run_is_marked_failed_not_complete(tmp_path, small):
     assert ds.attrs["dt_override"] == 1
 
 
+@pytest.mark.smoke
 def test_cli_run_prints_result_and_progress(tmp_path):
     out = tmp_path / "cli"
     proc = subprocess.run([sys.executable, "-m", "elastogranular.cli", "run", "--mu", "0.5",

@@ -11,6 +11,7 @@ pytestmark = pytest.mark.lammps
 PAPER_LOOPS = {"bead_spacing": 1.0, "bond_stiffness_scale": 1.0, "bead_mass_scale": 1.0}
 
 
+@pytest.mark.smoke
 def test_restitution_matches_configured_e(tmp_path):
     """coeff_restitution damping gives e for a Hertz impact, at the reference dt."""
     p = config.resolve({"preset": "reference"}, {"e_g": 0.35})
@@ -22,6 +23,7 @@ def test_restitution_matches_configured_e(tmp_path):
     assert probes.restitution(q, 1.0, dt, tmp_path / "e08") == pytest.approx(0.8, rel=0.03)
 
 
+@pytest.mark.smoke
 def test_hertz_force_overlap_law(tmp_path):
     p = params.validate({})
     for delta in (1e-7, 1e-6, 1e-5):
@@ -33,6 +35,7 @@ def test_hertz_force_overlap_law(tmp_path):
         0.01 * probes.hertz_force(p, 1e-5, tmp_path), rel=1e-6)
 
 
+@pytest.mark.smoke
 def test_grains_move_alike_when_their_modulus_scales_with_their_density(tmp_path):
     """max_overlap's premise (config/paper.yaml): with E_g scaled like rho_g, every force
     on a grain (gravity, Hertz, damping at fixed e, friction, the rolling spring) scales
@@ -74,6 +77,7 @@ def ring(tmp_path, name, **kw):
     return collect.ring(path)
 
 
+@pytest.mark.smoke
 @pytest.mark.parametrize("bead_spacing", [1.0, 2.0])
 def test_ring_bending_rigidity_is_B_times_h(tmp_path, bead_spacing):
     """Smallest load (F l^2/EI = 1): the bead chain's EI equals B*h within 2 %."""
@@ -85,6 +89,7 @@ def test_ring_bending_rigidity_is_B_times_h(tmp_path, bead_spacing):
     assert EI_measured == pytest.approx(0.166 * params.defaults()["h"], rel=0.02)
 
 
+@pytest.mark.smoke
 def test_ring_response_scales_with_B(tmp_path):
     """Doubling B halves the compliance Delta/F: the angle term, not stretching, bends."""
     c = []
@@ -94,6 +99,7 @@ def test_ring_response_scales_with_B(tmp_path):
     assert c[0] / c[1] == pytest.approx(2.0, rel=0.03)
 
 
+@pytest.mark.smoke
 def test_ring_compression_follows_elastica_small_to_large_deflection(tmp_path):
     """The standard loops (beads at 2h, EA/10, 15x mass) within 3 % of the elastica
     from F l^2/EI = 1 to 250, where the linear theory is 40 % off."""
@@ -107,6 +113,7 @@ def test_ring_compression_follows_elastica_small_to_large_deflection(tmp_path):
     assert float(ds.Delta_over_l.max()) > 0.2
 
 
+@pytest.mark.smoke
 def test_lammps_python_module_loads_without_environment_setup():
     from elastogranular import runner
 
@@ -119,6 +126,7 @@ def test_lammps_python_module_loads_without_environment_setup():
         lmp.close()
 
 
+@pytest.mark.smoke
 def test_rolling_spring_critical_step_is_its_period_over_pi(tmp_path):
     """The rolling spring's critical step (timestep.py) is LAMMPS's: just below it the
     counter-spun pair only oscillates; just above, it grows to the cap and chatters."""
@@ -142,6 +150,7 @@ def test_rolling_spring_stable_at_every_presets_dt(tmp_path, preset, rho_g):
     assert w.max() <= 1.0 + 1e-9
 
 
+@pytest.mark.smoke
 def test_rolling_cap_torque_kept_by_softened_spring(tmp_path):
     """A pair spun far past the cap decelerates at mu_r F_n R* / I, whatever the rolling
     stiffness: rolling_stiffness_scale changes only the elastic rolling before the cap."""
@@ -158,6 +167,7 @@ def test_rolling_cap_torque_kept_by_softened_spring(tmp_path):
     assert decel[0.1] == pytest.approx(expect, rel=0.02)
 
 
+@pytest.mark.smoke
 @pytest.mark.parametrize("preset", ["reference", "standard", "fast"])
 def test_loops_weigh_what_the_string_weighs(tmp_path, preset):
     """Scaled bead inertia does not scale the loops' weight: gravity on one loop equals
@@ -169,7 +179,8 @@ def test_loops_weigh_what_the_string_weighs(tmp_path, preset):
 
 
 @pytest.mark.parametrize("mode", ["press", "drag"])
-@pytest.mark.parametrize("preset", ["reference", "standard", "fast"])
+@pytest.mark.parametrize("preset", ["reference", pytest.param("standard", marks=pytest.mark.smoke),
+                                    "fast"])
 def test_loops_do_not_pass_through_each_other(tmp_path, preset, mode):
     """Two loops pressed together with 1 N (about the weight of the grains one loop
     holds at S_i = d, 200x a loop's weight), and dragged across each other, stay stacked

@@ -11,19 +11,11 @@ import numpy as np
 import pytest
 import xarray as xr
 import yaml
+from tiny_study import make_workdir, reuse_or_run, smk
 
 ROOT = Path(__file__).resolve().parents[1]
-SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 
 pytestmark = pytest.mark.workflow
-
-
-def smk(workdir: Path, *args, check=True):
-    cmd = SNAKEMAKE + ["-s", str(ROOT / "Snakefile"), *args]
-    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=workdir)
-    if check and proc.returncode != 0:
-        raise AssertionError(f"snakemake failed:\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
-    return proc
 
 
 def job_counts(proc) -> dict[str, int]:
@@ -41,15 +33,6 @@ def job_counts(proc) -> dict[str, int]:
     out.pop("total", None)
     out.pop("all", None)
     return out
-
-
-def make_workdir(tmp: Path, edit=None) -> Path:
-    shutil.copytree(ROOT / "config", tmp / "config")
-    cfg = yaml.safe_load((tmp / "config/test.yaml").read_text())
-    if edit:
-        edit(cfg)
-    (tmp / "study.yaml").write_text(yaml.safe_dump(cfg))
-    return tmp
 
 
 def edit_config(workdir: Path, edit) -> None:
@@ -70,9 +53,7 @@ def dry_run_with(workdir: Path, edit) -> dict[str, int]:
 
 @pytest.fixture(scope="module")
 def study(tmp_path_factory):
-    wd = make_workdir(tmp_path_factory.mktemp("study"))
-    smk(wd, "--cores", "2", "--configfile", "study.yaml")
-    return wd
+    return reuse_or_run(tmp_path_factory.mktemp("tiny"))
 
 
 def test_tiny_study_outputs(study):
@@ -88,9 +69,19 @@ def test_tiny_study_outputs(study):
     assert (h["round"].sel(S_i=[1.0, 1.5, 2.0, 3.0]) == 0).all() and int(h["round"].max()) >= 1
     assert all(e for e in h["chain_end"].values.ravel())  # every chain says how it ended
     assert float(h["H_f_over_H_i"].min()) < 0.9  # the sparsest loops lose grains
-    assert h["H_f"].attrs["units"] == "m" and h["S_i"].attrs["units"] == "d"
+    # S_i in units of d, stored dimensionless (UDUNITS would read "d" as days), and in m
+    assert h["H_f"].attrs["units"] == "m" and h["S_i"].attrs["units"] == "1"
+    assert "grain diameter" in h["S_i"].attrs["long_name"] and h["S_i_m"].attrs["units"] == "m"
     for key in ("config_hash", "package_version", "lammps_version", "geometry_d"):
         assert key in h.attrs
+    assert h.attrs["geometry_d_units"] == "m" and h.attrs["geometry_rho_g_units"] == "kg m-3"
+    # CF global attributes on every file the study writes, a run's record included
+    for path in (res / "heights.nc", res / "critical_spacing.nc",
+                 next(study.glob("results/test/runs/*/*/record.nc"))):
+        a = xr.open_dataset(path).attrs
+        assert a["Conventions"] == "CF-1.10" and "10.1039/D1SM00787D" in a["references"]
+        assert a["title"].startswith("elastogranular") and "LAMMPS" in a["source"]
+        assert "elastogranular" in a["history"]
     c = xr.open_dataset(res / "critical_spacing.nc")
     for var in ("S_c", "S_c_over_d", "S_c_over_d_sigma", "S_c_over_d_boot_lo", "slope",
                 "n_points", "theory_S_c_f_over_d", "theory_S_c_B_over_d", "beta_he",
@@ -442,6 +433,19 @@ def test_a_config_typo_names_the_key_without_the_schema(tmp_path):
         out = proc.stdout + proc.stderr
         assert proc.returncode != 0 and needle in out
         assert len(out.splitlines()) < 40  # not the schema
+
+
+def test_a_side_study_switched_off_with_null_is_not_planned(tmp_path):
+    wd = make_workdir(tmp_path / "off", lambda c: c["scenes"].update(pedestal=None))
+    proc = smk(wd, "--list-target-rules", "--configfile", "study.yaml")
+    rules = set(proc.stdout.split())
+    assert "pedestal" not in rules and {"rigid_rings", "pile", "scenes"} <= rules
+    # the pile off while the fit compares at its measured alpha: named, not silently dropped
+    wd = make_workdir(tmp_path / "pile", lambda c: (c["scenes"].update(pile=None),
+                                                    c["fit"].update(measured_alpha=True)))
+    proc = smk(wd, "-n", "--configfile", "study.yaml", check=False)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0 and "fit.measured_alpha" in out and "scenes.pile" in out
 
 
 def test_large_grid_commands_stay_far_below_the_argument_limit(tmp_path):

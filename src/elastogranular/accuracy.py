@@ -27,7 +27,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from . import params, presets, refine
+from . import cf, params, presets, refine
 
 PROTOCOL_KNOBS = ("lift_speed", "ke_rest", "t_settle_max", "settle_early_stop", "t_relax")
 # Numerics knobs that change the pour: variants moving them are compared as ensembles.
@@ -534,8 +534,9 @@ def score(cfg: dict, heights: dict, crit: dict, state: dict, n_boot: int = 400,
             "units": "h", "long_name": "core-hours for that many seeds"}),
     }, coords={
         "variant": ids, "line": lids, "seed": seeds,
-        "S_i": ("S_i", S_all, {"units": "d", "long_name": "initial loop spacing / d"}),
-        "target": ("target", list(TARGETS), {"units": "d", "long_name": "S_c error target"}),
+        "S_i": ("S_i", S_all, {"units": "1", "long_name": cf.S_I_LONG_NAME}),
+        "target": ("target", list(TARGETS), {"units": "1",
+                                             "long_name": "S_c error target / d"}),
         "mu": ("line", [ln["mu"] for ln in lns], {"units": "1", "long_name": "mu_s"}),
         "B": ("line", [ln["B"] for ln in lns], {"units": "J", "long_name": "bending B"}),
         "part": ("variant", [v["part"] for v in vs]),
@@ -608,8 +609,9 @@ def _signed(value, lo, hi, bound, bound_value) -> str:
 
 
 def table_markdown(ds) -> str:
-    """The tables of docs/numerics_and_cost.md: every variant's S_c and its difference from its reference per
-    line; then the budget (seeds and core-hours to know S_c within each target)."""
+    """The tables of docs/numerics_and_cost.md: every variant's S_c and its difference
+    from its reference per line; then the budget (seeds and core-hours to know S_c within
+    each target)."""
     ref = ds.attrs["numerics_reference"]
     head = ("| variant | part | paired | line | S_c/d transition [90 %] | S_c/d Appendix A | "
             "ΔS_c/d vs its reference [90 %] | ΔS_c/d vs the base [90 %] | "

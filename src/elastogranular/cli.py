@@ -388,7 +388,8 @@ def cmd_schema(a) -> int:
 
 
 def parameter_table() -> str:
-    """Markdown table of every run parameter (docs/parameters.md embeds it; a test keeps it current)."""
+    """Markdown table of every run parameter (docs/parameters.md embeds it; a test keeps
+    it current)."""
     rows = ["| key | default | allowed | units | meaning | default's source |",
             "|---|---|---|---|---|---|"]
     for block, table in (("physics", params.PHYSICS), ("numerics", params.NUMERICS)):
@@ -508,7 +509,8 @@ def parser() -> argparse.ArgumentParser:
     rr.add_argument("--root", default=".", help="the repository root (results/ below it)")
     rr.add_argument("--out", default="docs/s_c_reading.md")
     rr.set_defaults(func=cmd_reading_report)
-    tb = sub.add_parser("table", help="critical_spacing.nc -> the S_c table of docs/critical_spacing.md (markdown)")
+    tb = sub.add_parser("table", help="critical_spacing.nc -> the S_c table of "
+                        "docs/critical_spacing.md (markdown)")
     tb.add_argument("--critical", required=True, nargs="+")
     tb.add_argument("--heights", required=True, nargs="+")
     tb.add_argument("--map", action="store_true", help="the S_c map table over (mu, B, "

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from . import __version__, provenance, record, ring_theory, study, theory
+from . import __version__, cf, provenance, record, ring_theory, study, theory
 from .scene import BEAD
 
 
@@ -145,8 +145,8 @@ def pedestal(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
     out = xr.Dataset(
         {"mu": ("run", [float(r["mu"]) for r in rows], {"units": "1", "long_name": "mu_s"}),
          "B": ("run", [float(r["B"]) for r in rows], {"units": "J", "long_name": "loop B"}),
-         "S_i": ("run", [float(r["S_i"]) for r in rows], {"units": "d",
-                                                          "long_name": "initial spacing / d"}),
+         "S_i": ("run", [float(r["S_i"]) for r in rows], {"units": "1",
+                                                          "long_name": cf.S_I_LONG_NAME}),
          "seed": ("run", [int(r["seed"]) for r in rows], {"units": "1", "long_name": "seed"}),
          "status": ("run", [str(ds.attrs["status"]) for ds in recs], {"long_name": "status"}),
          "spacing_mean_over_d": ("run", mean, {"units": "1", "long_name":
@@ -334,8 +334,7 @@ def compression(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
         {"mu": ("run", [r["mu"] for r in rows], {"units": "1", "long_name": "mu_s"}),
          "B": ("run", np.where(rigid, np.inf, [r["B"] for r in rows]),
                {"units": "J", "long_name": "loop B (inf: rigid rings)"}),
-         "S_i": ("run", [r["S_i"] for r in rows], {"units": "d",
-                                                    "long_name": "initial spacing / d"}),
+         "S_i": ("run", [r["S_i"] for r in rows], {"units": "1", "long_name": cf.S_I_LONG_NAME}),
          "seed": ("run", [r["seed"] for r in rows], {"units": "1", "long_name": "seed"}),
          "rigid": ("run", rigid.astype(int), {"units": "1", "long_name": "1: rigid rings"}),
          "plate_speed": ("run", [float(record.params_of(ds)["plate_speed"]) for ds in recs],
@@ -356,10 +355,11 @@ def compression(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
 
 
 def compression_table(ds: xr.Dataset, critical: xr.Dataset) -> str:
-    """The compression table of docs/compression.md (markdown): per run, by mu, spacing and loops, the
-    column's H_f/H_i before the plate came ('collapsed' below gamma: the plate then pressed
-    a partly fallen column), the peak plate stress ('>=' where only a bound), the strain
-    there, the failure mode, grains escaped, the largest bond tension and the CPU time."""
+    """The compression table of docs/compression.md (markdown): per run, by mu, spacing
+    and loops, the column's H_f/H_i before the plate came ('collapsed' below gamma: the
+    plate then pressed a partly fallen column), the peak plate stress ('>=' where only a
+    bound), the strain there, the failure mode, grains escaped, the largest bond tension
+    and the CPU time."""
     from .figures.compression_peak import spacing_over_s_c
 
     x = spacing_over_s_c(ds, critical)

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from . import __version__, fit, provenance, record, theory
+from . import __version__, cf, fit, params, provenance, record, theory
 
 # Per-run scalars carried into heights.nc (units and long names from the run record).
 VARS = {k: record.SCALARS[k] for k in (
@@ -75,8 +75,7 @@ def gather(record_paths: list[str | Path], cfg: dict | None = None,
         coords={
             "mu": ("mu", coords["mu"], {"units": "1", "long_name": "sliding friction mu_s"}),
             "B": ("B", coords["B"], {"units": "J", "long_name": "loop bending coefficient"}),
-            "S_i": ("S_i", coords["S_i"], {"units": "d",
-                                           "long_name": "initial loop spacing / grain diameter"}),
+            "S_i": ("S_i", coords["S_i"], {"units": "1", "long_name": cf.S_I_LONG_NAME}),
             "seed": ("seed", coords["seed"], {"units": "1", "long_name": "packing seed"}),
         },
     )
@@ -86,6 +85,8 @@ def gather(record_paths: list[str | Path], cfg: dict | None = None,
         out = out.assign_coords(S_i_m=("S_i", coords["S_i"] * geometry["d"],
                                        {"units": "m", "long_name": "initial loop spacing"}))
     out.attrs.update({f"geometry_{k}": v for k, v in geometry.items()})
+    # attributes cannot carry units: each geometry value names its own beside it
+    out.attrs.update({f"geometry_{k}_units": params.PHYSICS[k].units for k in geometry})
     out.attrs["package_version"] = __version__
     out.attrs.update(provenance.attrs())
     out.attrs["lammps_version"] = ",".join(sorted(v for v in lammps_versions if v))
@@ -134,9 +135,13 @@ def merge(passes: list[xr.Dataset], sources: list[str]) -> xr.Dataset:
     pass's provenance is kept in the ``passes`` attribute (JSON, with ``sources``)."""
     if not passes or len(passes) != len(sources):
         raise ValueError("merge: give one source name per pass, and at least one pass")
-    geo = {k: v for k, v in passes[0].attrs.items() if k.startswith("geometry_")}
+    def values(ds):  # the geometry's values (their units attributes came later)
+        return {k: v for k, v in ds.attrs.items()
+                if k.startswith("geometry_") and not k.endswith("_units")}
+
+    geo = values(passes[0])
     for ds, src in zip(passes[1:], sources[1:], strict=True):
-        other = {k: v for k, v in ds.attrs.items() if k.startswith("geometry_")}
+        other = values(ds)
         if other != geo:
             diff = sorted(k for k in geo.keys() | other.keys() if geo.get(k) != other.get(k))
             raise ValueError(f"merge: {src} is another study than {sources[0]}: "
@@ -413,8 +418,9 @@ def _row(c: xr.Dataset, h: xr.Dataset) -> dict:
 
 
 def critical_table(crit: xr.Dataset, heights: xr.Dataset) -> str:
-    """critical_spacing.nc as a markdown table (docs/critical_spacing.md's): per (mu, B) both estimates
-    with their intervals or bounds, the theory and its branch, and the runs behind them."""
+    """critical_spacing.nc as a markdown table (docs/critical_spacing.md's): per (mu, B)
+    both estimates with their intervals or bounds, the theory and its branch, and the runs
+    behind them."""
     lev = f"{100 * float(crit.attrs.get('level', 0.9)):g} %"
     rows = [f"| μ | α (°) | transition S_c/d [{lev}] | half-width | seeds bracketed "
             f"(non-monotone) | Appendix A S_c/d [{lev}] | in bracket | theory S_c/d (branch) "

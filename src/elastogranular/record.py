@@ -26,6 +26,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
+from . import cf
+
 SCALARS = {
     "H_i": ("m", "initial column height (settled fill, highest grain top on the footprint)"),
     "H_f": ("m", "final column height (highest grain top on the footprint)"),
@@ -189,7 +191,7 @@ def write(ds: xr.Dataset, path: str | os.PathLike) -> Path:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".partial")
-    ds.to_netcdf(tmp, engine="netcdf4")
+    cf.stamp(ds, path).to_netcdf(tmp, engine="netcdf4")
     os.replace(tmp, path)
     return path
 

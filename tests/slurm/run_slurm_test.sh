@@ -6,6 +6,7 @@
 # and slurmd by hand, stops every daemon it started by PID on exit.
 #
 #   bash tests/slurm/run_slurm_test.sh        (from the repository, venv active)
+#   LOCAL_STUDY=DIR bash tests/slurm/run_slurm_test.sh   (against a tiny study in DIR)
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 PY=${PYTHON:-python}
@@ -79,8 +80,15 @@ study() {  # $1: workdir; rest: extra snakemake args
   cp -r "$ROOT/config" "$wd/config"
   (cd "$wd" && "$PY" -m snakemake -s "$ROOT/Snakefile" --configfile config/test.yaml "$@")
 }
+# LOCAL_STUDY: a tiny study already run here (tests/tiny_study.py DIR), compared against
+# instead of running it again
 t0=$(date +%s)
-study "$TMP/local" --cores 2 -q > "$TMP/local.log" 2>&1
+if [ -n "${LOCAL_STUDY:-}" ]; then
+  LOCAL=$LOCAL_STUDY
+else
+  LOCAL=$TMP/local
+  study "$LOCAL" --cores 2 -q > "$TMP/local.log" 2>&1
+fi
 t1=$(date +%s)
 study "$TMP/slurm" --workflow-profile "$ROOT/workflow/profiles/slurm" > "$TMP/slurm.log" 2>&1 || {
   tail -50 "$TMP/slurm.log"; tail -20 "$TMP/slurmctld.log"; exit 1; }
@@ -89,7 +97,7 @@ t2=$(date +%s)
 n_ids=$(grep -cE "SLURM jobid [0-9]+" "$TMP/slurm.log" || true)
 echo "local study: $((t1 - t0)) s; SLURM study: $((t2 - t1)) s; SLURM job ids in log: $n_ids"
 [ "$n_ids" -ge 8 ] || { echo "FAIL: expected >= 8 SLURM submissions"; exit 1; }
-"$PY" - "$TMP/local/results/test/heights.nc" "$TMP/slurm/results/test/heights.nc" <<'PYCODE'
+"$PY" - "$LOCAL/results/test/heights.nc" "$TMP/slurm/results/test/heights.nc" <<'PYCODE'
 import sys
 import numpy as np
 import xarray as xr

@@ -33,6 +33,11 @@ try:
     PASSES = eg_study.passes(config, PLAN)
 except eg_params.ParameterError as exc:
     raise WorkflowError(str(exc)) from None
+if config["fit"].get("measured_alpha") and "pile" not in PLAN:
+    raise WorkflowError(
+        "fit.measured_alpha: true compares at the pile's measured angle of repose, "
+        "but scenes.pile is switched off: switch it on, or set fit.measured_alpha: false"
+    )
 RUNS = eg_study.runs_table(PLAN)  # run folder (below RESULTS) -> run
 STUDIES = list(PLAN)
 FIGURES = eg_study.study_figures(config, PLAN)

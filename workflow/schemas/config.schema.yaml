@@ -504,12 +504,8 @@ properties:
   scenes:
     type: object
     additionalProperties: false
-    description: side studies; each is its own target (snakemake --cores 2 <name>)
-    required:
-    - rigid_rings
-    - pedestal
-    - pile
-    - ring_compression
+    description: side studies; each is its own target (snakemake --cores 2 <name>); one set
+      to null in a --configfile is switched off
     properties:
       rigid_rings:
         type: object

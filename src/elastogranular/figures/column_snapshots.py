@@ -29,10 +29,16 @@ def render(out, style, records, renderer="auto"):
     use_ovito = renderer == "ovito" or (renderer == "auto" and snapshots.ovito_available())
     import matplotlib.pyplot as plt
 
-    panel_w = s["height_in"] * 2 * window[0] / (window[2] - window[1])
-    fig, axes = plt.subplots(1, len(recs), figsize=(panel_w * len(recs), s["height_in"] + 0.5),
-                             constrained_layout=True)
-    axes = np.atleast_1d(axes)
+    # at most 3 panels a row, two journal columns wide: the titles stay readable
+    ncols = min(3, len(recs))
+    nrows = -(-len(recs) // ncols)
+    panel_w = 2 * s["width_in"] / ncols
+    panel_h = panel_w * (window[2] - window[1]) / (2 * window[0]) + 0.45
+    fig, grid = plt.subplots(nrows, ncols, figsize=(2 * s["width_in"], panel_h * nrows + 0.3),
+                             constrained_layout=True, squeeze=False)
+    for ax in grid.ravel()[len(recs):]:
+        ax.axis("off")
+    axes = grid.ravel()[:len(recs)]
     used = "matplotlib"
     with tempfile.TemporaryDirectory() as tmp:
         for k, (ax, dump, rec) in enumerate(zip(axes, dumps, recs, strict=True)):
@@ -52,9 +58,9 @@ def render(out, style, records, renderer="auto"):
                     use_ovito = False
             if not use_ovito:
                 snapshots.render_matplotlib(dump, ax, window)
-            ax.set_title(f"$S_i$ = {float(rec.attrs['param_S_i']):g} d\n"
+            ax.set_title(f"$S_i$ = {float(rec.attrs['param_S_i']):g} d, "
                          f"$H_f/H_i$ = {float(rec['H_f_over_H_i']):.2f}",
-                         fontsize=s["font_size"] - 1)
+                         fontsize=s["font_size"])
     fig.suptitle(f"$\\mu$ = {float(recs[0].attrs['param_mu']):g}, B = "
                  f"{float(recs[0].attrs['param_B']):g} J, seed {int(recs[0].attrs['param_seed'])}"
                  f" (rendered with {used})", fontsize=s["font_size"])

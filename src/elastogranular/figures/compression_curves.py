@@ -20,7 +20,7 @@ def render(out, style, data, critical):
     mus = np.unique(ds["mu"].values)
     fig, axes = st.figure(s, ncols=len(mus))
     axes = np.atleast_1d(axes)
-    cmap = plt.get_cmap(s["cmap"])
+    cmap = st.colormap(s)
     finite = x[np.isfinite(x)]
     lo, hi = (finite.min(), finite.max()) if len(finite) else (0.0, 1.0)
     for ax, mu in zip(axes, mus, strict=True):

@@ -33,7 +33,7 @@ def draw(fig, ax, s, datasets) -> None:
     if single:
         lo, hi = lo / 3, hi * 3
     norm = LogNorm(vmin=lo, vmax=hi)
-    cmap = st.plt.get_cmap(s["cmap"])
+    cmap = st.colormap(s)
     mu_max = max(float(c["mu"].max()) for c in datasets)
     a_meas = [np.nanmax(c["alpha_measured"].values) for c in datasets
               if "alpha_measured" in c and np.isfinite(c["alpha_measured"].values).any()]

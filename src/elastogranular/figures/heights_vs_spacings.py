@@ -18,7 +18,7 @@ def render(out, style, heights=None, critical=None):
     nB = h.sizes["B"]
     fig, axes = st.figure(s, ncols=nB)
     axes = np.atleast_1d(axes)
-    cmap = st.plt.get_cmap(s["cmap"])
+    cmap = st.colormap(s)
     mus = h["mu"].values
     for j, ax in enumerate(axes):
         B = h["B"].values[j]

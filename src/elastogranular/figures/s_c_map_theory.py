@@ -18,7 +18,7 @@ def render(out, style, critical, sweep):
     data = [xr.load_dataset(critical), xr.load_dataset(sweep)]
     inv = np.concatenate([1 / np.ravel(c["beta_he"].values) for c in data])
     norm = LogNorm(vmin=inv.min() / 1.5, vmax=inv.max() * 1.5)
-    cmap = st.plt.get_cmap(s["cmap"])
+    cmap = st.colormap(s)
     top = 0.0
     labelled = set()
     for c in data:

@@ -19,6 +19,20 @@ def setup(style: dict) -> dict:
     return s
 
 
+# the colour map's light end (viridis' yellow) is unreadable on white: lines and markers
+# take the map's first 85 %
+CMAP_TOP = 0.85
+
+
+def colormap(s: dict):
+    """The style's colour map, without its lightest end (see CMAP_TOP)."""
+    import numpy as np
+    from matplotlib.colors import ListedColormap
+
+    base = plt.get_cmap(s["cmap"])
+    return ListedColormap(base(np.linspace(0.0, CMAP_TOP, 256)), name=f"{base.name}_trunc")
+
+
 def figure(s: dict, ncols: int = 1):
     return plt.subplots(1, ncols, figsize=(s["width_in"] * (1 if ncols == 1 else 1.0 * ncols / 1.4),
                                            s["height_in"]), constrained_layout=True)

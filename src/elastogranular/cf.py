@@ -1,0 +1,60 @@
+"""The CF global attributes every netCDF file of the study carries (CF-1.10, section 2.6).
+
+``record.write`` stamps them on each file it writes: ``Conventions``, ``title`` (by the
+file's name), ``source`` (this package and LAMMPS), ``references`` (the paper) and
+``history``, to which each writer appends one line, so a file derived from another keeps
+its parent's lines.
+"""
+
+from __future__ import annotations
+
+import sys
+from datetime import UTC, datetime
+from pathlib import Path
+
+import xarray as xr
+
+from . import __version__, provenance
+
+CONVENTIONS = "CF-1.10"
+# S_i is stored in units of d as a dimensionless number (UDUNITS reads "d" as days)
+S_I_LONG_NAME = "initial loop spacing in units of the grain diameter, S_i/d"
+REFERENCES = ("A. Guerra and D. P. Holmes, Emergence of structure in columns of grains and "
+              "elastic loops, Soft Matter 17, 7662-7669 (2021), doi:10.1039/D1SM00787D")
+TITLES = {
+    "record.nc": "elastogranular run record: one LAMMPS run's parameters, measurements, "
+                 "time series, provenance and health",
+    "heights.nc": "elastogranular column heights per (mu, B, S_i, seed)",
+    "critical_spacing.nc": "elastogranular critical loop spacing S_c per (mu, B), read "
+                           "every way, with the reduced-order theory",
+    "repose.nc": "elastogranular pile angles of repose per (mu, seed)",
+    "pedestal.nc": "elastogranular columns on a pedestal: final loop spacings",
+    "ring_compression.nc": "elastogranular one loop pinched by two point forces",
+    "loop_bending.nc": "elastogranular loop bending against the column's geometry",
+    "compression.nc": "elastogranular standing columns under a plate: stress-strain",
+    "accuracy_cost.nc": "elastogranular what S_c's accuracy costs: paired variants",
+}
+
+
+def title(path: str | Path) -> str:
+    name = Path(path).name
+    return TITLES.get(name, f"elastogranular dataset {name}")
+
+
+def stamp(ds: xr.Dataset, path: str | Path) -> xr.Dataset:
+    """``ds`` (a shallow copy) with the CF global attributes for a file at ``path``."""
+    out = ds.copy(deep=False)
+    out.attrs = dict(ds.attrs)
+    now = datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
+    cmd = " ".join([Path(sys.argv[0]).name, *sys.argv[1:]]) if sys.argv else ""
+    line = f"{now} elastogranular {__version__}: {cmd}".rstrip(": ")
+    earlier = str(ds.attrs.get("history", "")).strip()
+    out.attrs.update({
+        "Conventions": CONVENTIONS,
+        "title": title(path),
+        "source": f"elastogranular {__version__}, LAMMPS {provenance.lammps_version()} "
+                  "(pair_style granular, harmonic bonds, cosine angles)",
+        "references": REFERENCES,
+        "history": f"{earlier}\n{line}" if earlier else line,
+    })
+    return out
