@@ -28,6 +28,9 @@ def _err(capsys, argv) -> tuple[int, str]:
     (["run", "--out", "o", "--config", "/no/such.yaml"], "no such file: /no/such.yaml"),
     (["run", "--out", "o", "--config-json", "{bad"], "not valid JSON"),
     (["fit", "--heights", "/no/such.nc", "--out", "y"], "no such file"),
+    (["run", "--out", "o", "--state-point", "/no/state_point.json"], "no such file"),
+    (["run", "--out", "o", "--state-point", "sp.json", "--mu", "0.3"],
+     "--state-point holds the whole run: drop --mu"),
 ])
 def test_bad_input_gets_a_clear_error(capsys, argv, says):
     rc, err = _err(capsys, argv)
@@ -49,3 +52,10 @@ def test_version_and_help_defaults(capsys):
     with pytest.raises(SystemExit):
         cli.main(["fit", "--help"])
     assert "(default: 400)" in capsys.readouterr().out
+
+
+def test_a_state_point_without_its_keys_is_refused_before_any_run(capsys, tmp_path):
+    sp = tmp_path / "state_point.json"
+    sp.write_text(json.dumps({"scene": "column", "params": {}}))
+    rc, err = _err(capsys, ["run", "--out", str(tmp_path / "o"), "--state-point", str(sp)])
+    assert rc == 2 and "no preset, run_id" in err and not (tmp_path / "o").exists()

@@ -1,12 +1,13 @@
 """The study planner: config in, runs out (folders, sweep values, blocks), checked early."""
 
 import copy
+import json
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from elastogranular import config, params, scene, study, theory, timestep
+from elastogranular import config, identity, params, scene, study, theory, timestep
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -22,29 +23,29 @@ def merged(*names, edit=None):
 
 def test_default_run_ids_are_readable_and_overrides_add_a_hash():
     p = config.resolve({}, {"mu": 0.3, "B": 0.166, "S_i": 1.5, "seed": 2})
-    assert study.run_id("column", p) == "mu0.300_B1.660e-01_S1.500_s2"
+    assert identity.run_id("column", p) == "mu0.300_B1.660e-01_S1.500_s2"
     q = config.resolve({"scene": {"H_i": 0.05}}, {"mu": 0.3, "B": 0.166, "S_i": 1.5, "seed": 2})
-    rid = study.run_id("column", q)
+    rid = identity.run_id("column", q)
     assert rid.startswith("mu0.300_B1.660e-01_S1.500_s2_") and len(rid.split("_")[-1]) == 8
     r = config.resolve({"scene": {"H_i": 0.06}}, {"mu": 0.3, "B": 0.166, "S_i": 1.5, "seed": 2})
-    assert study.run_id("column", r) != rid  # another value, another hash
+    assert identity.run_id("column", r) != rid  # another value, another hash
     same = config.resolve({"scene": {"H_i": 0.16}}, {"mu": 0.3, "B": 0.166, "S_i": 1.5,
                                                       "seed": 2})
-    assert study.run_id("column", same) == study.run_id("column", p)  # the default itself
+    assert identity.run_id("column", same) == identity.run_id("column", p)  # the default itself
     cad = config.resolve({"numerics": {"output_every": 0.05, "dump_every": 0.02}},
                          {"mu": 0.3, "B": 0.166, "S_i": 1.5, "seed": 2})
-    assert study.run_id("column", cad) == study.run_id("column", p)  # cadence: no identity
+    assert identity.run_id("column", cad) == identity.run_id("column", p)  # cadence: no identity
     ref = config.resolve({"preset": "reference"}, {"mu": 0.3, "B": 0.166, "S_i": 1.5,
                                                     "seed": 2})
-    assert study.run_id("column", ref, "reference") == study.run_id("column", p)
-    assert study.run_id("column", ref, "standard") != study.run_id("column", p)
+    assert identity.run_id("column", ref, "reference") == identity.run_id("column", p)
+    assert identity.run_id("column", ref, "standard") != identity.run_id("column", p)
 
 
 def test_scene_ids_hold_only_the_keys_a_scene_sweeps():
     pile = config.resolve({}, {"mu": 0.3, "seed": 1}, scene="pile")
-    assert study.run_id("pile", pile) == "mu0.300_s1"
+    assert identity.run_id("pile", pile) == "mu0.300_s1"
     ring = config.resolve({}, {"B": 0.166}, scene="ring_compression")
-    assert study.run_id("ring_compression", ring) == "B1.660e-01"
+    assert identity.run_id("ring_compression", ring) == "B1.660e-01"
 
 
 def test_default_study_plan():
@@ -119,14 +120,23 @@ def test_bad_values_are_refused_with_the_study_named(edit, needle):
     assert needle in str(exc.value)
 
 
-def test_snapshot_runs_and_cli_arguments():
+def test_snapshot_runs_and_state_points():
     cfg = merged()
     main = study.plan(cfg)["main"]
     snap = study.snapshot_runs(cfg, main)
     assert [r["S_i"] for r in snap] == [0.5, 1.0, 1.5, 2.0, 3.0, 4.0]
-    assert study.cli_args(snap[0]) == "--mu 0.3 --B 0.166 --S-i 0.5 --seed 1"
+    # a run's state point: resolved and validated once, its id the planner's
+    point = study.state_point(snap[0])
+    assert point["run_id"] == snap[0]["run_id"] and point["scene"] == "column"
+    assert point["params"] == params.validate(point["params"], "column")
+    assert {k: point["params"][k] for k in ("mu", "B", "S_i", "seed")} == {
+        "mu": 0.3, "B": 0.166, "S_i": 0.5, "seed": 1}
+    assert identity.run_id("column", point["params"], point["preset"]) == point["run_id"]
+    json.dumps(point)  # what the simulate rule writes
     pile = study.plan_study(cfg, "pile")[0]
-    assert study.cli_args(pile) == "--mu 0.1 --seed 1"
+    assert study.state_point(pile)["params"]["R_mold"] == 0.06  # the pile's own block
+    pour = study.state_point(study.pour_run(snap[0]))
+    assert pour["scene"] == "pour" and pour["run_id"] == snap[0]["pour"].split("/")[-1]
     bad = copy.deepcopy(cfg)
     bad["snapshots"]["seed"] = 9
     with pytest.raises(params.ParameterError, match="snapshots: no runs"):
@@ -177,7 +187,7 @@ def test_spacings_and_loop_knobs_share_a_pour_grain_knobs_do_not():
     def pour(numerics=None, scene=None, **sweep):
         s = {"mu": 0.3, "B": 0.166, "S_i": 1.5, "seed": 1, **sweep}
         p = config.resolve({"numerics": numerics or {}, "scene": scene or {}}, s)
-        return study.pour_id(p)
+        return identity.pour_id(p)
 
     base = pour()
     assert base == "mu0.300_s1"

@@ -1,5 +1,6 @@
 """The Snakemake workflow: a tiny real study end to end, rerun scope, config rejection."""
 
+import json
 import os
 import re
 import shutil
@@ -75,6 +76,13 @@ def test_tiny_study_outputs(study):
     for key in ("config_hash", "package_version", "lammps_version", "geometry_d"):
         assert key in h.attrs
     assert h.attrs["geometry_d_units"] == "m" and h.attrs["geometry_rho_g_units"] == "kg m-3"
+    # each run folder holds its state point, resolved once by the planner, and the record
+    # the runner made from it
+    for rec in study.glob("results/test/runs/*/*/record.nc"):
+        point = json.loads((rec.parent / "state_point.json").read_text())
+        r = xr.open_dataset(rec)
+        assert point["run_id"] == r.attrs["run_id"] == rec.parent.name
+        assert float(r.attrs["param_S_i"]) == point["params"]["S_i"]
     # CF global attributes on every file the study writes, a run's record included
     for path in (res / "heights.nc", res / "critical_spacing.nc",
                  next(study.glob("results/test/runs/*/*/record.nc"))):

@@ -40,9 +40,33 @@ def _sigterm(signum, frame):  # turn SIGTERM (e.g. from snakemake) into a clean 
     raise KeyboardInterrupt
 
 
-def cmd_run(a) -> int:
-    from . import record, runner
+def _run_state_point(a):
+    """A planned run from its folder's state point: resolved and validated by the planner,
+    used as it is (the sweep flags and config blocks belong to a run by hand)."""
+    from . import runner
 
+    given = [f for f, v in (("--mu", a.mu), ("--B", a.B), ("--S-i", a.S_i), ("--seed", a.seed),
+                            ("--config", a.config), ("--config-json", a.config_json),
+                            ("--preset", a.preset), ("--set", a.set)) if v is not None]
+    if given:
+        raise params.ParameterError(f"--state-point holds the whole run: drop {', '.join(given)}")
+    point = json.loads(Path(a.state_point).read_text())
+    missing = [k for k in ("scene", "preset", "run_id", "params") if k not in point]
+    if missing:
+        raise params.ParameterError(f"--state-point {a.state_point}: no {', '.join(missing)}")
+    scene = point["scene"]
+    path = runner.run_scene(point["params"], a.out, scene_kind=scene, ranks=a.ranks,
+                            threads=a.threads, timeout=a.timeout, preset=point["preset"],
+                            pour=a.pour, run_id=point["run_id"], validated=True)
+    return scene, path
+
+
+def cmd_run(a) -> int:
+    from . import runner
+
+    if a.state_point:
+        scene, path = _run_state_point(a)
+        return _report_run(a, scene, path)
     cfg = config.load_run_config(a.config)
     if a.preset:
         cfg["preset"] = a.preset
@@ -58,10 +82,16 @@ def cmd_run(a) -> int:
     path = runner.run_scene(p, a.out, scene_kind=a.scene, ranks=a.ranks, threads=a.threads,
                             timeout=a.timeout, preset=cfg.get("preset", "standard"),
                             pour=a.pour)
+    return _report_run(a, a.scene, path)
+
+
+def _report_run(a, scene: str, path) -> int:
+    from . import record
+
     ds = record.read(path)
     status = ds.attrs["status"]
-    print(json.dumps({"record": str(path), "scene": a.scene, "status": status,
-                      **{k: float(ds[k]) for k in record.REQUIRED[a.scene]},
+    print(json.dumps({"record": str(path), "scene": scene, "status": status,
+                      **{k: float(ds[k]) for k in record.REQUIRED[scene]},
                       "wall_time_s": float(ds["wall_time"]), "steps": int(ds["steps"])}))
     return 0 if status == "ok" or not a.strict else 3
 
@@ -453,7 +483,9 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--seed", type=int, help="packing seed (every scene with grains)")
     r.add_argument("--out", required=True, help="output directory of the run")
     r.add_argument("--config", help="YAML with preset:, scene: and numerics: blocks")
-    r.add_argument("--config-json", help="the same blocks as a JSON string (workflow use)")
+    r.add_argument("--config-json", help="the same blocks as a JSON string")
+    r.add_argument("--state-point", help="a planned run's state_point.json (what the workflow "
+                   "passes): the run resolved and validated, nothing else given")
     r.add_argument("--preset", choices=sorted(presets.PRESETS))
     r.add_argument("--set", action="append", metavar="KEY=VALUE",
                    help="override any parameter (repeatable)")

@@ -27,7 +27,17 @@ from pathlib import Path
 
 import numpy as np
 
-from . import __version__, lammps_input, measure, params, provenance, record, scene, study, timestep
+from . import (
+    __version__,
+    identity,
+    lammps_input,
+    measure,
+    params,
+    provenance,
+    record,
+    scene,
+    timestep,
+)
 from . import lammps_output as out_
 
 
@@ -190,21 +200,30 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
               ranks: int = 1, threads: int = 1, timeout: float | None = None,
               progress: Callable[[str], None] | None = None, keep_files: bool = True,
               everything: bool = False, preset: str = "standard",
-              pour: str | os.PathLike | None = None) -> Path:
+              pour: str | os.PathLike | None = None, run_id: str | None = None,
+              validated: bool = False) -> Path:
     """Validate, build, simulate, measure; write ``out_dir/record.nc``. Returns its path.
 
     Parameter or timestep errors raise before LAMMPS starts. A LAMMPS failure writes a
     record with status 'failed: ...' and NaN results; an interrupt or timeout writes none.
     ``everything`` switches every effect on (the all-on baseline; benchmarks only; it
     pours inline); ``preset`` names the numerics preset ``values`` were resolved with (the
-    run id's hash is relative to it, study.run_id). With ``shared_pour`` on, a column,
+    run id's hash is relative to it, identity.run_id). With ``shared_pour`` on, a column,
     rigid-ring or pedestal run starts from the pour record ``pour`` (its POUR_KEYS must
-    match), or, without one, pours first into ``out_dir/pour``.
+    match), or, without one, pours first into ``out_dir/pour``. ``validated``: ``values``
+    are a state point's parameters, resolved and validated by the planner (used as they
+    are, with its ``run_id``).
     """
     progress = progress or (lambda s: print(s, file=sys.stderr, flush=True))
-    p = params.validate(values, scene_kind)
-    if scene_kind == "pour":
-        p = params.validate(params.pour_values(p), "pour")
+    if validated:
+        p = dict(values)
+    else:
+        p = params.validate(values, scene_kind)
+        if scene_kind == "pour":
+            p = params.validate(params.pour_values(p), "pour")
+    if run_id is None:
+        run_id = (identity.pour_id(p) if scene_kind == "pour"
+                  else identity.run_id(scene_kind, p, preset))
     out = Path(out_dir)
     packing, pour_info = None, {}
     if params.uses_shared_pour(p, scene_kind) and not everything:
@@ -217,8 +236,8 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
             packing, more = load_pour(pour, p)
             pour_info.update(more)
         except RunFailed as exc:
-            return _failed_before_start(p, scene_kind, preset, out, str(exc), progress,
-                                        {**pour_info, "pour_record": str(pour)})
+            return _failed_before_start(p, scene_kind, preset, run_id, out, str(exc),
+                                        progress, {**pour_info, "pour_record": str(pour)})
         pour_info.setdefault("pour_protocol", "shared")
     else:
         pour_info["pour_protocol"] = "inline" if scene_kind in params.POURED_SCENES else ""
@@ -236,7 +255,7 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
     data, script, effect_names, t_total = lammps_input.build(sc, dt, everything)
     (work / "data.lmp").write_text(data)
     (work / "in.lmp").write_text(script)
-    label = study.pour_id(p) if scene_kind == "pour" else study.run_id(scene_kind, p, preset)
+    label = run_id
     progress(f"[{scene_kind} {label}] dt = {dt:.3g} s (limited by {ts['limited_by']}), "
              f"{len(sc.grains)} grains, {len(sc.loops.positions)} loop beads, "
              f"{len(sc.loops.heights)} loops, ranks {ranks}, threads {threads}; effects: "
@@ -392,10 +411,9 @@ def _measure_compression(sc: scene.Scene, work: Path, initial: dict, fin: dict, 
     return {**res, **cres}, {**arrays, **more, **cmore}
 
 
-def _failed_before_start(p: dict, kind: str, preset: str, out: Path, why: str,
+def _failed_before_start(p: dict, kind: str, preset: str, label: str, out: Path, why: str,
                          progress: Callable[[str], None], extra: dict) -> Path:
     """A run that cannot start (its pour failed): a record saying so, NaN results."""
-    label = study.run_id(kind, p, preset)
     scal = {k: np.nan for k in record.REQUIRED[kind]}
     attrs = {"run_id": label, "scene": kind, "preset": preset, "package_version": __version__,
              **provenance.attrs(), **extra, "status": f"failed: {why}"}

@@ -1,13 +1,12 @@
 """The study plan: what a workflow config asks to run, as pure functions of the config.
 
-Everything that turns a config into runs lives here: the run id (``run_id``, the one
-place a run's identity becomes a string), each study's runs with their folders, sweep
+Everything that turns a config into runs lives here: each study's runs with their folders, sweep
 values and blocks (``plan``), the studies and what each writes (``STUDIES``), and the
 checks that refuse a bad config before any run starts. The workflow's common.smk only
 looks things up in what ``plan`` returns; nothing here touches files.
 
 A run's folder is ``<study prefix>runs/<preset>/<run id>`` (the accuracy study:
-``accuracy_cost/<variant>/<run id>``). The run id is the scene's sweep values
+``accuracy_cost/<variant>/<run id>``). The run id (``identity.run_id``) is the scene's sweep values
 (readable) and, when any other physical or numerical value differs from the paper's
 defaults and the preset's numerics, a short hash of those values: two studies with
 different overrides never share or overwrite a run, and the default study's ids stay
@@ -23,69 +22,13 @@ accuracy study is refined the same way (``plan_accuracy``, ``accuracy_round``).
 
 from __future__ import annotations
 
-import hashlib
-import json
 import math
 from dataclasses import dataclass, field
 
-from . import accuracy, config, params, presets
+from . import accuracy, config, params
+from .identity import pour_blocks, pour_id, run_id
 
-CADENCE = ("output_every", "dump_every")
 GEOMETRY_KEYS = ("H_i", "R_mold", "d", "h")
-
-
-def _readable(scene: str, mu: float, B: float, S_i: float, seed: int) -> str:
-    if scene in ("pile", "pour"):
-        return f"mu{mu:.3f}_s{int(seed)}"
-    if scene == "ring_compression":
-        return f"B{B:.3e}"
-    if scene in ("rigid_rings", "compression_rigid"):
-        return f"mu{mu:.3f}_S{S_i:.3f}_s{int(seed)}"
-    return params.run_id(mu, B, S_i, seed)
-
-
-def overrides(p: dict, scene: str = "column", preset: str = "standard") -> dict:
-    """The values of a resolved run that differ from the defaults of its preset, except its
-    scene's sweep keys (in the readable id) and output cadence (not identity)."""
-    base = {**params.defaults(), **presets.numerics(preset)}
-    skip = set(config.SCENE_KEYS[scene]) | set(CADENCE)
-    return {k: p[k] for k in sorted(p) if k not in skip and p[k] != base.get(k)}
-
-
-def identity_hash(values: dict) -> str:
-    """Eight hex digits of the SHA-256 of the values (sorted keys, exact reprs)."""
-    text = json.dumps(values, sort_keys=True, default=repr)
-    return hashlib.sha256(text.encode()).hexdigest()[:8]
-
-
-def run_id(scene: str, p: dict, preset: str = "standard") -> str:
-    """The id of a run with resolved parameters ``p`` (params.validate) under ``preset``."""
-    rid = _readable(scene, p["mu"], p["B"], p["S_i"], p["seed"])
-    extra = overrides(p, scene, preset)
-    return f"{rid}_{identity_hash(extra)}" if extra else rid
-
-
-def _pour_overrides(p: dict) -> dict:
-    """The pour's POUR_KEYS values (besides mu, seed) that differ from the defaults."""
-    pv, base = params.pour_values(p), params.defaults()
-    return {k: pv[k] for k in params.POUR_KEYS if k not in ("mu", "seed") and pv[k] != base[k]}
-
-
-def pour_id(p: dict) -> str:
-    """The id of the pour behind run ``p``: its (mu, seed) and a hash of its other POUR_KEYS
-    values that differ from the paper's defaults (presets do not enter: two presets with
-    the same grain numerics share their pours)."""
-    extra = _pour_overrides(p)
-    rid = _readable("pour", p["mu"], 0.0, 0.0, p["seed"])
-    return f"{rid}_{identity_hash(extra)}" if extra else rid
-
-
-def pour_blocks(p: dict) -> dict:
-    """The blocks a pour resolves from (config.resolve): its non-default POUR_KEYS only."""
-    diff = _pour_overrides(p)
-    return {"preset": "standard",
-            "scene": {k: v for k, v in diff.items() if k in params.PHYSICS},
-            "numerics": {k: v for k, v in diff.items() if k in params.NUMERICS}}
 
 
 POURS = "pours"  # the shared pours' folder below the results folder (every study's)
@@ -263,6 +206,21 @@ def pour_run(run: dict) -> dict:
             "preset": "standard", "mu": p["mu"], "B": None, "S_i": None, "seed": p["seed"],
             "blocks": blocks, "ranks": run["ranks"], "timeout_s": run["timeout_s"],
             "pour": None}
+
+
+STATE_POINT = "state_point.json"  # a run folder's resolved parameters (signac-style)
+
+
+def state_point(run: dict) -> dict:
+    """What a planned run is, resolved and validated once: its scene, preset, run id and
+    every parameter. The simulate rule writes it into the run folder and the runner reads
+    it from there (``elastogranular run --state-point``), re-resolving nothing."""
+    sweep = {k: run[k] for k in params.SWEEP_KEYS}
+    p = config.resolve(run["blocks"], sweep, scene=run["scene"])
+    if run["scene"] == "pour":
+        p = params.validate(params.pour_values(p), "pour")
+    return {"scene": run["scene"], "preset": run["preset"], "run_id": run["run_id"],
+            "params": p}
 
 
 def plan_study(cfg: dict, name: str) -> list[dict]:
@@ -550,12 +508,6 @@ def runs_table(studies: dict[str, list[dict]]) -> dict[str, dict]:
         if r.get("pour") and r["pour"] not in table:
             table[r["pour"]] = pour_run(r)
     return table
-
-
-def cli_args(run: dict) -> str:
-    """The sweep arguments of ``elastogranular run`` for one run (only the scene's keys)."""
-    flags = {"mu": "--mu", "B": "--B", "S_i": "--S-i", "seed": "--seed"}
-    return " ".join(f"{flags[k]} {run[k]!r}" for k in config.SCENE_KEYS[run["scene"]])
 
 
 def snapshot_runs(cfg: dict, main: list[dict]) -> list[dict]:

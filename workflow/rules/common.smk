@@ -164,6 +164,15 @@ def figure_style(name):
     return {**config["figures"]["common"], **config["figures"].get(name, {})}
 
 
+def write_state_point(point, folder):
+    """A run folder's state_point.json (eg_study.state_point), written whole or not at all."""
+    path = Path(folder, eg_study.STATE_POINT)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f"{path.name}.partial")
+    tmp.write_text(json.dumps(point, sort_keys=True, indent=1) + "\n")
+    tmp.replace(path)
+
+
 def result_files(names):
     return [f"{RESULTS}/{n}" for n in names]
 

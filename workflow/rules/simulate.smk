@@ -19,19 +19,21 @@ rule simulate:
         tasks=lambda wc: run_of(wc.path)["ranks"],  # MPI ranks: SLURM --ntasks
         cpus_per_task=1,
     params:
-        scene=run_field("scene"),
-        sweep=lambda wc: eg_study.cli_args(run_of(wc.path)),
-        blocks=lambda wc: json.dumps(run_of(wc.path)["blocks"], sort_keys=True),
+        # the run resolved and validated once, by the planner; the runner reads it back
+        point=lambda wc: eg_study.state_point(run_of(wc.path)),
         pour=lambda wc, input: f"--pour {input.pour}" if input.pour else "",
         ranks=run_field("ranks"),
         timeout=run_field("timeout_s"),
         out=lambda wc, output: str(Path(output.record).parent),
     message:
         "simulate {wildcards.path}"
-    shell:
-        "elastogranular run --scene {params.scene} {params.sweep} "
-        "--config-json '{params.blocks}' {params.pour} --ranks {params.ranks} "
-        "--timeout {params.timeout} --out {params.out} > {log} 2>&1"
+    run:
+        write_state_point(params.point, params.out)
+        shell(
+            "elastogranular run --state-point {params.out}/state_point.json {params.pour} "
+            "--ranks {params.ranks} --timeout {params.timeout} --out {params.out} "
+            "> {log} 2>&1"
+        )
 
 
 # A study's record paths as a file: gather and collect read it, so no command line
