@@ -8,7 +8,7 @@ at its line's measured cost a seed, against the 90-minute target on 2 cores; a p
 has run, against the estimate its pass file recorded when it was planned.
 
 Differences: transition S_c(X) - S_c(R) with its 90 % interval or bound
-(accuracy.difference, at the study's fit.n_boot and level) between the merged lines,
+(accuracy_score.difference, at the study's fit.n_boot and level) between the merged lines,
 paired where both lift the same pours
 (the glass sweep's B values: a pour does not depend on B; the rigid rings and the light
 strings, once the rigid passes are merged), seed ensembles across grain densities; beside
@@ -35,7 +35,7 @@ import numpy as np
 import xarray as xr
 import yaml
 
-from elastogranular import accuracy, config, gather, refine, study
+from elastogranular import accuracy_score, config, gather, refine, study
 
 ROOT = Path(__file__).resolve().parents[1]
 TARGET_S = 90 * 60 * 2  # core-seconds in 90 minutes on 2 cores
@@ -187,14 +187,14 @@ def differences() -> None:
             lx, lr = _limits(x, mu, Bx, seeds), _limits(r, mu, Br, seeds)
             if not (np.isfinite(lx[1]).any() and np.isfinite(lr[1]).any()):
                 continue  # a line not run yet
-            d = accuracy.difference(lx, lr, paired, n_boot, level)
+            d = accuracy_score.difference(lx, lr, paired, n_boot, level)
             th = float(x["theory_S_c_over_d"].sel(mu=mu, B=Bx)
                        - r["theory_S_c_over_d"].sel(mu=mu, B=Br))
             print(f"  mu={mu:.2f}: {_fmt(d)} d, theory {th:+.2f} d")
     # the light lines' rise with friction over the lines with a value (mu = 0.05 is a bound)
     seeds = light["seed"].values
     lo, hi = 0.15, 0.55
-    d = accuracy.difference(_limits(light, hi, B_light, seeds),
+    d = accuracy_score.difference(_limits(light, hi, B_light, seeds),
                             _limits(light, lo, B_light, seeds), False, n_boot, level)
     th = float(light["theory_S_c_over_d"].sel(mu=hi, B=B_light)
                - light["theory_S_c_over_d"].sel(mu=lo, B=B_light))

@@ -97,13 +97,13 @@ FIGURE_DIRS = {"results": ("config/config.yaml",),
 
 def redraw(results: str, cfg_files) -> list[str]:
     """Re-render every committed figure of a results folder that its files make."""
-    from elastogranular import figures, study
+    from elastogranular import figures, study_kinds
 
     fig_cfg = merged(cfg_files)["figures"]
     done = []
-    for name in study.FIGURE_INPUTS:
+    for name in study_kinds.FIGURE_INPUTS:
         out = ROOT / results / "figures" / name
-        inputs = {k: ROOT / results / f for k, f in study.FIGURE_INPUTS[name].items()}
+        inputs = {k: ROOT / results / f for k, f in study_kinds.FIGURE_INPUTS[name].items()}
         if not out.with_suffix(".png").exists() or not all(f.exists() for f in inputs.values()):
             continue
         style = {**fig_cfg["common"], **(fig_cfg.get(name) or {})}

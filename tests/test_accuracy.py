@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from elastogranular import accuracy, gather, params, record, study
+from elastogranular import accuracy, accuracy_score, accuracy_table, gather, params, record
 
 BLOCK = {
     "lines": [{"mu": 0.1, "B": 0.166, "S_i": [0.5, 1.0, 1.5]},
@@ -102,7 +102,7 @@ def test_bad_study_config_names_the_key(edit, needle):
 
 
 def test_round_zero_is_the_base_start_grid_on_shared_pours():
-    runs = study.plan_accuracy(CFG, BLOCK)
+    runs = accuracy.plan_accuracy(CFG, BLOCK)
     assert len(runs) == 2 * 4 * 3 and {r["variant"] for r in runs} == {"standard"}
     assert all(r["path"].startswith("accuracy_cost/standard/") and r["round"] == 0
                for r in runs)
@@ -125,7 +125,7 @@ def fake(tmp_path, run, ratio, core=60.0):
 
 
 def run_study(tmp_path, core=lambda r: 60.0):
-    runs, k, paths = study.plan_accuracy(CFG, BLOCK), 0, {}
+    runs, k, paths = accuracy.plan_accuracy(CFG, BLOCK), 0, {}
     while True:
         res = {}
         for r in runs:
@@ -133,7 +133,7 @@ def run_study(tmp_path, core=lambda r: 60.0):
             res[r["path"]] = {"ratio": 0.95 if stand else 0.5, "status": "ok"}
             if r["path"] not in paths:
                 paths[r["path"]] = fake(tmp_path, r, res[r["path"]]["ratio"], core(r))
-        state = study.accuracy_round(CFG, BLOCK, runs, res, k, 0.9)
+        state = accuracy.accuracy_round(CFG, BLOCK, runs, res, k, 0.9)
         out = tmp_path / "refine/accuracy_cost" / f"round{k}.json"
         out.parent.mkdir(parents=True, exist_ok=True)
         out.write_text(json.dumps(state))
@@ -154,7 +154,7 @@ def scored(tmp_path_factory):
         mine = [paths[r["path"]] for r in state["runs"] if r["variant"] == v]
         heights[v] = gather.gather(mine)
         crit[v] = gather.fit_all(heights[v], 0.9, n_boot=200)
-    return state, accuracy.score(BLOCK, heights, crit, state, n_boot=200), tmp
+    return state, accuracy_score.score(BLOCK, heights, crit, state, n_boot=200), tmp
 
 
 def test_every_chain_brackets_its_own_injected_switch(scored):
@@ -205,7 +205,7 @@ def test_a_knob_is_also_measured_against_the_base(scored):
             assert float(d.dS_c_vs_base_lo_over_d) <= shift + 0.02
             assert float(d.dS_c_vs_base_hi_over_d) >= shift - 0.02
         assert float(y.sel(variant="standard").dS_c_vs_base_hi_over_d) == 0.0
-    table = accuracy.table_markdown(ds)
+    table = accuracy_table.table_markdown(ds)
     row = next(r for r in table.splitlines() if r.startswith("| `standard+lift_speed_0.02`"))
     cells = row.split(" | ")  # against its reference (itself), then against the base
     assert cells[6] == "(itself)" and cells[7].startswith(("-0.1", "-0.0")), row
@@ -240,21 +240,21 @@ def test_budget_costs_and_seeds(scored):
     # a bias beyond the target cannot be beaten by seeds
     n = y["seeds_needed"].sel(variant="standard+bead_mass_scale_1")
     assert np.isinf(float(n.sel(target=0.1)))
-    assert accuracy.seeds_needed(0.0, 0.2, 0.1) == np.ceil((1.645 * 2) ** 2)
-    assert accuracy.seeds_needed(0.1, 0.2, 0.1) == np.inf
-    table = accuracy.table_markdown(ds)
+    assert accuracy_score.seeds_needed(0.0, 0.2, 0.1) == np.ceil((1.645 * 2) ** 2)
+    assert accuracy_score.seeds_needed(0.1, 0.2, 0.1) == np.inf
+    table = accuracy_table.table_markdown(ds)
     assert "`reference_loops`" in table and "bias too large" in table
 
 
 def test_difference_is_a_bound_when_a_crossing_is_censored():
     r = ([0.9, 1.0, 1.1], [1.0, 1.1, 1.2], ["bracket"] * 3)
     x = ([np.nan, 1.3, 1.4], [0.5, 1.4, 1.5], ["all_fall", "bracket", "bracket"])
-    d = accuracy.difference(x, r, paired=True)
+    d = accuracy_score.difference(x, r, paired=True)
     assert d["bound"] == "<" and np.isnan(d["value"])
     # the largest differences per seed: 0.5-0.9, 1.4-1.0, 1.5-1.1 -> mean 0.267
     assert d["bound_value"] >= (0.5 - 0.9 + 0.4 + 0.4) / 3 - 1e-9
     both = ([1.0, np.nan], [np.nan, 0.5], ["all_stand", "all_fall"])
-    assert accuracy.difference(both, r, paired=False)["reason"].startswith(
+    assert accuracy_score.difference(both, r, paired=False)["reason"].startswith(
         "crossings censored both ways")
 
 
@@ -277,7 +277,7 @@ def test_partial_scores_a_study_under_way(scored, tmp_path):
     ds = xr.load_dataset(tmp_path / "p.nc")
     assert ds.attrs["partial"] == 1 and ds.attrs["n_chains_open"] > 0
     assert "open" in set(ds["chain_end"].values.ravel())
-    assert "**Partial" in accuracy.table_markdown(ds)
+    assert "**Partial" in accuracy_table.table_markdown(ds)
     assert ds.attrs["n_runs_collected"] == len(state["runs"]) - len(late)
 
 
@@ -285,7 +285,7 @@ def test_replay_of_finished_runs_recovers_the_rounds_and_what_is_missing(scored)
     state, _, _ = scored
     res = {r["path"]: {"ratio": 0.95 if r["S_i"] < truth(r["variant"], r["mu"], r["seed"])
                        else 0.5, "status": "ok"} for r in state["runs"]}
-    full = study.accuracy_replay(CFG, BLOCK, res, 0.9)
+    full = accuracy.accuracy_replay(CFG, BLOCK, res, 0.9)
     assert full["done"] and not full["next"]
     assert {r["path"] for r in full["runs"]} == {r["path"] for r in state["runs"]}
     key = lambda c: (c["variant"], c["mu"], c["seed"])  # noqa: E731
@@ -294,7 +294,7 @@ def test_replay_of_finished_runs_recovers_the_rounds_and_what_is_missing(scored)
     # runs made out of round order (a later round's run while an earlier one is missing):
     # every finished run is scored, the missing one is listed as next
     gone = next(r for r in state["runs"] if r["variant"] == "standard" and r["round"] == 1)
-    part = study.accuracy_replay(CFG, BLOCK, {p: v for p, v in res.items()
+    part = accuracy.accuracy_replay(CFG, BLOCK, {p: v for p, v in res.items()
                                               if p != gone["path"]}, 0.9)
     assert not part["done"] and gone["path"] in {r["path"] for r in part["next"]}
     assert len(part["runs"]) >= len(state["runs"]) - 1 - sum(
@@ -308,4 +308,4 @@ def test_cpu_spent_counts_every_run_and_each_shared_pour_once(scored):
     # 20 s a pour (fake): one per (line, seed) for the paired variants, and fast's own
     pours = 20.0 * (2 * 4 + 2 * 4)
     assert ds.attrs["cpu_hours_spent"] * 3600 == pytest.approx(runs + pours)
-    assert "CPU spent on the runs scored here" in accuracy.table_markdown(ds)
+    assert "CPU spent on the runs scored here" in accuracy_table.table_markdown(ds)

@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from elastogranular import cli, config, params, presets, timestep
+from elastogranular import cli_run, config, params, presets, timestep
 from elastogranular.scene import build_column
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -98,7 +98,7 @@ def test_cli_rejects_bad_parameter_before_lammps(tmp_path):
 def test_readme_parameter_table_is_current():
     readme = (ROOT / "docs" / "parameters.md").read_text()
     block = readme.split("<!-- parameter-table:start")[1].split("<!-- parameter-table:end")[0]
-    assert cli.parameter_table() in block
+    assert cli_run.parameter_table() in block
 
 
 def test_every_physical_default_says_where_it_comes_from():

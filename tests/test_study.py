@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from elastogranular import config, identity, params, scene, study, theory, timestep
+from elastogranular import config, identity, params, scene, study, study_kinds, theory, timestep
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -153,9 +153,10 @@ def test_targets_and_figures_follow_the_studies_table():
     assert study.figure_inputs("rigid_vs_strings", {"main": []}) == {}
     figs = study.study_figures(cfg, runs)
     assert "column_snapshots" in figs and "lift_animation" in figs
-    for name, s in study.STUDIES.items():
+    for name, s in study_kinds.STUDIES.items():
         for f in s.figures:
-            assert f in study.FIGURE_INPUTS or f in ("column_snapshots", "lift_animation"), name
+            assert f in study_kinds.FIGURE_INPUTS or f in ("column_snapshots",
+                                                           "lift_animation"), name
 
 
 def test_a_large_grid_plans_quickly_and_uniquely():

@@ -25,9 +25,8 @@ runs per chain.
 from __future__ import annotations
 
 import numpy as np
-import xarray as xr
 
-from . import cf, params, presets, refine
+from . import params, presets, refine, study
 
 PROTOCOL_KNOBS = ("lift_speed", "ke_rest", "t_settle_max", "settle_early_stop", "t_relax")
 # Numerics knobs that change the pour: variants moving them are compared as ensembles.
@@ -238,463 +237,66 @@ def step(cfg: dict, rows: list[dict], gamma: float, round_k: int
 
 # --- scoring: every variant's S_c, its difference from the references, the budget -------
 
-Z90 = 1.645  # two-sided 90 % normal quantile (seeds needed for a target error)
-TARGETS = (0.05, 0.1, 0.2)  # S_c error targets of the budget table [d]
+
+def _accuracy_run(cfg: dict, block: dict, pt: dict, round_k: int) -> dict:
+    """One planned accuracy-cost run at ``pt`` (variant, mu, B, seed, S_i)."""
+    v = next(x for x in variants(block) if x["id"] == pt["variant"])
+    blocks = {"preset": v["preset"], "scene": {**cfg.get("scene", {}), **block.get("scene", {})},
+              "numerics": dict(v["numerics"])}
+    run_cfg = {**cfg, "run": {"ranks": 1, "timeout_s": block.get("timeout_s",
+                                                                 cfg["run"]["timeout_s"])}}
+    sweep = {k: pt[k] for k in params.SWEEP_KEYS}
+    return study.planned_run(run_cfg, "accuracy_cost", "column", sweep, blocks,
+                             f"{FOLDER}/{v['id']}", variant=v["id"], part=v["part"],
+                             round=round_k)
 
 
-def crossing_limits(lo, hi, kind) -> tuple[np.ndarray, np.ndarray]:
-    """Per seed, the interval holding its crossing [d]: its bracket; (0, hi) when it
-    collapses at every sampled spacing; (lo, inf) when it stands at every one; NaN when
-    the seed has no finished run."""
-    lo, hi, kind = np.asarray(lo, float), np.asarray(hi, float), np.asarray(kind)
-    a = np.where(kind == "all_fall", 0.0, lo)
-    b = np.where(kind == "all_stand", np.inf, hi)
-    none = ~np.isin(kind, ("bracket", "all_fall", "all_stand"))
-    return np.where(none, np.nan, a), np.where(none, np.nan, b)
+def plan_accuracy(cfg: dict, block: dict) -> list[dict]:
+    """The accuracy study's round 0 (the base's start grids), with folders; ``cfg`` needs
+    only scene and run. Every variant is checked here, before any run starts."""
+    variants(block)
+    if not 0.1 <= float(block["refine"]["tolerance"]) <= 10 or not 0 <= int(
+            block["refine"]["max_rounds"]) <= 10:
+        raise params.ParameterError(f"accuracy_cost.refine = {block['refine']!r}: allowed "
+                                    "0.1 <= tolerance <= 10 [d], 0 <= max_rounds <= 10")
+    return [_accuracy_run(cfg, block, pt, 0) for pt in start_points(block)]
 
 
-def difference(x: tuple, r: tuple, paired: bool, n_boot: int = 400, level: float = 0.9,
-               rng_seed: int = 0) -> dict:
-    """S_c(X) - S_c(R) [d] from per-seed crossing limits ((lo, hi, kind) of each, as in
-    crossing_limits).
-
-    Paired (X lifted R's pours): the mean over their common seeds of each seed's
-    difference; its interval is a bootstrap over those seeds with both crossings redrawn
-    inside their brackets. Unpaired: the difference of the two seed means, each
-    bootstrapped on its own. A censored crossing makes the difference a bound: '<' when X
-    collapses at its smallest spacing or R stands at its largest (the bootstrap's upper
-    quantile of the seeds' largest possible differences), '>' the other way round; both
-    ways at once give no bound."""
-    xa, xb = crossing_limits(*x)
-    ra, rb = crossing_limits(*r)
-    xk, rk = np.asarray(x[2]), np.asarray(r[2])
-    out = {"value": np.nan, "lo": np.nan, "hi": np.nan, "bound": "", "bound_value": np.nan,
-           "n": 0, "reason": ""}
-    if paired:
-        ok = np.isfinite(xa) & np.isfinite(ra)
-        okx = okr = ok
-    else:
-        okx, okr = np.isfinite(xa), np.isfinite(ra)
-    if not okx.any() or not okr.any():
-        return {**out, "reason": "no seed with finished runs of both"}
-    xa, xb, xk, ra, rb, rk = xa[okx], xb[okx], xk[okx], ra[okr], rb[okr], rk[okr]
-    out["n"] = int(okx.sum()) if paired else int(min(okx.sum(), okr.sum()))
-    upper = (xk == "all_fall").any() or (rk == "all_stand").any()  # only bounded above
-    lower = (xk == "all_stand").any() or (rk == "all_fall").any()  # only bounded below
-    if upper and lower:
-        return {**out, "reason": "crossings censored both ways: no bound"}
-    rng = np.random.default_rng(rng_seed)
-    q = ((1 - level) / 2, (1 + level) / 2)
-    boot = np.empty(n_boot)
-    for i in range(n_boot):
-        kx = rng.integers(0, len(xa), len(xa))
-        kr = kx if paired else rng.integers(0, len(ra), len(ra))
-        if upper:  # the largest each seed's difference can be
-            boot[i] = xb[kx].mean() - ra[kr].mean()
-        elif lower:
-            boot[i] = xa[kx].mean() - rb[kr].mean()
-        else:
-            boot[i] = rng.uniform(xa[kx], xb[kx]).mean() - rng.uniform(ra[kr], rb[kr]).mean()
-    if upper or lower:
-        val = float(np.quantile(boot, q[1] if upper else q[0]))
-        return {**out, "bound": "<" if upper else ">", "bound_value": val,
-                "reason": "a crossing lies outside its chain's sampled spacings: a bound"}
-    out["value"] = float(((xa + xb) / 2).mean() - ((ra + rb) / 2).mean())
-    if out["n"] < 2:
-        return {**out, "reason": "one seed: no interval"}
-    out["lo"], out["hi"] = (float(v) for v in np.quantile(boot, q))
-    return out
+def accuracy_round(cfg: dict, block: dict, runs: list[dict], results: dict[str, dict],
+                   round_k: int, gamma: float) -> dict:
+    """The accuracy study's state after round ``round_k`` (as refine_round's)."""
+    rows = [{k: r[k] for k in ("variant", "mu", "B", "seed", "S_i", "run_id", "round")}
+            | results[r["path"]] for r in runs]
+    new, chains = step(block, rows, gamma, round_k)
+    nxt = [_accuracy_run(cfg, block, pt, round_k + 1) for pt in new]
+    return {"round": round_k, "runs": runs, "next": nxt, "chains": chains, "done": not nxt,
+            "tolerance": float(block["refine"]["tolerance"]),
+            "max_rounds": int(block["refine"]["max_rounds"])}
 
 
-# score's estimate keys -> the variables of gather.fit_all they are read from
-READ = {"tr": "S_c_transition_over_d", "tr_lo": "S_c_transition_lo_over_d",
-        "tr_hi": "S_c_transition_hi_over_d", "tr_bv": "S_c_transition_bound_over_d",
-        "tr_b": "S_c_transition_bound", "tr_r": "S_c_transition_reason",
-        "A": "S_c_over_d", "A_lo": "S_c_over_d_boot_lo", "A_hi": "S_c_over_d_boot_hi",
-        "A_bv": "S_c_bound_over_d", "A_b": "S_c_bound", "A_r": "fit_reason"}
-
-
-def _line_ids(lns: list[dict]) -> list[str]:
-    return [f"mu{ln['mu']:.3f}_B{ln['B']:.3e}" for ln in lns]
-
-
-def _cost(x, primary: str, fallback: str) -> np.ndarray:
-    """Per-run cost [s]: ``primary`` where recorded, else ``fallback``."""
-    fb = x[fallback].values if fallback in x else np.full(x["S_i"].shape, np.nan)
-    if primary not in x:
-        return np.asarray(fb, float)
-    return np.where(np.isfinite(x[primary].values), x[primary].values, fb)
-
-
-def seeds_needed(bias_max: float, sigma: float, target: float) -> float:
-    """Seeds n with bias_max + Z90 sigma / sqrt(n) <= target (at least 2); inf if the bias
-    alone reaches the target, NaN if sigma is unknown."""
-    if not np.isfinite(bias_max) or not np.isfinite(sigma):
-        return np.nan
-    room = target - bias_max
-    if room <= 0:
-        return np.inf
-    return float(max(2, int(np.ceil((Z90 * sigma / room) ** 2))))
-
-
-# the dataset's name of what a difference is against (dS_c_vs_<name>_over_d)
-VS = {"numerics": "numerics_reference", "protocol": "protocol_reference", "base": "base"}
-
-
-def score(cfg: dict, heights: dict, crit: dict, state: dict, n_boot: int = 400,
-          level: float = 0.9) -> xr.Dataset:
-    """The study's dataset from each variant's gathered heights and fitted S_c
-    (gather.gather / gather.fit_all of its records, keyed by variant id) and the final
-    refinement state (chain ends, rounds)."""
-
-    vs = [v for v in variants(cfg) if v["id"] in heights]
-    ids = [v["id"] for v in vs]
-    lns = lines(cfg)
-    lids = _line_ids(lns)
-    seeds = sorted({s for v in vs for s in v["seeds"]})
-    S_all = sorted({float(s) for h in heights.values() for s in h["S_i"].values})
-    V, L, N, M = len(vs), len(lns), len(seeds), len(S_all)
-    ratio = np.full((V, L, M, N), np.nan)
-    run_steps = ratio.copy()
-    core = np.full((V, L, N), np.nan)
-    steps, nruns = core.copy(), np.zeros((V, L, N), int)
-    blo, bhi = np.full((V, L, N), np.nan), np.full((V, L, N), np.nan)
-    bkind = np.full((V, L, N), "not run", dtype=object)
-    est = {k: np.full((V, L), np.nan) for k in (
-        "tr", "tr_lo", "tr_hi", "tr_bv", "A", "A_lo", "A_hi", "A_bv", "sigma")}
-    est_t = {k: np.full((V, L), "", dtype=object) for k in ("tr_b", "tr_r", "A_b", "A_r")}
-    spent_runs, spent_pours = 0.0, {}
-    for i, v in enumerate(vs):
-        h, c = heights[v["id"]], crit[v["id"]]
-        for j, ln in enumerate(lns):
-            if not (np.isclose(h["mu"], ln["mu"]).any() and np.isclose(h["B"], ln["B"]).any()):
-                continue
-            hs = h.sel(mu=ln["mu"], B=ln["B"], method="nearest")
-            cs = c.sel(mu=ln["mu"], B=ln["B"], method="nearest")
-            for n, s in enumerate(seeds):
-                if s not in hs["seed"].values:
-                    continue
-                x = hs.sel(seed=s)
-                ran = x["status"].values != "not run"
-                if not ran.any():
-                    continue
-                for m, S in enumerate(x["S_i"].values):
-                    ratio[i, j, S_all.index(float(S)), n] = float(x["H_f_over_H_i"][m])
-                    run_steps[i, j, S_all.index(float(S)), n] = float(x["steps"][m])
-                # standalone cost of the seed's chain: its runs plus its own pour, in CPU
-                # seconds where recorded (robust to other load), else wall x ranks
-                cost = _cost(x, "cpu_seconds", "core_seconds")[ran]
-                pour = _cost(x, "pour_cpu_seconds", "pour_wall_time")[ran]
-                pour = pour[np.isfinite(pour)]
-                core[i, j, n] = float(np.nansum(cost)) + (float(pour.max()) if len(pour) else 0.0)
-                spent_runs += float(np.nansum(cost))
-                if len(pour):  # a pour is shared by every paired variant: count it once
-                    pk = ("paired" if v["paired"] else v["id"], ln["mu"], s)
-                    spent_pours[pk] = max(spent_pours.get(pk, 0.0), float(pour.max()))
-                steps[i, j, n] = float(np.nansum(x["steps"].values[ran]))
-                nruns[i, j, n] = int(ran.sum())
-                cb = cs.sel(seed=s)
-                blo[i, j, n] = float(cb["seed_bracket_lo_over_d"])
-                bhi[i, j, n] = float(cb["seed_bracket_hi_over_d"])
-                bkind[i, j, n] = str(cb["seed_bracket_kind"].values)
-            for key, var in READ.items():  # both estimates, as fit_all names them
-                if key.endswith(("_b", "_r")):
-                    est_t[key][i, j] = str(cs[var].values)
-                else:
-                    est[key][i, j] = float(cs[var])
-            # one seed's crossing: the spread of the bracket midpoints and, inside each
-            # bracket, a uniform position (width^2/12), so a coarse bracket is not no spread
-            mids, width = (blo[i, j] + bhi[i, j]) / 2, bhi[i, j] - blo[i, j]
-            okm = bkind[i, j] == "bracket"
-            est["sigma"][i, j] = float(np.sqrt(np.var(mids[okm], ddof=1) + np.mean(
-                width[okm] ** 2) / 12)) if okm.sum() > 1 else np.nan
-    every = variants(cfg)  # the references' ids, whether or not they have runs yet
-    base = next(v for v in vs if v["part"] == "base")
-    # what each variant's S_c is measured against: the two references, and the base (a
-    # knob's own effect, where no reference ran)
-    refs = {"numerics": next(v["id"] for v in every if v["part"] == "reference"),
-            "protocol": next(v["id"] for v in every if v["part"] == "protocol_reference"),
-            "base": base["id"]}
-    diff = {k: {f: np.full((V, L), np.nan) for f in ("value", "lo", "hi", "bound_value", "n")}
-            for k in refs}
-    diff_t = {k: {f: np.full((V, L), "", dtype=object) for f in ("bound", "reason")}
-              for k in refs}
-    dH = {k: np.full((V, L, M, N), np.nan) for k in refs}
-    for k, rid in refs.items():
-        if rid not in ids:  # a study under way: the reference has no runs yet
-            for i in range(V):
-                diff_t[k]["reason"][i, :] = (f"the {VS[k].replace('_', ' ')} ({rid}) has "
-                                             "no runs yet")
-            continue
-        r = ids.index(rid)
-        for i, v in enumerate(vs):
-            paired = v["paired"] and vs[r]["paired"]
-            for j in range(L):
-                if i == r:  # the same crossings: not two unknowns drawn apart in a bracket
-                    n = int(np.isfinite(crossing_limits(blo[i, j], bhi[i, j], bkind[i, j])[0]
-                                        ).sum())
-                    z = 0.0 if n else np.nan
-                    d = {"value": z, "lo": z, "hi": z, "bound": "", "bound_value": np.nan,
-                         "n": n, "reason": "itself" if n else "no seed with finished runs"}
-                else:
-                    d = difference((blo[i, j], bhi[i, j], bkind[i, j]),
-                                   (blo[r, j], bhi[r, j], bkind[r, j]), paired, n_boot,
-                                   level, rng_seed=i * 31 + j)
-                for f in diff[k]:
-                    diff[k][f][i, j] = d[f]
-                for f in diff_t[k]:
-                    diff_t[k][f][i, j] = d[f]
-            if paired:
-                dH[k][i] = ratio[i] - ratio[r]
-    # Total S_c error of each variant against the paper-faithful numerics and protocol:
-    # its own part's difference plus the base's difference in the other part (additive).
-    ib = ids.index(base["id"])
-    tot_lo, tot_hi = np.full((V, L), np.nan), np.full((V, L), np.nan)
-    for i, v in enumerate(vs):
-        own = "protocol" if v["part"] in ("protocol", "protocol_reference") else "numerics"
-        other = "numerics" if own == "protocol" else "protocol"
-        tot_lo[i] = diff[own]["lo"][i] + diff[other]["lo"][ib]
-        tot_hi[i] = diff[own]["hi"][i] + diff[other]["hi"][ib]
-    bias_max = np.fmax(np.abs(tot_lo), np.abs(tot_hi))
-    runs_per_chain = float(np.mean(nruns[ib][nruns[ib] > 0])) if (nruns[ib] > 0).any() else np.nan
-    per_run = np.where(nruns > 0, core / np.maximum(nruns, 1), np.nan)
-    # a variant's S_c from scratch: the base's runs per chain at the variant's cost per run
-    with np.errstate(invalid="ignore"):  # no run of a (variant, line) yet: NaN
-        n_ok = np.isfinite(per_run).sum(axis=2)
-        chain_standalone = np.where(n_ok > 0, np.nansum(per_run, axis=2) / np.maximum(
-            n_ok, 1), np.nan) * runs_per_chain
-    need = np.full((V, L, len(TARGETS)), np.nan)
-    for i in range(V):
-        for j in range(L):
-            for t, target in enumerate(TARGETS):
-                need[i, j, t] = seeds_needed(bias_max[i, j], est["sigma"][i, j], target)
-    hours = need * chain_standalone[:, :, None] / 3600
-
-    def v_(x, units, long):
-        return (("variant", "line"), x, {"units": units, "long_name": long})
-
-    ds = xr.Dataset({
-        "H_f_over_H_i": (("variant", "line", "S_i", "seed"), ratio, {
-            "units": "1", "long_name": "final over initial height (NaN: not run)"}),
-        **{f"dH_f_over_H_i_vs_{VS[k]}": (("variant", "line", "S_i", "seed"), dH[k], {
-            "units": "1", "long_name": f"H_f/H_i minus the {VS[k].replace('_', ' ')}'s on the "
-            "same pour and spacing (paired variants only)"}) for k in refs},
-        "run_steps": (("variant", "line", "S_i", "seed"), run_steps, {
-            "units": "1", "long_name": "timesteps of the run (NaN: not run)"}),
-        "seed_bracket_lo_over_d": (("variant", "line", "seed"), blo, {
-            "units": "1", "long_name": "the seed's largest standing spacing / d"}),
-        "seed_bracket_hi_over_d": (("variant", "line", "seed"), bhi, {
-            "units": "1", "long_name": "the seed's smallest collapsed spacing / d"}),
-        "seed_bracket_kind": (("variant", "line", "seed"), bkind.astype(str), {
-            "long_name": "bracket | all_stand | all_fall | not run"}),
-        "core_seconds": (("variant", "line", "seed"), core, {
-            "units": "s", "long_name": "cost of the seed's chain: its runs and its pour (CPU "
-            "seconds where recorded, else wall x ranks)"}),
-        "steps": (("variant", "line", "seed"), steps, {
-            "units": "1", "long_name": "timesteps of the seed's chain runs"}),
-        "n_runs": (("variant", "line", "seed"), nruns, {
-            "units": "1", "long_name": "runs of the seed's chain"}),
-        **{f"S_c_{name}{sfx}": v_(est[f"{k}{key}"] if kind == "f" else est_t[
-            f"{k}{key}"].astype(str), units, text)
-           for k, name, what in (("tr", "transition", "transition S_c / d (mean of the "
-                                  "seeds' bracket midpoints)"),
-                                 ("A", "appendix_A", "Appendix-A S_c / d (NaN outside the "
-                                  "sampled spacings)"))
-           for sfx, key, kind, units, text in (
-               ("_over_d", "", "f", "1", what),
-               ("_lo_over_d", "_lo", "f", "1", f"{level:.0%} interval, lower end"),
-               ("_hi_over_d", "_hi", "f", "1", f"{level:.0%} interval, upper end"),
-               ("_bound", "_b", "t", "", "'<' or '>': only bounded"),
-               ("_bound_over_d", "_bv", "f", "1", "the bound / d"),
-               ("_reason", "_r", "t", "", "why NaN or no interval"))},
-        "seed_sd_over_d": v_(est["sigma"], "1", "sd of one seed's S_c: the spread of the "
-                             "bracket midpoints with each crossing uniform in its bracket"),
-        **{f"dS_c_vs_{VS[k]}_over_d": v_(diff[k]["value"], "1",
-           f"S_c minus the {VS[k].replace('_', ' ')}'s ({refs[k]}) / d (paired where both "
-           "lift the same pours)") for k in refs},
-        **{f"dS_c_vs_{VS[k]}_{e}_over_d": v_(diff[k][e], "1", f"{level:.0%} "
-           f"interval of that difference, {e} end") for k in refs for e in ("lo", "hi")},
-        **{f"dS_c_vs_{VS[k]}_bound": v_(diff_t[k]["bound"].astype(str), "",
-           "'<' or '>': the difference is only bounded") for k in refs},
-        **{f"dS_c_vs_{VS[k]}_bound_over_d": v_(diff[k]["bound_value"], "1",
-           "the bound / d") for k in refs},
-        **{f"dS_c_vs_{VS[k]}_reason": v_(diff_t[k]["reason"].astype(str), "",
-           "why NaN") for k in refs},
-        "bias_lo_over_d": v_(tot_lo, "1", "total S_c error against the paper-faithful "
-                             "numerics and protocol, lower end (own part + the base's other "
-                             "part)"),
-        "bias_hi_over_d": v_(tot_hi, "1", "total S_c error, upper end"),
-        "core_seconds_per_chain": v_(chain_standalone, "s", "core-seconds of one seed's S_c "
-                                     "from scratch: the base's runs per chain at this "
-                                     "variant's cost per run (pour included)"),
-        "seeds_needed": (("variant", "line", "target"), need, {
-            "units": "1", "long_name": "seeds for |S_c error| <= target at 90 % (bias upper "
-            "end + 1.645 sd/sqrt(n)); inf: the bias alone exceeds it"}),
-        "core_hours_needed": (("variant", "line", "target"), hours, {
-            "units": "h", "long_name": "core-hours for that many seeds"}),
-    }, coords={
-        "variant": ids, "line": lids, "seed": seeds,
-        "S_i": ("S_i", S_all, {"units": "1", "long_name": cf.S_I_LONG_NAME}),
-        "target": ("target", list(TARGETS), {"units": "1",
-                                             "long_name": "S_c error target / d"}),
-        "mu": ("line", [ln["mu"] for ln in lns], {"units": "1", "long_name": "mu_s"}),
-        "B": ("line", [ln["B"] for ln in lns], {"units": "J", "long_name": "bending B"}),
-        "part": ("variant", [v["part"] for v in vs]),
-        "preset": ("variant", [v["preset"] for v in vs]),
-        "moved": ("variant", [", ".join(f"{k}={x:g}" for k, x in v["numerics"].items())
-                              for v in vs], {"long_name": "numerics moved from the preset"}),
-        "paired": ("variant", np.array([v["paired"] for v in vs], np.int8),
-                   {"long_name": "1: lifts the base's pours (paired differences)"}),
-    })
-    ends = np.full((V, L, N), "", dtype=object)
-    for c in state["chains"]:
-        if c["variant"] in ids:
-            j = next((j for j, ln in enumerate(lns) if np.isclose(ln["mu"], c["mu"])
-                      and np.isclose(ln["B"], c["B"])), None)
-            if j is not None and c["seed"] in seeds:
-                ends[ids.index(c["variant"]), j, seeds.index(c["seed"])] = (
-                    c["end"] or ("waiting for its start chain" if c["kind"] == "waiting"
-                                 else "open"))
-    ds["chain_end"] = (("variant", "line", "seed"), ends.astype(str), {
-        "long_name": "how the seed's chain ended ('open': still refining)"})
-    ds.attrs["n_chains_open"] = int(np.isin(ends, ("open", "waiting for its start chain")).sum())
-    ds.attrs.update({"numerics_reference": refs["numerics"],
-                     "protocol_reference": refs["protocol"], "base": base["id"],
-                     "level": level, "n_boot": n_boot,
-                     "base_runs_per_chain": runs_per_chain,
-                     "cpu_hours_spent": (spent_runs + sum(spent_pours.values())) / 3600,
-                     "refine_rounds_run": int(state["round"]),
-                     "refine_tolerance_d": float(state["tolerance"])})
-    ds.attrs.update(early_stop(ds))
-    return ds
-
-
-def early_stop(ds) -> dict:
-    """Steps saved by the early stop after the lift on the base's standing columns (the
-    base vs base+settle_early_stop_0 on the same pours and spacings), and the largest
-    relative change of H_f it makes there."""
-    never = variant_id(ds.attrs["base"], {"settle_early_stop": False})
-    if never not in ds["variant"].values:
-        return {}
-    b, n = ds.sel(variant=ds.attrs["base"]), ds.sel(variant=never)
-    hb, hn = b["H_f_over_H_i"].values, n["H_f_over_H_i"].values
-    stand = np.isfinite(hb) & np.isfinite(hn) & (hn >= 0.9)
-    if not stand.any():
-        return {}
-    sb, sn = b["run_steps"].values[stand], n["run_steps"].values[stand]
-    return {"early_stop_step_saving_min": float(np.min(1 - sb / sn)),
-            "early_stop_step_saving_mean": float(np.mean(1 - sb / sn)),
-            "early_stop_max_rel_dH_f": float(np.max(np.abs(hb[stand] / hn[stand] - 1))),
-            "early_stop_n_standing": int(stand.sum())}
-
-
-def _num(x: float, fmt: str = ".2f") -> str:
-    return "—" if not np.isfinite(x) else format(x, fmt)
-
-
-def _estimate(value, lo, hi, bound, bound_value) -> str:
-    if bound:
-        return f"{bound} {_num(bound_value)}"
-    if not np.isfinite(value):
-        return "—"
-    return f"{value:.2f} [{_num(lo)}, {_num(hi)}]" if np.isfinite(lo) else f"{value:.2f}"
-
-
-def _signed(value, lo, hi, bound, bound_value) -> str:
-    if bound:
-        return f"{bound} {bound_value:+.2f}"
-    if not np.isfinite(value):
-        return "—"
-    return (f"{value:+.2f} [{lo:+.2f}, {hi:+.2f}]" if np.isfinite(lo) else f"{value:+.2f}")
-
-
-def table_markdown(ds) -> str:
-    """The tables of docs/numerics_and_cost.md: every variant's S_c and its difference
-    from its reference per line; then the budget (seeds and core-hours to know S_c within
-    each target)."""
-    ref = ds.attrs["numerics_reference"]
-    head = ("| variant | part | paired | line | S_c/d transition [90 %] | S_c/d Appendix A | "
-            "ΔS_c/d vs its reference [90 %] | ΔS_c/d vs the base [90 %] | "
-            "core-min per seed's S_c | times cheaper |")
-    out = [head, "|" + "---|" * 10]
-    for v in ds["variant"].values:
-        x = ds.sel(variant=v)
-        part = str(x["part"].values)
-        k = "protocol" if part in ("protocol", "protocol_reference") else "numerics"
-        for ln in ds["line"].values:
-            y = x.sel(line=ln)
-            if int((y["n_runs"] > 0).sum()) == 0:
-                continue
-            tr = _estimate(*(float(y[f"S_c_transition{s}"]) for s in ("_over_d", "_lo_over_d",
-                           "_hi_over_d")), str(y["S_c_transition_bound"].values),
-                           float(y["S_c_transition_bound_over_d"]))
-            ap = _estimate(*(float(y[f"S_c_appendix_A{s}"]) for s in ("_over_d", "_lo_over_d",
-                           "_hi_over_d")), str(y["S_c_appendix_A_bound"].values),
-                           float(y["S_c_appendix_A_bound_over_d"]))
-            dd, db = ("(itself)" if v == ds.attrs[against] else _signed(
-                *(float(y[f"dS_c_vs_{against}{s}"]) for s in ("_over_d", "_lo_over_d",
-                                                             "_hi_over_d")),
-                str(y[f"dS_c_vs_{against}_bound"].values),
-                float(y[f"dS_c_vs_{against}_bound_over_d"])) for against in (
-                    f"{k}_reference", "base"))
-            c = float(y["core_seconds_per_chain"])
-            cr = (float(ds.sel(variant=ref, line=ln)["core_seconds_per_chain"]) / c
-                  if ref in ds["variant"].values else np.nan)
-            out.append(f"| `{v}` | {part} | {'yes' if int(x['paired']) else 'no'} | "
-                       f"μ = {float(y['mu']):g} | {tr} | {ap} | {dd} | {db} | "
-                       f"{_num(c / 60, '.1f')} | "
-                       f"{_num(cr, '.1f')}× |")
-    tg = ds["target"].values
-    out += ["", "| variant | line | total S_c error [90 %] (own part + the base's other) | "
-            "seed sd of S_c/d | " + " | ".join(f"±{t:g} d: seeds, core-h" for t in tg) + " |",
-            "|" + "---|" * (4 + len(tg))]
-    for v in ds["variant"].values:
-        for ln in ds["line"].values:
-            y = ds.sel(variant=v, line=ln)
-            if not np.isfinite(float(y["core_seconds_per_chain"])):
-                continue
-            lo, hi = float(y["bias_lo_over_d"]), float(y["bias_hi_over_d"])
-            cells = []
-            for t in tg:
-                n, hcore = float(y["seeds_needed"].sel(target=t)), float(
-                    y["core_hours_needed"].sel(target=t))
-                cells.append("bias too large" if np.isinf(n) else "—" if not np.isfinite(n)
-                             else f"{int(n)}, {hcore:.1f}")
-            out.append(f"| `{v}` | μ = {float(y['mu']):g} | "
-                       + (f"[{lo:+.2f}, {hi:+.2f}]" if np.isfinite(lo) else "—")
-                       + f" | {_num(float(y['seed_sd_over_d']))} | " + " | ".join(cells) + " |")
-    notes = []
-    if ds.attrs.get("partial"):
-        notes.append(f"**Partial: the study is still under way** ({ds.attrs['n_chains_open']} "
-                     f"chains open after round {ds.attrs['refine_rounds_run']}; "
-                     f"{ds.attrs.get('n_runs_collected', '?')} runs collected). An open "
-                     "chain's bracket is wider than the tolerance, and a variant whose "
-                     "chains have not started is missing.")
-    notes += [f"Numerics reference `{ref}`; protocol reference "
-             f"`{ds.attrs['protocol_reference']}`; base `{ds.attrs['base']}`. Runs per seed's "
-             f"chain of the base: {ds.attrs['base_runs_per_chain']:.1f} (a variant's cost "
-             "per S_c is that many of its runs and its pour). Refinement rounds run: "
-             f"{ds.attrs['refine_rounds_run']}; tolerance {ds.attrs['refine_tolerance_d']:g} d."
-             + (f" CPU spent on the runs scored here, each pour once: "
-                f"{ds.attrs['cpu_hours_spent']:.1f} core-hours."
-                if "cpu_hours_spent" in ds.attrs else "")]
-    if "early_stop_step_saving_min" in ds.attrs:
-        notes.append(f"Early stop after the lift on {ds.attrs['early_stop_n_standing']} "
-                     f"standing columns: {100 * ds.attrs['early_stop_step_saving_min']:.0f}–"
-                     f"{100 * ds.attrs['early_stop_step_saving_mean']:.0f} % (min–mean) of "
-                     f"the steps saved, H_f changed by at most "
-                     f"{100 * ds.attrs['early_stop_max_rel_dH_f']:.2f} %.")
-    return "\n".join(out) + "\n\n" + "\n".join(notes) + "\n"
-
-
-MARK = "accuracy-cost-table"
-
-
-def splice(text: str, table: str, mark: str = MARK) -> str:
-    """Replace what lies between the start and end markers of ``mark`` in ``text``."""
-    start, end = f"<!-- {mark}:start", f"<!-- {mark}:end -->"
-    a, b = text.find(start), text.find(end)
-    if a < 0 or b < a:
-        raise ValueError(f"markers '{start} ... -->' and '{end}' not found in order")
-    a = text.index("-->", a) + 3
-    return text[:a] + "\n" + table + text[b:]
+def accuracy_replay(cfg: dict, block: dict, results: dict[str, dict], gamma: float,
+                    max_rounds: int = 50) -> dict:
+    """The accuracy study's state from whatever runs have finished, wherever they ran:
+    the rounds are replayed from the start grid, each round taking the planned runs that
+    have a result (``results``: path -> ratio, status) and planning the next, until a
+    round adds no finished run. The state's ``runs`` are the finished planned runs, its
+    ``next`` the planned runs still missing (a chain with a missing run plans from the
+    runs it has). For scoring a study under way (accuracy partial)."""
+    runs = list(plan_accuracy(cfg, block))
+    seen = {r["path"] for r in runs}
+    missing = {r["path"]: r for r in runs if r["path"] not in results}
+    for k in range(max_rounds):
+        done = [r for r in runs if r["path"] in results]
+        state = accuracy_round(cfg, block, done, results, k, gamma)
+        # the first round that plans a missing run is the one it belongs to
+        for r in state["next"]:
+            if r["path"] not in results:
+                missing.setdefault(r["path"], r)
+        new = [r for r in state["next"] if r["path"] not in seen and r["path"] in results]
+        if not new:
+            break
+        runs += new
+        seen |= {r["path"] for r in new}
+    state["next"] = list(missing.values())
+    state["done"] = not missing
+    return state

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from . import __version__, cf, provenance, record, ring_theory, study, theory
+from . import __version__, cf, provenance, record, ring_theory, study_kinds, theory
 from .scene import BEAD
 
 
@@ -28,7 +28,7 @@ def _rows(recs: list[xr.Dataset]) -> list[dict]:
     return out
 
 
-GEOMETRY = study.GEOMETRY_KEYS
+GEOMETRY = study_kinds.GEOMETRY_KEYS
 
 
 def _provenance(ds: xr.Dataset, recs: list[xr.Dataset], cfg: dict | None) -> xr.Dataset:

@@ -23,100 +23,20 @@ accuracy study is refined the same way (``plan_accuracy``, ``accuracy_round``).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
 
-from . import accuracy, config, params
+from . import config, params
 from .identity import pour_blocks, pour_id, run_id
-
-GEOMETRY_KEYS = ("H_i", "R_mold", "d", "h")
-
+from .study_kinds import (
+    FIGURE_INPUTS,
+    MORE_SEEDS,
+    OPT_IN_REFINED,
+    REFINED_SIDE,
+    STUDIES,
+    figure_files,
+    study_blocks,
+)
 
 POURS = "pours"  # the shared pours' folder below the results folder (every study's)
-
-
-@dataclass(frozen=True)
-class Study:
-    scene: str  # the scene its runs simulate
-    collect: str  # how its records become a dataset: gather (+ fit), repose, ring, ...
-    outputs: tuple[str, ...]  # files it writes under the results folder
-    figures: tuple[str, ...] = ()  # figure modules (src/elastogranular/figures/)
-    prefix: str = field(default="")  # its runs' folder below the results folder
-
-
-# Every study: its scene, its outputs and its figures. "main" is the config's grid:.
-STUDIES: dict[str, Study] = {
-    "main": Study("column", "gather", ("heights.nc", "critical_spacing.nc",
-                                       "critical_spacing_table.md"),
-                  ("heights_vs_spacings", "critical_vs_alpha", "sim_vs_theory",
-                   "column_snapshots")),
-    "rigid_rings": Study("rigid_rings", "gather", ("rigid_rings/heights.nc",
-                                                    "rigid_rings/critical_spacing.nc"),
-                         ("rigid_vs_strings",), "rigid_rings/"),
-    "pedestal": Study("pedestal", "pedestal", ("pedestal.nc",), ("pedestal_spacings",),
-                      "pedestal/"),
-    "pile": Study("pile", "repose", ("repose.nc",), ("repose_angle",), "pile/"),
-    "ring_compression": Study("ring_compression", "ring", ("ring_compression.nc",),
-                              ("ring_compression",), "ring_compression/"),
-    "loop_bending": Study("column", "loop_bending", ("loop_bending.nc",), ("loop_bending",),
-                          "loop_bending/"),
-    "animation": Study("column", "", (), ("lift_animation",), "animation/"),
-    "accuracy_cost": Study("column", "accuracy", ("accuracy_cost.nc", "accuracy_cost_table.md"),
-                           ("accuracy_cost",), "accuracy_cost/"),
-    # Standing columns under a plate (strings; rigid rings at rigid_S_i, on the same pours)
-    "compression": Study("compression", "compression", ("compression.nc",
-                                                         "compression_table.md"),
-                         ("compression_curves", "compression_peak"), "compression/"),
-    # The main study's columns at other (B, rho_g): its own grid, refined like the main
-    # one; with the main study it maps S_c over (alpha, beta_he) (the s_c_map figures).
-    "beta_he_sweep": Study("column", "gather", ("beta_he_sweep/heights.nc",
-                                                "beta_he_sweep/critical_spacing.nc",
-                                                "s_c_map_table.md"),
-                           ("s_c_map", "s_c_map_theory"), "beta_he_sweep/"),
-}
-SIDE_BLOCKS = ("rigid_rings", "pedestal", "pile", "ring_compression", "beta_he_sweep",
-               "compression")
-# Side studies whose spacings can be refined by the config's refine: block, like the main
-# one: the sweep always, the rigid rings with their block's refine: true.
-REFINED_SIDE = ("beta_he_sweep", "rigid_rings")
-OPT_IN_REFINED = ("rigid_rings",)
-TOP_BLOCKS = ("loop_bending", "animation", "accuracy_cost")  # top-level blocks
-
-# Figure -> input files (keyword of the figure module's render -> file below results/).
-# column_snapshots and lift_animation take run records instead (figure_records).
-FIGURE_INPUTS: dict[str, dict[str, str]] = {
-    "heights_vs_spacings": {"heights": "heights.nc", "critical": "critical_spacing.nc"},
-    "critical_vs_alpha": {"heights": "heights.nc", "critical": "critical_spacing.nc"},
-    "sim_vs_theory": {"heights": "heights.nc", "critical": "critical_spacing.nc"},
-    "ring_compression": {"data": "ring_compression.nc"},
-    "repose_angle": {"data": "repose.nc"},
-    "loop_bending": {"data": "loop_bending.nc"},
-    "pedestal_spacings": {"data": "pedestal.nc", "critical": "critical_spacing.nc"},
-    "accuracy_cost": {"data": "accuracy_cost.nc"},
-    "rigid_vs_strings": {"critical": "critical_spacing.nc",
-                         "rigid": "rigid_rings/critical_spacing.nc"},
-    "s_c_map": {"critical": "critical_spacing.nc", "sweep": "beta_he_sweep/critical_spacing.nc"},
-    "s_c_map_theory": {"critical": "critical_spacing.nc",
-                       "sweep": "beta_he_sweep/critical_spacing.nc"},
-    "compression_curves": {"data": "compression.nc", "critical": "critical_spacing.nc"},
-    "compression_peak": {"data": "compression.nc", "critical": "critical_spacing.nc"},
-}
-FIGURE_FORMATS = {"lift_animation": ("gif",)}  # others: png and pdf
-
-
-def figure_files(name: str) -> list[str]:
-    return [f"figures/{name}.{e}" for e in FIGURE_FORMATS.get(name, ("png", "pdf"))]
-
-
-def study_blocks(cfg: dict) -> dict[str, dict]:
-    """Study name -> its config block, for every study the config switches on."""
-    out = {"main": {"grid": cfg["grid"]}}
-    for name in SIDE_BLOCKS:
-        if (cfg.get("scenes") or {}).get(name):
-            out[name] = cfg["scenes"][name]
-    for name in TOP_BLOCKS:
-        if cfg.get(name):
-            out[name] = cfg[name]
-    return out
 
 
 def _as_list(x) -> list:
@@ -134,10 +54,6 @@ def _sweep_rows(block: dict, keys: tuple[str, ...]) -> list[dict]:
         rows = [{**r, k: (int(v) if k == "seed" else float(v))} for r in rows
                 for v in _as_list(vals)]
     return rows
-
-
-# Blocks whose lines can take seeds of their own (more_seeds): the refined, gathered ones.
-MORE_SEEDS = ("main", "beta_he_sweep", "rigid_rings", "pile")
 
 
 def _more_seeds_rows(block: dict, keys: tuple[str, ...], where: str) -> list[dict]:
@@ -182,7 +98,7 @@ def _loop_bending_cases(block: dict) -> list[tuple[str, dict]]:
     return cases
 
 
-def _run(cfg: dict, study: str, scene: str, sweep: dict, blocks: dict, folder: str,
+def planned_run(cfg: dict, study: str, scene: str, sweep: dict, blocks: dict, folder: str,
          **extra) -> dict:
     """One planned run, checked: its resolved parameters must pass params.validate."""
     try:
@@ -260,10 +176,12 @@ def _plan_all(cfg: dict, name: str) -> list[dict]:
         blocks = main_blocks(cfg)
         rows = (_sweep_rows({**block["grid"]}, keys)
                 + _more_seeds_rows(block["grid"], keys, "grid"))
-        return [_run(cfg, name, s.scene, r, blocks, f"runs/{blocks['preset']}", round=0)
+        return [planned_run(cfg, name, s.scene, r, blocks, f"runs/{blocks['preset']}", round=0)
                 for r in rows]
     if name == "accuracy_cost":
-        return plan_accuracy(cfg, block)
+        from . import accuracy  # it plans with this module's planned_run
+
+        return accuracy.plan_accuracy(cfg, block)
     if name == "loop_bending":
         rows = []
         for varied, geo in _loop_bending_cases(block):
@@ -271,7 +189,7 @@ def _plan_all(cfg: dict, name: str) -> list[dict]:
             for seed in block["seeds"]:
                 sweep = {"mu": float(block["mu"]), "B": float(block["B"]),
                          "S_i": float(block["S_i"]), "seed": int(seed)}
-                rows.append(_run(cfg, name, s.scene, sweep, b,
+                rows.append(planned_run(cfg, name, s.scene, sweep, b,
                                  f"{s.prefix}runs/{b['preset']}", varied=varied))
         return rows
     b = _blocks(cfg, block)
@@ -284,15 +202,15 @@ def _plan_all(cfg: dict, name: str) -> list[dict]:
         raise params.ParameterError(f"{name}: {exc}") from None
     extra = {"round": 0} if _side_refined(cfg, name) else {}
     # the block's own runs are checked first: a bad value is named before its more_seeds
-    runs = [_run(cfg, name, s.scene, r, b, f"{s.prefix}runs/{b['preset']}", **extra)
+    runs = [planned_run(cfg, name, s.scene, r, b, f"{s.prefix}runs/{b['preset']}", **extra)
             for r in sweeps]
-    runs += [_run(cfg, name, s.scene, r, b, f"{s.prefix}runs/{b['preset']}", **extra)
+    runs += [planned_run(cfg, name, s.scene, r, b, f"{s.prefix}runs/{b['preset']}", **extra)
              for r in _more_seeds_rows(block, keys, f"scenes.{name}")]
     if name == "compression" and block.get("rigid_S_i"):
         # rigid rings at the same (mu, seed): the same pours, so rings and strings pair
         rigid = _sweep_rows({**block, "S_i": block["rigid_S_i"]},
                             config.SCENE_KEYS["compression_rigid"])
-        runs += [_run(cfg, name, "compression_rigid", r, b, f"{s.prefix}runs/{b['preset']}")
+        runs += [planned_run(cfg, name, "compression_rigid", r, b, f"{s.prefix}runs/{b['preset']}")
                  for r in rigid]
     return runs
 
@@ -353,7 +271,7 @@ def plan_round(cfg: dict, points: list[dict], round_k: int, name: str = "main"
     ``round_k`` at ``points`` (mu, B, seed, S_i): planned and checked like its start grid's
     (round 0), with the same blocks and folder."""
     b = main_blocks(cfg) if name == "main" else _blocks(cfg, study_blocks(cfg)[name])
-    return [_run(cfg, name, STUDIES[name].scene, {k: pt[k] for k in params.SWEEP_KEYS}, b,
+    return [planned_run(cfg, name, STUDIES[name].scene, {k: pt[k] for k in params.SWEEP_KEYS}, b,
                  f"{STUDIES[name].prefix}runs/{b['preset']}", round=round_k) for pt in points]
 
 
@@ -374,69 +292,6 @@ def refine_round(cfg: dict, runs: list[dict], results: dict[str, dict], round_k:
     nxt = plan_round(cfg, new, round_k + 1, name)
     return {"round": round_k, "runs": runs, "next": nxt, "chains": chains, "done": not nxt,
             "tolerance": rs["tolerance"], "max_rounds": rs["max_rounds"]}
-
-
-def _accuracy_run(cfg: dict, block: dict, pt: dict, round_k: int) -> dict:
-    """One planned accuracy-cost run at ``pt`` (variant, mu, B, seed, S_i)."""
-    v = next(x for x in accuracy.variants(block) if x["id"] == pt["variant"])
-    blocks = {"preset": v["preset"], "scene": {**cfg.get("scene", {}), **block.get("scene", {})},
-              "numerics": dict(v["numerics"])}
-    run_cfg = {**cfg, "run": {"ranks": 1, "timeout_s": block.get("timeout_s",
-                                                                 cfg["run"]["timeout_s"])}}
-    return _run(run_cfg, "accuracy_cost", "column", {k: pt[k] for k in params.SWEEP_KEYS},
-                blocks, f"{accuracy.FOLDER}/{v['id']}", variant=v["id"], part=v["part"],
-                round=round_k)
-
-
-def plan_accuracy(cfg: dict, block: dict) -> list[dict]:
-    """The accuracy study's round 0 (the base's start grids), with folders; ``cfg`` needs
-    only scene and run. Every variant is checked here, before any run starts."""
-    accuracy.variants(block)
-    if not 0.1 <= float(block["refine"]["tolerance"]) <= 10 or not 0 <= int(
-            block["refine"]["max_rounds"]) <= 10:
-        raise params.ParameterError(f"accuracy_cost.refine = {block['refine']!r}: allowed "
-                                    "0.1 <= tolerance <= 10 [d], 0 <= max_rounds <= 10")
-    return [_accuracy_run(cfg, block, pt, 0) for pt in accuracy.start_points(block)]
-
-
-def accuracy_round(cfg: dict, block: dict, runs: list[dict], results: dict[str, dict],
-                   round_k: int, gamma: float) -> dict:
-    """The accuracy study's state after round ``round_k`` (as refine_round's)."""
-    rows = [{k: r[k] for k in ("variant", "mu", "B", "seed", "S_i", "run_id", "round")}
-            | results[r["path"]] for r in runs]
-    new, chains = accuracy.step(block, rows, gamma, round_k)
-    nxt = [_accuracy_run(cfg, block, pt, round_k + 1) for pt in new]
-    return {"round": round_k, "runs": runs, "next": nxt, "chains": chains, "done": not nxt,
-            "tolerance": float(block["refine"]["tolerance"]),
-            "max_rounds": int(block["refine"]["max_rounds"])}
-
-
-def accuracy_replay(cfg: dict, block: dict, results: dict[str, dict], gamma: float,
-                    max_rounds: int = 50) -> dict:
-    """The accuracy study's state from whatever runs have finished, wherever they ran:
-    the rounds are replayed from the start grid, each round taking the planned runs that
-    have a result (``results``: path -> ratio, status) and planning the next, until a
-    round adds no finished run. The state's ``runs`` are the finished planned runs, its
-    ``next`` the planned runs still missing (a chain with a missing run plans from the
-    runs it has). For scoring a study under way (accuracy partial)."""
-    runs = list(plan_accuracy(cfg, block))
-    seen = {r["path"] for r in runs}
-    missing = {r["path"]: r for r in runs if r["path"] not in results}
-    for k in range(max_rounds):
-        done = [r for r in runs if r["path"] in results]
-        state = accuracy_round(cfg, block, done, results, k, gamma)
-        # the first round that plans a missing run is the one it belongs to
-        for r in state["next"]:
-            if r["path"] not in results:
-                missing.setdefault(r["path"], r)
-        new = [r for r in state["next"] if r["path"] not in seen and r["path"] in results]
-        if not new:
-            break
-        runs += new
-        seen |= {r["path"] for r in new}
-    state["next"] = list(missing.values())
-    state["done"] = not missing
-    return state
 
 
 def plan(cfg: dict) -> dict[str, list[dict]]:

@@ -3,7 +3,7 @@
 # gather_rigid_rings, fit_rigid_rings); the other side studies are collected.
 
 for _study in STUDIES:
-    _kind = eg_study.STUDIES[_study].collect
+    _kind = eg_kinds.STUDIES[_study].collect
     if _kind not in (
         "gather",
         "repose",
@@ -14,7 +14,7 @@ for _study in STUDIES:
     ):
         continue
     _sfx = "" if _study == "main" else f"_{_study}"
-    _out = result_files(eg_study.STUDIES[_study].outputs)
+    _out = result_files(eg_kinds.STUDIES[_study].outputs)
     if _kind == "gather" and _study in PASSES:
 
         rule:

@@ -9,6 +9,7 @@ from snakemake.utils import validate
 import elastogranular.figures as eg_figures
 from elastogranular import params as eg_params
 from elastogranular import study as eg_study
+from elastogranular import study_kinds as eg_kinds
 
 # A block set to null in a --configfile switches off what config/config.yaml turns on.
 for _off in [k for k, v in config.items() if v is None]:
@@ -76,7 +77,7 @@ def refine_config(study):
     if study == "accuracy_cost":
         keys = ("scene", "run", "accuracy_cost")
     cfg = {k: config[k] for k in keys if k in config}
-    if study in eg_study.REFINED_SIDE:
+    if study in eg_kinds.REFINED_SIDE:
         cfg["scenes"] = {study: config["scenes"][study]}
     return json.dumps({**cfg, "fit": {"gamma": config["fit"]["gamma"]}}, sort_keys=True)
 
@@ -143,7 +144,7 @@ def write_listing(paths, out, log):
 
 def provenance(study):
     """The study's config (provenance of its dataset), as JSON."""
-    block = eg_study.study_blocks(config)[study]
+    block = eg_kinds.study_blocks(config)[study]
     return json.dumps(
         {
             "study": study,
@@ -193,7 +194,7 @@ def repose_input(study):
         and study in MEASURED_ALPHA
         and "pile" in PLAN
     ):
-        return result_files(eg_study.STUDIES["pile"].outputs)[0]
+        return result_files(eg_kinds.STUDIES["pile"].outputs)[0]
     return []
 
 

@@ -12,7 +12,7 @@ for _fig in FIGURES:
         FIGURE_RULES[_fig] = (
             (
                 "Main study"
-                if _fig in eg_study.STUDIES["main"].figures
+                if _fig in eg_kinds.STUDIES["main"].figures
                 else "Side studies"
             ),
             {k: f"{RESULTS}/{v}" for k, v in _inputs.items()},
@@ -71,7 +71,7 @@ if "lift_animation" in FIGURES:
     RECORD_FIGURES["lift_animation"] = (records("animation")[:1], "Side studies", "")
 
 for _fig, (_records, _category, _extra) in RECORD_FIGURES.items():
-    _files = result_files(eg_study.figure_files(_fig))
+    _files = result_files(eg_kinds.figure_files(_fig))
 
     rule:
         name:

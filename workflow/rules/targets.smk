@@ -1,4 +1,4 @@
-# Targets: one per study (its outputs and figures, eg_study.STUDIES), `scenes` for every
+# Targets: one per study (its outputs and figures, eg_kinds.STUDIES), `scenes` for every
 # side study, and the default target (Snakefile's all: the main study).
 
 for _study in STUDIES:

@@ -1,0 +1,362 @@
+"""The accuracy-cost study scored: each variant's S_c against its reference, paired on the
+same pours, and the error budget (seeds and core-hours to know S_c within a target).
+Pure functions; the variants and their chains are in accuracy, the tables in
+accuracy_table."""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from . import accuracy, cf
+
+TARGETS = (0.05, 0.1, 0.2)  # S_c error targets of the budget table [d]
+
+
+def crossing_limits(lo, hi, kind) -> tuple[np.ndarray, np.ndarray]:
+    """Per seed, the interval holding its crossing [d]: its bracket; (0, hi) when it
+    collapses at every sampled spacing; (lo, inf) when it stands at every one; NaN when
+    the seed has no finished run."""
+    lo, hi, kind = np.asarray(lo, float), np.asarray(hi, float), np.asarray(kind)
+    a = np.where(kind == "all_fall", 0.0, lo)
+    b = np.where(kind == "all_stand", np.inf, hi)
+    none = ~np.isin(kind, ("bracket", "all_fall", "all_stand"))
+    return np.where(none, np.nan, a), np.where(none, np.nan, b)
+
+
+def difference(x: tuple, r: tuple, paired: bool, n_boot: int = 400, level: float = 0.9,
+               rng_seed: int = 0) -> dict:
+    """S_c(X) - S_c(R) [d] from per-seed crossing limits ((lo, hi, kind) of each, as in
+    crossing_limits).
+
+    Paired (X lifted R's pours): the mean over their common seeds of each seed's
+    difference; its interval is a bootstrap over those seeds with both crossings redrawn
+    inside their brackets. Unpaired: the difference of the two seed means, each
+    bootstrapped on its own. A censored crossing makes the difference a bound: '<' when X
+    collapses at its smallest spacing or R stands at its largest (the bootstrap's upper
+    quantile of the seeds' largest possible differences), '>' the other way round; both
+    ways at once give no bound."""
+    xa, xb = crossing_limits(*x)
+    ra, rb = crossing_limits(*r)
+    xk, rk = np.asarray(x[2]), np.asarray(r[2])
+    out = {"value": np.nan, "lo": np.nan, "hi": np.nan, "bound": "", "bound_value": np.nan,
+           "n": 0, "reason": ""}
+    if paired:
+        ok = np.isfinite(xa) & np.isfinite(ra)
+        okx = okr = ok
+    else:
+        okx, okr = np.isfinite(xa), np.isfinite(ra)
+    if not okx.any() or not okr.any():
+        return {**out, "reason": "no seed with finished runs of both"}
+    xa, xb, xk, ra, rb, rk = xa[okx], xb[okx], xk[okx], ra[okr], rb[okr], rk[okr]
+    out["n"] = int(okx.sum()) if paired else int(min(okx.sum(), okr.sum()))
+    upper = (xk == "all_fall").any() or (rk == "all_stand").any()  # only bounded above
+    lower = (xk == "all_stand").any() or (rk == "all_fall").any()  # only bounded below
+    if upper and lower:
+        return {**out, "reason": "crossings censored both ways: no bound"}
+    rng = np.random.default_rng(rng_seed)
+    q = ((1 - level) / 2, (1 + level) / 2)
+    boot = np.empty(n_boot)
+    for i in range(n_boot):
+        kx = rng.integers(0, len(xa), len(xa))
+        kr = kx if paired else rng.integers(0, len(ra), len(ra))
+        if upper:  # the largest each seed's difference can be
+            boot[i] = xb[kx].mean() - ra[kr].mean()
+        elif lower:
+            boot[i] = xa[kx].mean() - rb[kr].mean()
+        else:
+            boot[i] = rng.uniform(xa[kx], xb[kx]).mean() - rng.uniform(ra[kr], rb[kr]).mean()
+    if upper or lower:
+        val = float(np.quantile(boot, q[1] if upper else q[0]))
+        return {**out, "bound": "<" if upper else ">", "bound_value": val,
+                "reason": "a crossing lies outside its chain's sampled spacings: a bound"}
+    out["value"] = float(((xa + xb) / 2).mean() - ((ra + rb) / 2).mean())
+    if out["n"] < 2:
+        return {**out, "reason": "one seed: no interval"}
+    out["lo"], out["hi"] = (float(v) for v in np.quantile(boot, q))
+    return out
+
+
+# score's estimate keys -> the variables of gather.fit_all they are read from
+READ = {"tr": "S_c_transition_over_d", "tr_lo": "S_c_transition_lo_over_d",
+        "tr_hi": "S_c_transition_hi_over_d", "tr_bv": "S_c_transition_bound_over_d",
+        "tr_b": "S_c_transition_bound", "tr_r": "S_c_transition_reason",
+        "A": "S_c_over_d", "A_lo": "S_c_over_d_boot_lo", "A_hi": "S_c_over_d_boot_hi",
+        "A_bv": "S_c_bound_over_d", "A_b": "S_c_bound", "A_r": "fit_reason"}
+
+
+def _line_ids(lns: list[dict]) -> list[str]:
+    return [f"mu{ln['mu']:.3f}_B{ln['B']:.3e}" for ln in lns]
+
+
+def _cost(x, primary: str, fallback: str) -> np.ndarray:
+    """Per-run cost [s]: ``primary`` where recorded, else ``fallback``."""
+    fb = x[fallback].values if fallback in x else np.full(x["S_i"].shape, np.nan)
+    if primary not in x:
+        return np.asarray(fb, float)
+    return np.where(np.isfinite(x[primary].values), x[primary].values, fb)
+
+
+def seeds_needed(bias_max: float, sigma: float, target: float) -> float:
+    """Seeds n with bias_max + Z90 sigma / sqrt(n) <= target (at least 2); inf if the bias
+    alone reaches the target, NaN if sigma is unknown."""
+    if not np.isfinite(bias_max) or not np.isfinite(sigma):
+        return np.nan
+    room = target - bias_max
+    if room <= 0:
+        return np.inf
+    return float(max(2, int(np.ceil((Z90 * sigma / room) ** 2))))
+
+
+# the dataset's name of what a difference is against (dS_c_vs_<name>_over_d)
+VS = {"numerics": "numerics_reference", "protocol": "protocol_reference", "base": "base"}
+
+
+def score(cfg: dict, heights: dict, crit: dict, state: dict, n_boot: int = 400,
+          level: float = 0.9) -> xr.Dataset:
+    """The study's dataset from each variant's gathered heights and fitted S_c
+    (gather.gather / gather.fit_all of its records, keyed by variant id) and the final
+    refinement state (chain ends, rounds)."""
+
+    vs = [v for v in accuracy.variants(cfg) if v["id"] in heights]
+    ids = [v["id"] for v in vs]
+    lns = accuracy.lines(cfg)
+    lids = _line_ids(lns)
+    seeds = sorted({s for v in vs for s in v["seeds"]})
+    S_all = sorted({float(s) for h in heights.values() for s in h["S_i"].values})
+    V, L, N, M = len(vs), len(lns), len(seeds), len(S_all)
+    ratio = np.full((V, L, M, N), np.nan)
+    run_steps = ratio.copy()
+    core = np.full((V, L, N), np.nan)
+    steps, nruns = core.copy(), np.zeros((V, L, N), int)
+    blo, bhi = np.full((V, L, N), np.nan), np.full((V, L, N), np.nan)
+    bkind = np.full((V, L, N), "not run", dtype=object)
+    est = {k: np.full((V, L), np.nan) for k in (
+        "tr", "tr_lo", "tr_hi", "tr_bv", "A", "A_lo", "A_hi", "A_bv", "sigma")}
+    est_t = {k: np.full((V, L), "", dtype=object) for k in ("tr_b", "tr_r", "A_b", "A_r")}
+    spent_runs, spent_pours = 0.0, {}
+    for i, v in enumerate(vs):
+        h, c = heights[v["id"]], crit[v["id"]]
+        for j, ln in enumerate(lns):
+            if not (np.isclose(h["mu"], ln["mu"]).any() and np.isclose(h["B"], ln["B"]).any()):
+                continue
+            hs = h.sel(mu=ln["mu"], B=ln["B"], method="nearest")
+            cs = c.sel(mu=ln["mu"], B=ln["B"], method="nearest")
+            for n, s in enumerate(seeds):
+                if s not in hs["seed"].values:
+                    continue
+                x = hs.sel(seed=s)
+                ran = x["status"].values != "not run"
+                if not ran.any():
+                    continue
+                for m, S in enumerate(x["S_i"].values):
+                    ratio[i, j, S_all.index(float(S)), n] = float(x["H_f_over_H_i"][m])
+                    run_steps[i, j, S_all.index(float(S)), n] = float(x["steps"][m])
+                # standalone cost of the seed's chain: its runs plus its own pour, in CPU
+                # seconds where recorded (robust to other load), else wall x ranks
+                cost = _cost(x, "cpu_seconds", "core_seconds")[ran]
+                pour = _cost(x, "pour_cpu_seconds", "pour_wall_time")[ran]
+                pour = pour[np.isfinite(pour)]
+                core[i, j, n] = float(np.nansum(cost)) + (float(pour.max()) if len(pour) else 0.0)
+                spent_runs += float(np.nansum(cost))
+                if len(pour):  # a pour is shared by every paired variant: count it once
+                    pk = ("paired" if v["paired"] else v["id"], ln["mu"], s)
+                    spent_pours[pk] = max(spent_pours.get(pk, 0.0), float(pour.max()))
+                steps[i, j, n] = float(np.nansum(x["steps"].values[ran]))
+                nruns[i, j, n] = int(ran.sum())
+                cb = cs.sel(seed=s)
+                blo[i, j, n] = float(cb["seed_bracket_lo_over_d"])
+                bhi[i, j, n] = float(cb["seed_bracket_hi_over_d"])
+                bkind[i, j, n] = str(cb["seed_bracket_kind"].values)
+            for key, var in READ.items():  # both estimates, as fit_all names them
+                if key.endswith(("_b", "_r")):
+                    est_t[key][i, j] = str(cs[var].values)
+                else:
+                    est[key][i, j] = float(cs[var])
+            # one seed's crossing: the spread of the bracket midpoints and, inside each
+            # bracket, a uniform position (width^2/12), so a coarse bracket is not no spread
+            mids, width = (blo[i, j] + bhi[i, j]) / 2, bhi[i, j] - blo[i, j]
+            okm = bkind[i, j] == "bracket"
+            est["sigma"][i, j] = float(np.sqrt(np.var(mids[okm], ddof=1) + np.mean(
+                width[okm] ** 2) / 12)) if okm.sum() > 1 else np.nan
+    every = accuracy.variants(cfg)  # the references' ids, whether or not they have runs yet
+    base = next(v for v in vs if v["part"] == "base")
+    # what each variant's S_c is measured against: the two references, and the base (a
+    # knob's own effect, where no reference ran)
+    refs = {"numerics": next(v["id"] for v in every if v["part"] == "reference"),
+            "protocol": next(v["id"] for v in every if v["part"] == "protocol_reference"),
+            "base": base["id"]}
+    diff = {k: {f: np.full((V, L), np.nan) for f in ("value", "lo", "hi", "bound_value", "n")}
+            for k in refs}
+    diff_t = {k: {f: np.full((V, L), "", dtype=object) for f in ("bound", "reason")}
+              for k in refs}
+    dH = {k: np.full((V, L, M, N), np.nan) for k in refs}
+    for k, rid in refs.items():
+        if rid not in ids:  # a study under way: the reference has no runs yet
+            for i in range(V):
+                diff_t[k]["reason"][i, :] = (f"the {VS[k].replace('_', ' ')} ({rid}) has "
+                                             "no runs yet")
+            continue
+        r = ids.index(rid)
+        for i, v in enumerate(vs):
+            paired = v["paired"] and vs[r]["paired"]
+            for j in range(L):
+                if i == r:  # the same crossings: not two unknowns drawn apart in a bracket
+                    n = int(np.isfinite(crossing_limits(blo[i, j], bhi[i, j], bkind[i, j])[0]
+                                        ).sum())
+                    z = 0.0 if n else np.nan
+                    d = {"value": z, "lo": z, "hi": z, "bound": "", "bound_value": np.nan,
+                         "n": n, "reason": "itself" if n else "no seed with finished runs"}
+                else:
+                    d = difference((blo[i, j], bhi[i, j], bkind[i, j]),
+                                   (blo[r, j], bhi[r, j], bkind[r, j]), paired, n_boot,
+                                   level, rng_seed=i * 31 + j)
+                for f in diff[k]:
+                    diff[k][f][i, j] = d[f]
+                for f in diff_t[k]:
+                    diff_t[k][f][i, j] = d[f]
+            if paired:
+                dH[k][i] = ratio[i] - ratio[r]
+    # Total S_c error of each variant against the paper-faithful numerics and protocol:
+    # its own part's difference plus the base's difference in the other part (additive).
+    ib = ids.index(base["id"])
+    tot_lo, tot_hi = np.full((V, L), np.nan), np.full((V, L), np.nan)
+    for i, v in enumerate(vs):
+        own = "protocol" if v["part"] in ("protocol", "protocol_reference") else "numerics"
+        other = "numerics" if own == "protocol" else "protocol"
+        tot_lo[i] = diff[own]["lo"][i] + diff[other]["lo"][ib]
+        tot_hi[i] = diff[own]["hi"][i] + diff[other]["hi"][ib]
+    bias_max = np.fmax(np.abs(tot_lo), np.abs(tot_hi))
+    runs_per_chain = float(np.mean(nruns[ib][nruns[ib] > 0])) if (nruns[ib] > 0).any() else np.nan
+    per_run = np.where(nruns > 0, core / np.maximum(nruns, 1), np.nan)
+    # a variant's S_c from scratch: the base's runs per chain at the variant's cost per run
+    with np.errstate(invalid="ignore"):  # no run of a (variant, line) yet: NaN
+        n_ok = np.isfinite(per_run).sum(axis=2)
+        chain_standalone = np.where(n_ok > 0, np.nansum(per_run, axis=2) / np.maximum(
+            n_ok, 1), np.nan) * runs_per_chain
+    need = np.full((V, L, len(TARGETS)), np.nan)
+    for i in range(V):
+        for j in range(L):
+            for t, target in enumerate(TARGETS):
+                need[i, j, t] = seeds_needed(bias_max[i, j], est["sigma"][i, j], target)
+    hours = need * chain_standalone[:, :, None] / 3600
+
+    def v_(x, units, long):
+        return (("variant", "line"), x, {"units": units, "long_name": long})
+
+    ds = xr.Dataset({
+        "H_f_over_H_i": (("variant", "line", "S_i", "seed"), ratio, {
+            "units": "1", "long_name": "final over initial height (NaN: not run)"}),
+        **{f"dH_f_over_H_i_vs_{VS[k]}": (("variant", "line", "S_i", "seed"), dH[k], {
+            "units": "1", "long_name": f"H_f/H_i minus the {VS[k].replace('_', ' ')}'s on the "
+            "same pour and spacing (paired variants only)"}) for k in refs},
+        "run_steps": (("variant", "line", "S_i", "seed"), run_steps, {
+            "units": "1", "long_name": "timesteps of the run (NaN: not run)"}),
+        "seed_bracket_lo_over_d": (("variant", "line", "seed"), blo, {
+            "units": "1", "long_name": "the seed's largest standing spacing / d"}),
+        "seed_bracket_hi_over_d": (("variant", "line", "seed"), bhi, {
+            "units": "1", "long_name": "the seed's smallest collapsed spacing / d"}),
+        "seed_bracket_kind": (("variant", "line", "seed"), bkind.astype(str), {
+            "long_name": "bracket | all_stand | all_fall | not run"}),
+        "core_seconds": (("variant", "line", "seed"), core, {
+            "units": "s", "long_name": "cost of the seed's chain: its runs and its pour (CPU "
+            "seconds where recorded, else wall x ranks)"}),
+        "steps": (("variant", "line", "seed"), steps, {
+            "units": "1", "long_name": "timesteps of the seed's chain runs"}),
+        "n_runs": (("variant", "line", "seed"), nruns, {
+            "units": "1", "long_name": "runs of the seed's chain"}),
+        **{f"S_c_{name}{sfx}": v_(est[f"{k}{key}"] if kind == "f" else est_t[
+            f"{k}{key}"].astype(str), units, text)
+           for k, name, what in (("tr", "transition", "transition S_c / d (mean of the "
+                                  "seeds' bracket midpoints)"),
+                                 ("A", "appendix_A", "Appendix-A S_c / d (NaN outside the "
+                                  "sampled spacings)"))
+           for sfx, key, kind, units, text in (
+               ("_over_d", "", "f", "1", what),
+               ("_lo_over_d", "_lo", "f", "1", f"{level:.0%} interval, lower end"),
+               ("_hi_over_d", "_hi", "f", "1", f"{level:.0%} interval, upper end"),
+               ("_bound", "_b", "t", "", "'<' or '>': only bounded"),
+               ("_bound_over_d", "_bv", "f", "1", "the bound / d"),
+               ("_reason", "_r", "t", "", "why NaN or no interval"))},
+        "seed_sd_over_d": v_(est["sigma"], "1", "sd of one seed's S_c: the spread of the "
+                             "bracket midpoints with each crossing uniform in its bracket"),
+        **{f"dS_c_vs_{VS[k]}_over_d": v_(diff[k]["value"], "1",
+           f"S_c minus the {VS[k].replace('_', ' ')}'s ({refs[k]}) / d (paired where both "
+           "lift the same pours)") for k in refs},
+        **{f"dS_c_vs_{VS[k]}_{e}_over_d": v_(diff[k][e], "1", f"{level:.0%} "
+           f"interval of that difference, {e} end") for k in refs for e in ("lo", "hi")},
+        **{f"dS_c_vs_{VS[k]}_bound": v_(diff_t[k]["bound"].astype(str), "",
+           "'<' or '>': the difference is only bounded") for k in refs},
+        **{f"dS_c_vs_{VS[k]}_bound_over_d": v_(diff[k]["bound_value"], "1",
+           "the bound / d") for k in refs},
+        **{f"dS_c_vs_{VS[k]}_reason": v_(diff_t[k]["reason"].astype(str), "",
+           "why NaN") for k in refs},
+        "bias_lo_over_d": v_(tot_lo, "1", "total S_c error against the paper-faithful "
+                             "numerics and protocol, lower end (own part + the base's other "
+                             "part)"),
+        "bias_hi_over_d": v_(tot_hi, "1", "total S_c error, upper end"),
+        "core_seconds_per_chain": v_(chain_standalone, "s", "core-seconds of one seed's S_c "
+                                     "from scratch: the base's runs per chain at this "
+                                     "variant's cost per run (pour included)"),
+        "seeds_needed": (("variant", "line", "target"), need, {
+            "units": "1", "long_name": "seeds for |S_c error| <= target at 90 % (bias upper "
+            "end + 1.645 sd/sqrt(n)); inf: the bias alone exceeds it"}),
+        "core_hours_needed": (("variant", "line", "target"), hours, {
+            "units": "h", "long_name": "core-hours for that many seeds"}),
+    }, coords={
+        "variant": ids, "line": lids, "seed": seeds,
+        "S_i": ("S_i", S_all, {"units": "1", "long_name": cf.S_I_LONG_NAME}),
+        "target": ("target", list(TARGETS), {"units": "1",
+                                             "long_name": "S_c error target / d"}),
+        "mu": ("line", [ln["mu"] for ln in lns], {"units": "1", "long_name": "mu_s"}),
+        "B": ("line", [ln["B"] for ln in lns], {"units": "J", "long_name": "bending B"}),
+        "part": ("variant", [v["part"] for v in vs]),
+        "preset": ("variant", [v["preset"] for v in vs]),
+        "moved": ("variant", [", ".join(f"{k}={x:g}" for k, x in v["numerics"].items())
+                              for v in vs], {"long_name": "numerics moved from the preset"}),
+        "paired": ("variant", np.array([v["paired"] for v in vs], np.int8),
+                   {"long_name": "1: lifts the base's pours (paired differences)"}),
+    })
+    ends = np.full((V, L, N), "", dtype=object)
+    for c in state["chains"]:
+        if c["variant"] in ids:
+            j = next((j for j, ln in enumerate(lns) if np.isclose(ln["mu"], c["mu"])
+                      and np.isclose(ln["B"], c["B"])), None)
+            if j is not None and c["seed"] in seeds:
+                ends[ids.index(c["variant"]), j, seeds.index(c["seed"])] = (
+                    c["end"] or ("waiting for its start chain" if c["kind"] == "waiting"
+                                 else "open"))
+    ds["chain_end"] = (("variant", "line", "seed"), ends.astype(str), {
+        "long_name": "how the seed's chain ended ('open': still refining)"})
+    ds.attrs["n_chains_open"] = int(np.isin(ends, ("open", "waiting for its start chain")).sum())
+    ds.attrs.update({"numerics_reference": refs["numerics"],
+                     "protocol_reference": refs["protocol"], "base": base["id"],
+                     "level": level, "n_boot": n_boot,
+                     "base_runs_per_chain": runs_per_chain,
+                     "cpu_hours_spent": (spent_runs + sum(spent_pours.values())) / 3600,
+                     "refine_rounds_run": int(state["round"]),
+                     "refine_tolerance_d": float(state["tolerance"])})
+    ds.attrs.update(early_stop(ds))
+    return ds
+
+
+def early_stop(ds) -> dict:
+    """Steps saved by the early stop after the lift on the base's standing columns (the
+    base vs base+settle_early_stop_0 on the same pours and spacings), and the largest
+    relative change of H_f it makes there."""
+    never = accuracy.variant_id(ds.attrs["base"], {"settle_early_stop": False})
+    if never not in ds["variant"].values:
+        return {}
+    b, n = ds.sel(variant=ds.attrs["base"]), ds.sel(variant=never)
+    hb, hn = b["H_f_over_H_i"].values, n["H_f_over_H_i"].values
+    stand = np.isfinite(hb) & np.isfinite(hn) & (hn >= 0.9)
+    if not stand.any():
+        return {}
+    sb, sn = b["run_steps"].values[stand], n["run_steps"].values[stand]
+    return {"early_stop_step_saving_min": float(np.min(1 - sb / sn)),
+            "early_stop_step_saving_mean": float(np.mean(1 - sb / sn)),
+            "early_stop_max_rel_dH_f": float(np.max(np.abs(hb[stand] / hn[stand] - 1))),
+            "early_stop_n_standing": int(stand.sum())}
+
+
+Z90 = 1.645  # two-sided 90 % normal quantile (seeds needed for a target error)
