@@ -35,7 +35,7 @@ import numpy as np
 import xarray as xr
 import yaml
 
-from elastogranular import accuracy_score, config, gather, refine, study
+from elastogranular import accuracy_score, config, estimates, refine, study
 
 ROOT = Path(__file__).resolve().parents[1]
 TARGET_S = 90 * 60 * 2  # core-seconds in 90 minutes on 2 cores
@@ -204,9 +204,9 @@ def differences() -> None:
 
 def _half_width_draws(h: xr.Dataset, fit: dict, draws: int) -> np.ndarray:
     """The transition half-width of one line (``h``: its heights) over bootstrap rng
-    seeds 0 .. draws-1, with the study's own gamma, n_boot and level (gather.fit_all's
+    seeds 0 .. draws-1, with the study's own gamma, n_boot and level (estimates.fit_all's
     inputs; draw 0 is the committed value)."""
-    S, ratio, seed = gather.line_runs(h)
+    S, ratio, seed = estimates.line_runs(h)
     out = np.empty(draws)
     for k in range(draws):
         t = refine.transition(S, ratio, seed, fit["gamma"], fit["n_boot"], fit["level"],
@@ -277,7 +277,7 @@ def gamma_sensitivity(gammas: tuple = (0.85, 0.8), near: float = 0.03) -> None:
                 plateau = plateau[np.isfinite(plateau)]
                 if not plateau.size or np.median(plateau) < g0:
                     continue  # not run, or nothing stands
-                runs, cols = gather.line_runs(h), []
+                runs, cols = estimates.line_runs(h), []
                 for g in (g0, *gammas):
                     t = refine.transition(*runs, g, fit["n_boot"], fit["level"])
                     w = [b["hi"] - b["lo"] for b in t["brackets"].values()

@@ -4,7 +4,7 @@ was there before is unchanged.
 The committed studies' runs are not in git, so their critical_spacing.nc cannot be
 remade by Snakemake without rerunning them; their heights.nc can be refitted. Each is
 refitted with its config's fit: block (config/config.yaml, or config/paper.yaml deep-merged
-over it) by gather.fit_all, exactly as the fit rule runs it, and the main studies join
+over it) by estimates.fit_all, exactly as the fit rule runs it, and the main studies join
 their pile's repose.nc where it is committed. Every variable the old file had must come
 back identical, to 1e-12 (the transition and Appendix-A estimates: same code, same
 bootstrap draw, its n_boot read from the old file); the reading's variables are new. Writes
@@ -23,7 +23,7 @@ import numpy as np
 import xarray as xr
 import yaml
 
-from elastogranular import gather
+from elastogranular import estimates, gather
 
 ROOT = Path(__file__).resolve().parents[1]
 # heights.nc -> (config files, deep-merged in order; the study whose pile it may join)
@@ -72,7 +72,7 @@ def refit(heights: str, cfg_files, repose: str | None) -> tuple[xr.Dataset, list
     old = xr.load_dataset(old_path) if old_path.exists() else None
     # the bootstrap draw the file was made with (400 before files recorded n_boot)
     n_boot = int(old.attrs.get("n_boot", 400)) if old is not None else fit["n_boot"]
-    new = gather.fit_all(h, gamma=fit["gamma"], min_points=fit["min_points"],
+    new = estimates.fit_all(h, gamma=fit["gamma"], min_points=fit["min_points"],
                          n_boot=n_boot, level=fit.get("level", 0.9),
                          reading_cfg=reading_cfg(fit), repose=rep)
     changed = []

@@ -1,5 +1,5 @@
 # The paper's simulation study (its Fig. 2c) at the parameters of the authors' public input
-# (params.AUTHORS_INPUT), with a beta_he sweep at glass density that crosses from the
+# (sources.AUTHORS_INPUT), with a beta_he sweep at glass density that crosses from the
 # bending branch of the theory to the friction branch. Units: SI, except S_i in units of d.
 #   snakemake --cores 2 --configfile config/paper.yaml                  the authors' regime
 #   snakemake --cores 2 beta_he_sweep --configfile config/paper.yaml    + the sweep and map
@@ -38,7 +38,7 @@ refine:                    # per (mu, B, seed) and in the sweep: bisect each see
   tolerance: 0.15          # [d]: two rounds from the 0.5 d start grid
   max_rounds: 3            # [1]
 
-# The authors' input in its two public versions (params.AUTHORS_INPUT_VERSIONS): both use
+# The authors' input in its two public versions (sources.AUTHORS_INPUT_VERSIONS): both use
 # angle_style cosine/shift, whose bending coefficient is U_min/2, with loops pre-bent to
 # theta_0 = pi - pi/N, fix viscous on grains and loops, and a frictional mold removed at once.
 #   437cc8b (2021-02-24): U_min = 0.5 E_l pi h^3/64, B = 0.02096 J (4x softer), 1/beta_he = 12.5

@@ -9,7 +9,15 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from elastogranular import accuracy, accuracy_score, accuracy_table, gather, params, record
+from elastogranular import (
+    accuracy,
+    accuracy_score,
+    accuracy_table,
+    estimates,
+    gather,
+    params,
+    record,
+)
 
 BLOCK = {
     "lines": [{"mu": 0.1, "B": 0.166, "S_i": [0.5, 1.0, 1.5]},
@@ -153,7 +161,7 @@ def scored(tmp_path_factory):
     for v in {r["variant"] for r in state["runs"]}:
         mine = [paths[r["path"]] for r in state["runs"] if r["variant"] == v]
         heights[v] = gather.gather(mine)
-        crit[v] = gather.fit_all(heights[v], 0.9, n_boot=200)
+        crit[v] = estimates.fit_all(heights[v], 0.9, n_boot=200)
     return state, accuracy_score.score(BLOCK, heights, crit, state, n_boot=200), tmp
 
 

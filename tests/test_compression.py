@@ -7,7 +7,16 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from elastogranular import collect, lammps_input, measure, params, record, runner, scene, timestep
+from elastogranular import (
+    compression_data,
+    lammps_input,
+    measure,
+    params,
+    record,
+    runner,
+    scene,
+    timestep,
+)
 from elastogranular.scene import BEAD
 
 SMALL = {"R_mold": 0.025, "H_i": 0.06}
@@ -161,7 +170,7 @@ def _pairs_dataset():
 
 
 def test_rigid_rings_and_strings_compare_on_the_same_pour_at_the_strain_both_reached():
-    pairs = {q["seed"]: q for q in collect.rigid_vs_strings(_pairs_dataset())}
+    pairs = {q["seed"]: q for q in compression_data.rigid_vs_strings(_pairs_dataset())}
     assert sorted(pairs) == [1, 2, 3]
     # seed 1: the rings stopped at 5 %; the strings are read there, not at 15 %
     assert pairs[1]["strain"] == pytest.approx(0.05)
@@ -173,10 +182,10 @@ def test_rigid_rings_and_strings_compare_on_the_same_pour_at_the_strain_both_rea
 
 
 def test_sign_test_of_the_pairs():
-    assert collect.sign_test(0, 0) == 1.0
-    assert collect.sign_test(6, 0) == pytest.approx(2 / 64)
-    assert collect.sign_test(1, 5) == pytest.approx(2 * 7 / 64)
-    assert collect.sign_test(3, 3) == 1.0
+    assert compression_data.sign_test(0, 0) == 1.0
+    assert compression_data.sign_test(6, 0) == pytest.approx(2 / 64)
+    assert compression_data.sign_test(1, 5) == pytest.approx(2 * 7 / 64)
+    assert compression_data.sign_test(3, 3) == 1.0
 
 
 @pytest.fixture(scope="module")
@@ -240,7 +249,7 @@ def rings_and_strings(tmp_path_factory):
             path = runner.run_scene(vals, tmp_path_factory.mktemp(f"{kind}{seed}"), kind,
                                     progress=lambda s: None)
             out.append(path)
-    return collect.compression(out, {"fit": {"gamma": 0.0}})
+    return compression_data.compression(out, {"fit": {"gamma": 0.0}})
 
 
 @pytest.mark.lammps
@@ -250,7 +259,7 @@ def test_rigid_rings_bear_more_than_strings_on_the_same_pour(rings_and_strings):
     the rings slid on both and bore a hundredth of the strings' stress.)"""
     ds = rings_and_strings
     assert (ds["status"].values == "ok").all()
-    pairs = collect.rigid_vs_strings(ds)
+    pairs = compression_data.rigid_vs_strings(ds)
     assert [q["seed"] for q in pairs] == [1, 2]
     assert all(q["verdict"] == "rigid" for q in pairs), pairs
     assert all(q["strain"] > 0.05 for q in pairs)  # compared well into the loading

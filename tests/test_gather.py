@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from elastogranular import gather, params, record
+from elastogranular import estimates, gather, params, record, s_c_tables
 
 
 def fake_record(path, mu, B, S_i, seed, ratio, status="ok", scene="column"):
@@ -60,7 +60,7 @@ def test_gather_takes_coordinates_from_the_records(tmp_path):
     assert back["status"].dtype.kind in "OU"
     assert float(back["H_f"].sel(mu=0.4, B=0.1, S_i=1.0, seed=1)) == float(
         ds["H_f"].sel(mu=0.4, B=0.1, S_i=1.0, seed=1))
-    crit = gather.fit_all(back, min_points=2, n_boot=20)
+    crit = estimates.fit_all(back, min_points=2, n_boot=20)
     assert crit["S_c_over_d"].dims == ("mu", "B")
     assert crit.attrs["theory_d"] == 0.0115 and crit.attrs["gamma"] == 0.9
     assert "package_versions" in crit.attrs
@@ -101,7 +101,7 @@ def test_fit_all_transition_on_refined_spacings():
     extra = [[1.75, 1.625, 1.5625], [1.75, 1.625, 1.5625], [1.75, 1.625, 1.6875],
              [1.75, 1.875, 1.8125]]
     h = synthetic_heights(truth, [grid + e for e in extra])
-    c = gather.fit_all(h, n_boot=2000, level=0.9, min_points=3).sel(mu=0.3, B=0.166)
+    c = estimates.fit_all(h, n_boot=2000, level=0.9, min_points=3).sel(mu=0.3, B=0.166)
     tr = float(c["S_c_transition_over_d"])
     assert tr == pytest.approx(np.mean(truth), abs=0.04)
     assert float(c["S_c_transition_lo_over_d"]) < np.mean(truth) < float(
@@ -120,7 +120,7 @@ def test_appendix_a_maps_the_crossing_back_with_the_h_i_of_n_s():
     grid = [[0.3, 0.35, 0.45, 0.5, 0.6, 0.7, 0.8]] * 3
     h = synthetic_heights([0.4] * 3, grid, collapsed=lambda N: 0.2 + 0.02 * N)
     h["H_i"] = h["H_i"] * 0.95
-    c = gather.fit_all(h, n_boot=200, min_points=3).sel(mu=0.3, B=0.166)
+    c = estimates.fit_all(h, n_boot=200, min_points=3).sel(mu=0.3, B=0.166)
     assert float(c["S_c_over_d"]) == pytest.approx(13.9 / 35, abs=2e-3)
 
 
@@ -129,7 +129,7 @@ def test_the_fit_records_its_bootstrap_and_another_rng_seed_redraws_it():
     # the point estimates do not depend on the draw
     h = synthetic_heights([0.35, 0.45, 0.5], [[0.3, 0.4, 0.5, 0.6, 0.7, 0.8]] * 3,
                           collapsed=lambda N: 0.2 + 0.02 * N)
-    a, b = (gather.fit_all(h, n_boot=200, min_points=3, rng_seed=k) for k in (0, 7))
+    a, b = (estimates.fit_all(h, n_boot=200, min_points=3, rng_seed=k) for k in (0, 7))
     assert (a.attrs["n_boot"], a.attrs["bootstrap_rng_seed"]) == (200, 0)
     assert b.attrs["bootstrap_rng_seed"] == 7
     for v in ("S_c_transition_over_d", "S_c_over_d"):
@@ -145,7 +145,7 @@ def test_appendix_a_past_the_data_is_a_bound_not_a_value():
                           collapsed=lambda N: 0.2 + 0.004 * N)
     rng = np.random.default_rng(1)
     h["H_f_over_H_i"] = h["H_f_over_H_i"] + rng.normal(0, 0.002, h["H_f_over_H_i"].shape)
-    c = gather.fit_all(h, n_boot=200, min_points=3).sel(mu=0.3, B=0.166)
+    c = estimates.fit_all(h, n_boot=200, min_points=3).sel(mu=0.3, B=0.166)
     assert np.isnan(float(c["S_c_over_d"])) and str(c["S_c_bound"].values) == "<"
     assert float(c["S_c_bound_over_d"]) == 0.5 and "below the smallest" in str(
         c["fit_reason"].values)
@@ -203,7 +203,7 @@ def test_passes_merge_into_what_one_gather_of_all_their_runs_gives(tmp_path):
     assert m.attrs["n_runs"] == whole.attrs["n_runs"] == len(a) + len(b)
     assert [p["source"] for p in json.loads(m.attrs["passes"])] == ["b.nc", "a.nc"]
     # and the fit of the merge is the fit of the whole
-    fa, fw = (gather.fit_all(x, min_points=2, n_boot=20) for x in (m, whole))
+    fa, fw = (estimates.fit_all(x, min_points=2, n_boot=20) for x in (m, whole))
     np.testing.assert_array_equal(fa["S_c_over_d"].values, fw["S_c_over_d"].values)
     out = tmp_path / "merged.nc"
     gather.write_netcdf(m, out)
@@ -229,7 +229,7 @@ def test_a_pass_of_more_seeds_widens_one_line_only(tmp_path):
     more = gather.gather(runs("more", (0.5,), (4, 5)))
     m = gather.merge([base, more], ["base.nc", "more.nc"])
     assert m["seed"].values.tolist() == [1, 2, 3, 4, 5]
-    fm, fb = (gather.fit_all(x, min_points=2, n_boot=50) for x in (m, base))
+    fm, fb = (estimates.fit_all(x, min_points=2, n_boot=50) for x in (m, base))
     assert fm["n_seeds"].sel(mu=0.3).item() == 3 and fm["n_seeds"].sel(mu=0.5).item() == 5
     for v in ("S_c_transition_over_d", "S_c_transition_lo_over_d", "S_c_transition_hi_over_d",
               "S_c_over_d", "S_c_over_d_boot_lo", "S_c_over_d_boot_hi"):
@@ -252,13 +252,13 @@ def test_passes_of_other_studies_or_overlapping_runs_do_not_merge(tmp_path):
 
 
 def test_versus_theory_states_a_bound_as_what_it_implies():
-    assert gather._versus_theory(np.nan, np.nan, np.nan, "<", 0.5, 0.15) == (
+    assert s_c_tables._versus_theory(np.nan, np.nan, np.nan, "<", 0.5, 0.15) == (
         "theory inside the bound")
-    assert gather._versus_theory(np.nan, np.nan, np.nan, "<", 0.5, 0.8) == (
+    assert s_c_tables._versus_theory(np.nan, np.nan, np.nan, "<", 0.5, 0.8) == (
         "below theory by more than 0.30")
-    assert gather._versus_theory(np.nan, np.nan, np.nan, ">", 2.5, 1.9) == (
+    assert s_c_tables._versus_theory(np.nan, np.nan, np.nan, ">", 2.5, 1.9) == (
         "above theory by more than 0.60")
-    assert gather._versus_theory(1.2, 1.0, 1.5, "", np.nan, 1.1) == "+0.10 [-0.10, +0.40]"
+    assert s_c_tables._versus_theory(1.2, 1.0, 1.5, "", np.nan, 1.1) == "+0.10 [-0.10, +0.40]"
 
 
 def _two_regimes():
@@ -267,12 +267,12 @@ def _two_regimes():
     h["status"] = xr.where(np.isfinite(h["H_f_over_H_i"]), "ok", "not run")
     light = h.copy()
     light.attrs = {**h.attrs, "geometry_rho_g": 70.0}
-    return [(gather.fit_all(x, n_boot=300, min_points=3), x) for x in (h, light)]
+    return [(estimates.fit_all(x, n_boot=300, min_points=3), x) for x in (h, light)]
 
 
 def test_map_table_lists_each_regime_with_its_beta_he_and_gap_to_theory():
     pairs = _two_regimes()
-    rows = gather.map_table(pairs).splitlines()[2:]
+    rows = s_c_tables.map_table(pairs).splitlines()[2:]
     assert len(rows) == 2
     for row, (c, _) in zip(rows, pairs, strict=True):
         cells = [x.strip() for x in row.split("|")[1:-1]]

@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from elastogranular import cli_run, config, params, presets, timestep
+from elastogranular import cli_run, config, params, presets, sources, timestep
 from elastogranular.scene import build_column
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -102,10 +102,10 @@ def test_readme_parameter_table_is_current():
 
 
 def test_every_physical_default_says_where_it_comes_from():
-    assert set(params.SOURCE) == set(params.PHYSICS)
-    assert all(len(s) > 10 for s in params.SOURCE.values())
+    assert set(sources.SOURCE) == set(params.PHYSICS)
+    assert all(len(s) > 10 for s in sources.SOURCE.values())
     # what the paper gives is attributed to it; what it does not give is a stated choice
     for k in ("d", "E_g", "nu_g", "e_g", "k_r_ratio", "H_i", "R_mold"):
-        assert params.SOURCE[k].startswith("paper")
+        assert sources.SOURCE[k].startswith("paper")
     for k in ("rho_g", "E_l", "h", "rho_l", "mu_mold"):
-        assert params.SOURCE[k].startswith("choice")
+        assert sources.SOURCE[k].startswith("choice")

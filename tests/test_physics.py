@@ -3,7 +3,17 @@
 import numpy as np
 import pytest
 
-from elastogranular import collect, config, params, probes, record, ring_theory, runner, timestep
+from elastogranular import (
+    collect,
+    config,
+    lammps_process,
+    params,
+    probes,
+    record,
+    ring_theory,
+    runner,
+    timestep,
+)
 from elastogranular.scene import build_column, build_loops
 
 pytestmark = pytest.mark.lammps
@@ -115,9 +125,8 @@ def test_ring_compression_follows_elastica_small_to_large_deflection(tmp_path):
 
 @pytest.mark.smoke
 def test_lammps_python_module_loads_without_environment_setup():
-    from elastogranular import runner
 
-    lmp = runner.lammps_module()
+    lmp = lammps_process.lammps_module()
     try:
         assert lmp.version() >= 20250722
         for pkg in ("GRANULAR", "MOLECULE"):

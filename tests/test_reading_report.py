@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from elastogranular import gather, reading_report
+from elastogranular import estimates, reading_report
 
 
 def _line(v, lo, hi, bound="", bval=np.nan, p="S_c_mle"):
@@ -46,7 +46,7 @@ def _heights(truth, n_seeds, rng):
 
 def test_the_page_reads_an_injected_s_c():
     h = _heights(1.4, 8, np.random.default_rng(5))
-    c = gather.fit_all(h, n_boot=50)
+    c = estimates.fit_all(h, n_boot=50)
     line = c.isel(mu=0, B=0)
     for p in ("S_c_mle", "S_c_escape"):
         assert float(line[f"{p}_lo_over_d"]) <= 1.4 <= float(line[f"{p}_hi_over_d"])
@@ -61,7 +61,7 @@ def test_a_measured_alpha_moves_the_theory_to_it():
     h = _heights(1.4, 4, np.random.default_rng(6))
     rep = xr.Dataset({"repose_angle": (("mu", "seed"), [[28.0, 30.0, 29.0]])},
                      coords={"mu": [0.3], "seed": [1, 2, 3]})
-    c = gather.fit_all(h, n_boot=50, repose=rep).isel(mu=0, B=0)
+    c = estimates.fit_all(h, n_boot=50, repose=rep).isel(mu=0, B=0)
     assert float(c["alpha_measured"]) == pytest.approx(29.0)
     half = 2.919986 * 1.0 / np.sqrt(3)  # t(0.95, 2) x sd / sqrt(n)
     assert float(c["alpha_measured_hi"]) == pytest.approx(29.0 + half, rel=1e-5)
@@ -70,7 +70,7 @@ def test_a_measured_alpha_moves_the_theory_to_it():
                                           0.0015)
     assert float(c["theory_S_c_at_alpha_measured_over_d"]) == pytest.approx(float(at))
     assert float(at) > float(c["theory_S_c_over_d"])  # 29 deg is steeper than arctan 0.3
-    none = gather.fit_all(h, n_boot=50).isel(mu=0, B=0)
+    none = estimates.fit_all(h, n_boot=50).isel(mu=0, B=0)
     assert np.isnan(float(none["alpha_measured"]))
 
 

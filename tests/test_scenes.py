@@ -6,7 +6,16 @@ import re
 import numpy as np
 import pytest
 
-from elastogranular import lammps_input, measure, params, record, runner, scene, timestep
+from elastogranular import (
+    lammps_input,
+    lammps_process,
+    measure,
+    params,
+    record,
+    runner,
+    scene,
+    timestep,
+)
 
 SMALL = {"R_mold": 0.025, "H_i": 0.06}
 
@@ -142,7 +151,7 @@ def _setup_in_lammps(tmp_path, kind, **kw):
     """Execute a scene's generated input up to its first run, then query LAMMPS."""
     data, script, _ = built(kind, **kw)
     (tmp_path / "data.lmp").write_text(data)
-    lmp = runner.lammps_module("-screen", "none", "-log", "none", "-nocite")
+    lmp = lammps_process.lammps_module("-screen", "none", "-log", "none", "-nocite")
     lines = script.splitlines()
     first_run = next(i for i, s in enumerate(lines) if s.startswith("run "))
     import os

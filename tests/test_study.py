@@ -7,7 +7,17 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from elastogranular import config, identity, params, scene, study, study_kinds, theory, timestep
+from elastogranular import (
+    config,
+    identity,
+    params,
+    scene,
+    sources,
+    study,
+    study_kinds,
+    theory,
+    timestep,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -230,16 +240,16 @@ def test_paper_config_is_the_authors_input_and_a_beta_he_sweep_across_both_branc
     plan = study.plan(cfg)
     main, sweep = plan["main"], plan["beta_he_sweep"]
     p, ps = _resolved(main[0]), _resolved(sweep[0])
-    for k, v in params.AUTHORS_INPUT.items():
+    for k, v in sources.AUTHORS_INPUT.items():
         assert p[k] == pytest.approx(v, rel=1e-12), k
         assert ps[k] == pytest.approx(2500.0 if k == "rho_g" else v, rel=1e-12), k
         # the provenance table names what the authors used wherever it is not the default
         if v != params.PHYSICS[k].default:
-            assert f"the authors' input: {v:.4g}" in params.SOURCE[k], k
-    B_authors = params.bending_coefficient(p["E_l"], p["h"])
+            assert f"the authors' input: {v:.4g}" in sources.SOURCE[k], k
+    B_authors = sources.bending_coefficient(p["E_l"], p["h"])
     assert cfg["grid"]["B"] == [pytest.approx(B_authors, rel=1e-6)]
     mus = cfg["grid"]["mu"]
-    assert len(mus) >= 6 and set(mus) <= set(params.AUTHORS_MU)
+    assert len(mus) >= 6 and set(mus) <= set(sources.AUTHORS_MU)
     assert min(mus) <= 0.1 and max(mus) >= 0.5  # both alpha ranges the paper simulated
     assert len(cfg["grid"]["seeds"]) >= 3
     block = cfg["scenes"]["beta_he_sweep"]
@@ -494,20 +504,20 @@ def test_compression_loads_strings_and_rigid_rings_on_the_same_pours():
 
 
 def test_both_versions_of_the_authors_input_are_recorded_with_their_beta_he():
-    """params.AUTHORS_INPUT_VERSIONS and config/paper.yaml's header agree on B and 1/beta_he."""
+    """sources.AUTHORS_INPUT_VERSIONS and config/paper.yaml's header agree on B and 1/beta_he."""
     text = (ROOT / "config" / "paper.yaml").read_text()
-    a = params.AUTHORS_INPUT
-    for version, v in params.AUTHORS_INPUT_VERSIONS.items():
-        B = params.authors_bending(version)
+    a = sources.AUTHORS_INPUT
+    for version, v in sources.AUTHORS_INPUT_VERSIONS.items():
+        B = sources.authors_bending(version)
         # cosine/shift's coefficient is U_min/2
-        assert B == pytest.approx(v["U_min_factor"] / 2 * params.bending_coefficient(
+        assert B == pytest.approx(v["U_min_factor"] / 2 * sources.bending_coefficient(
             a["E_l"], a["h"]), rel=1e-12)
         inv = 1 / theory.beta_he(B, a["rho_g"], 9.81, a["H_i"], a["R_mold"], a["h"])
         assert f"{version} ({v['date']})" in text
         assert f"B = {B:.4g} J" in text and f"1/beta_he = {inv:.3g}" in text
-    assert params.authors_bending("437cc8b") == pytest.approx(
-        params.authors_bending("3f08202") / 4, rel=1e-12)
-    assert merged("paper.yaml")["grid"]["B"] == [pytest.approx(params.authors_bending(
+    assert sources.authors_bending("437cc8b") == pytest.approx(
+        sources.authors_bending("3f08202") / 4, rel=1e-12)
+    assert merged("paper.yaml")["grid"]["B"] == [pytest.approx(sources.authors_bending(
         "3f08202"), rel=1e-6)]
 
 

@@ -14,6 +14,8 @@ import xarray as xr
 import yaml
 from tiny_study import make_workdir, reuse_or_run, smk
 
+from elastogranular import estimates
+
 ROOT = Path(__file__).resolve().parents[1]
 
 pytestmark = pytest.mark.workflow
@@ -342,7 +344,7 @@ def test_paper_passes_merge_into_the_committed_study_without_a_run(tmp_path):
     pass's own S_c (its intervals as the pass's heights give them at the study's n_boot,
     which the passes' own files may predate), a line that passes of more seeds extend with
     all their seeds, and the table is the committed one (the README's numbers)."""
-    from elastogranular import config, gather
+    from elastogranular import config
 
     shutil.copytree(ROOT / "config", tmp_path / "config")
     shutil.copytree(ROOT / "results/paper/passes", tmp_path / "results/paper/passes")
@@ -364,7 +366,7 @@ def test_paper_passes_merge_into_the_committed_study_without_a_run(tmp_path):
                 for v in ("S_c_transition_over_d", "S_c_over_d"):  # no resampling in these
                     np.testing.assert_array_equal(merged[v].sel(mu=mu).values,
                                                   own[v].sel(mu=mu).values)
-                refit = gather.fit_all(xr.load_dataset(ROOT / d / "heights.nc").sel(mu=[mu]),
+                refit = estimates.fit_all(xr.load_dataset(ROOT / d / "heights.nc").sel(mu=[mu]),
                                        fit["gamma"], fit["min_points"], fit["n_boot"],
                                        level=fit["level"])
                 for v in ("S_c_transition_lo_over_d", "S_c_transition_hi_over_d"):

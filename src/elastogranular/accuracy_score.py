@@ -77,7 +77,7 @@ def difference(x: tuple, r: tuple, paired: bool, n_boot: int = 400, level: float
     return out
 
 
-# score's estimate keys -> the variables of gather.fit_all they are read from
+# score's estimate keys -> the variables of estimates.fit_all they are read from
 READ = {"tr": "S_c_transition_over_d", "tr_lo": "S_c_transition_lo_over_d",
         "tr_hi": "S_c_transition_hi_over_d", "tr_bv": "S_c_transition_bound_over_d",
         "tr_b": "S_c_transition_bound", "tr_r": "S_c_transition_reason",
@@ -115,7 +115,7 @@ VS = {"numerics": "numerics_reference", "protocol": "protocol_reference", "base"
 def score(cfg: dict, heights: dict, crit: dict, state: dict, n_boot: int = 400,
           level: float = 0.9) -> xr.Dataset:
     """The study's dataset from each variant's gathered heights and fitted S_c
-    (gather.gather / gather.fit_all of its records, keyed by variant id) and the final
+    (gather.gather / estimates.fit_all of its records, keyed by variant id) and the final
     refinement state (chain ends, rounds)."""
 
     vs = [v for v in accuracy.variants(cfg) if v["id"] in heights]

@@ -6,7 +6,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from . import params
+from . import compression_data, estimates, params, s_c_tables
 
 
 def read_listing(path: str) -> list[Path]:
@@ -49,7 +49,7 @@ def cmd_fit(a) -> int:
                    "plateau_fraction": a.plateau_fraction, "keep": a.keep}
     repose = xr.load_dataset(a.repose) if a.repose else None
     with xr.open_dataset(a.heights) as h:
-        ds = gather.fit_all(h.load(), gamma=a.gamma, min_points=a.min_points, n_boot=a.n_boot,
+        ds = estimates.fit_all(h.load(), gamma=a.gamma, min_points=a.min_points, n_boot=a.n_boot,
                             level=a.level, reading_cfg=reading_cfg, repose=repose)
     gather.write_netcdf(ds, a.out)
     for mu in ds["mu"].values:
@@ -99,14 +99,13 @@ def cmd_reading_report(a) -> int:
 def cmd_table(a) -> int:
     import xarray as xr
 
-    from . import gather
 
     if len(a.critical) != len(a.heights):
         raise params.ParameterError("table: give one --heights per --critical")
     pairs = [(xr.load_dataset(c), xr.load_dataset(h))
              for c, h in zip(a.critical, a.heights, strict=True)]
-    text = (gather.map_table(pairs) if a.map or len(pairs) > 1
-            else gather.critical_table(*pairs[0]))
+    text = (s_c_tables.map_table(pairs) if a.map or len(pairs) > 1
+            else s_c_tables.critical_table(*pairs[0]))
     Path(a.out).write_text(text)
     print(text)
     return 0
@@ -115,9 +114,9 @@ def cmd_table(a) -> int:
 def cmd_compression_table(a) -> int:
     import xarray as xr
 
-    from . import collect
 
-    text = collect.compression_table(xr.load_dataset(a.data), xr.load_dataset(a.critical))
+    text = compression_data.compression_table(xr.load_dataset(a.data),
+                                              xr.load_dataset(a.critical))
     Path(a.out).write_text(text)
     print(text)
     return 0
@@ -200,7 +199,7 @@ def cmd_collect(a) -> int:
               f"{100 * ds.attrs['max_abs_relative_error']:.2f} % over F l^2/EI "
               f"{float(ds.F_l2_over_EI.min()):.3g}..{float(ds.F_l2_over_EI.max()):.3g}")
     elif a.study == "compression":
-        ds = collect.compression(paths, cfg)
+        ds = compression_data.compression(paths, cfg)
         for k in range(ds.sizes["run"]):
             x = ds.isel(run=k)
             kind = "rigid rings" if int(x.rigid) else f"B {float(x.B):g} J"
@@ -239,7 +238,7 @@ def _accuracy_collect(cfg: dict, state: dict, paths: list[Path], partial: bool):
     heights, crit = {}, {}
     for vid, mine in groups.items():
         heights[vid] = gather.gather(mine, cfg)
-        crit[vid] = gather.fit_all(heights[vid], cfg["gamma"], n_boot=cfg["n_boot"],
+        crit[vid] = estimates.fit_all(heights[vid], cfg["gamma"], n_boot=cfg["n_boot"],
                                    level=cfg["level"])
     ds = accuracy_score.score(cfg["study"], heights, crit, state, cfg["n_boot"], cfg["level"])
     ds.attrs.update(provenance.attrs())

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import config, params
+from . import config, params, sources
 
 
 def _run_state_point(a):
@@ -106,7 +106,7 @@ def parameter_table() -> str:
             lo = "" if p.lo is None else f"{'>' if p.lo_open else '≥'} {p.lo:g}"
             hi = "" if p.hi is None else f"≤ {p.hi:g}"
             allowed = ", ".join(x for x in (lo, hi) if x) or "true/false"
-            src = params.SOURCE.get(k, "numerics: the standard preset (presets.py)")
+            src = sources.SOURCE.get(k, "numerics: the standard preset (presets.py)")
             rows.append(f"| `{k}` | {p.default} | {allowed} | {p.units} | {p.doc} | {src} |")
     return "\n".join(rows)
 

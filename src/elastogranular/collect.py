@@ -7,7 +7,6 @@ xarray Dataset with units, long names and provenance; cli ``collect`` writes the
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
 
 import numpy as np
@@ -17,7 +16,7 @@ from . import __version__, cf, provenance, record, ring_theory, study_kinds, the
 from .scene import BEAD
 
 
-def _rows(recs: list[xr.Dataset]) -> list[dict]:
+def record_rows(recs: list[xr.Dataset]) -> list[dict]:
     """Each record's run id and sweep values, from its own parameters."""
     out = []
     for ds in recs:
@@ -31,7 +30,7 @@ def _rows(recs: list[xr.Dataset]) -> list[dict]:
 GEOMETRY = study_kinds.GEOMETRY_KEYS
 
 
-def _provenance(ds: xr.Dataset, recs: list[xr.Dataset], cfg: dict | None) -> xr.Dataset:
+def dataset_provenance(ds: xr.Dataset, recs: list[xr.Dataset], cfg: dict | None) -> xr.Dataset:
     ds.attrs["package_version"] = __version__
     ds.attrs.update(provenance.attrs())
     ds.attrs["lammps_version"] = ",".join(sorted({str(r.attrs.get("lammps_version", ""))
@@ -50,7 +49,7 @@ def _provenance(ds: xr.Dataset, recs: list[xr.Dataset], cfg: dict | None) -> xr.
 def repose(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
     """Angle of repose per (mu, seed), with arctan(mu) (what the theory assumes)."""
     recs = [record.read(p) for p in paths]  # each record read once
-    rows = _rows(recs)
+    rows = record_rows(recs)
     mus = np.unique([float(r["mu"]) for r in rows])
     seeds = np.unique([int(r["seed"]) for r in rows])
     alpha = np.full((len(mus), len(seeds)), np.nan)
@@ -77,7 +76,7 @@ def repose(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
                        {"units": "degree", "long_name": "arctan(mu_s), as the theory assumes"})},
         coords={"mu": ("mu", mus, {"units": "1", "long_name": "sliding friction mu_s"}),
                 "seed": ("seed", seeds, {"units": "1", "long_name": "packing seed"})})
-    return _provenance(out, recs, cfg)
+    return dataset_provenance(out, recs, cfg)
 
 
 def ring(path: str | Path, cfg: dict | None = None) -> xr.Dataset:
@@ -106,13 +105,13 @@ def ring(path: str | Path, cfg: dict | None = None) -> xr.Dataset:
                       "bead_spacing_r0": float(ds.attrs["bead_rest_length"]),
                       "n_beads": int(ds["n_beads"]), "dt": float(ds["dt"]),
                       "max_abs_relative_error": float(np.abs(out["relative_error"]).max())})
-    return _provenance(out, [ds], cfg)
+    return dataset_provenance(out, [ds], cfg)
 
 
 def pedestal(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
     """Final loop spacings (mean, median) and loop-spacing time series per run."""
     recs = [record.read(p) for p in paths]
-    rows = _rows(recs)
+    rows = record_rows(recs)
     n = len(rows)
     mean = np.full(n, np.nan)
     med, Hr = mean.copy(), mean.copy()
@@ -161,7 +160,7 @@ def pedestal(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
          "series_median_over_d": (("run", "sample"), sd, {
              "units": "1", "long_name": "median spacing of adjacent loop centres / d"})},
         coords={"run": ("run", [r["run_id"] for r in rows])})
-    return _provenance(out, recs, cfg)
+    return dataset_provenance(out, recs, cfg)
 
 
 # The model's y~ ~ P L^3 / EI with the load per loop P ~ rho g H R S and L ~ R, at fixed B
@@ -194,7 +193,7 @@ def loop_bending(paths: list[str | Path], cfg: dict | None = None,
     from . import measure
 
     recs = [record.read(p) for p in paths]
-    rows = _rows(recs)
+    rows = record_rows(recs)
     base = (cfg or {}).get("block", {}).get("base", {})
     for r in rows:
         r["varied"] = varied_variable(r, base)
@@ -279,173 +278,6 @@ def loop_bending(paths: list[str | Path], cfg: dict | None = None,
     out["model_slope"] = ("variable", list(MODEL_SLOPES.values()),
                           {"units": "1", "long_name": "the paper's model: y~ ~ H R^4 d^0 / h"})
     out.attrs["gamma_standing"] = gamma
-    return _provenance(out, recs, cfg)
+    return dataset_provenance(out, recs, cfg)
 
 
-# The compression dataset's per-run scalars; their units and long names are the record's.
-COMPRESSION_VARS = (
-    "H_f_over_H_i", "H_c", "peak_stress", "peak_is_bound", "strain_at_peak", "final_strain",
-    "grains_escaped", "max_loop_slip_over_d", "max_bond_tension", "max_bond_strain_load",
-    "max_loop_tension_final", "inertial_number_peak", "inertial_number_weight",
-    "plate_froude", "cpu_seconds", "wall_time", "dt",
-)
-
-
-def compression(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
-    """Per run: the standing column, its peak (or bound), failure mode, loop tensions, and
-    its stress-strain curve (run x sample, NaN past its end). Rigid rings have B = inf."""
-    from .measure import FAILURE_MODES, failure_mode, peak_state
-
-    recs = [record.read(p) for p in paths]
-    rows = _rows(recs)
-    n = len(rows)
-    gamma = float(((cfg or {}).get("fit") or {}).get("gamma", 0.9))
-    rigid = np.array([ds.attrs.get("scene") == "compression_rigid" for ds in recs])
-    ok = np.array([ds.attrs.get("status") == "ok" for ds in recs])
-    data = {}
-    for k in COMPRESSION_VARS:
-        units, long = record.SCALARS.get(k) or record.SCENE_SCALARS[k]
-        v = np.full(n, np.nan)
-        for i, ds in enumerate(recs):
-            if ok[i] and k in ds:
-                v[i] = float(ds[k])
-        data[k] = ("run", v, {"units": units, "long_name": long.removeprefix("compression: ")})
-    # the peak and the failure mode from each record's curve (analysis, not simulation:
-    # a change to their criteria re-collects, it reruns nothing)
-    mode = np.full(n, -1)
-    for i, ds in enumerate(recs):
-        if not (ok[i] and "plate_stress" in ds):
-            continue
-        e, sig = ds["plate_strain"].values, ds["plate_stress"].values
-        k, held = peak_state(e, sig)
-        data["peak_stress"][1][i], data["strain_at_peak"][1][i] = sig[k], e[k]
-        data["peak_is_bound"][1][i] = int(held)
-        mode[i] = FAILURE_MODES.index(failure_mode(
-            held, float(ds["max_loop_slip_over_d"]), int(ds["grains_escaped"]),
-            float(ds["plate_n_footprint"].values[0])))
-    ns = max((ds.sizes.get("plate_time", 0) for ds in recs), default=0)
-    stress, strain = np.full((n, ns), np.nan), np.full((n, ns), np.nan)
-    for i, ds in enumerate(recs):
-        if ok[i] and "plate_stress" in ds:
-            m = ds.sizes["plate_time"]
-            stress[i, :m] = ds["plate_stress"].values
-            strain[i, :m] = ds["plate_strain"].values
-    out = xr.Dataset(
-        {"mu": ("run", [r["mu"] for r in rows], {"units": "1", "long_name": "mu_s"}),
-         "B": ("run", np.where(rigid, np.inf, [r["B"] for r in rows]),
-               {"units": "J", "long_name": "loop B (inf: rigid rings)"}),
-         "S_i": ("run", [r["S_i"] for r in rows], {"units": "1", "long_name": cf.S_I_LONG_NAME}),
-         "seed": ("run", [r["seed"] for r in rows], {"units": "1", "long_name": "seed"}),
-         "rigid": ("run", rigid.astype(int), {"units": "1", "long_name": "1: rigid rings"}),
-         "plate_speed": ("run", [float(record.params_of(ds)["plate_speed"]) for ds in recs],
-                         {"units": "m s-1", "long_name": "plate speed"}),
-         "status": ("run", [str(ds.attrs["status"]) for ds in recs], {"long_name": "status"}),
-         "stood": ("run", (data["H_f_over_H_i"][1] >= gamma).astype(int), {
-             "units": "1", "long_name": f"1: the column stood (H_f/H_i >= gamma = {gamma:g}) "
-             "before the plate came; 0: it had fallen, and the plate pressed a heap"}),
-         "failure_mode": ("run", mode, {
-             "units": "1", "long_name": "what ended the column's load-bearing",
-             "flag_values": np.arange(len(FAILURE_MODES)),
-             "flag_meanings": " ".join(m.replace(" ", "_") for m in FAILURE_MODES)}),
-         **data,
-         "stress": (("run", "sample"), stress, {"units": "Pa", "long_name": "plate stress"}),
-         "strain": (("run", "sample"), strain, {"units": "1", "long_name": "plate strain"})},
-        coords={"run": [r["run_id"] for r in rows]})
-    return _provenance(out, recs, cfg)
-
-
-def compression_table(ds: xr.Dataset, critical: xr.Dataset) -> str:
-    """The compression table of docs/compression.md (markdown): per run, by mu, spacing
-    and loops, the column's H_f/H_i before the plate came ('collapsed' below gamma: the
-    plate then pressed a partly fallen column), the peak plate stress ('>=' where only a
-    bound), the strain there, the failure mode, grains escaped, the largest bond tension
-    and the CPU time."""
-    from .figures.compression_peak import spacing_over_s_c
-
-    x = spacing_over_s_c(ds, critical)
-    modes = str(ds["failure_mode"].attrs["flag_meanings"]).split()
-    head = ("| μ | S_i/d | S_i/S_c | loops | seed | H_f/H_i before | peak stress [kPa] | "
-            "strain at peak | failure | grains escaped | max bond tension [N] | CPU [s] |\n"
-            "|---|---|---|---|---|---|---|---|---|---|---|---|\n")
-    rows = []
-    order = np.lexsort((ds["seed"].values, ds["rigid"].values, ds["S_i"].values,
-                        ds["mu"].values))
-    for k in order:
-        r = ds.isel(run=int(k))
-        loops = "rigid rings" if int(r["rigid"]) else f"strings (B = {float(r['B']):g} J)"
-        if str(r["status"].values) != "ok":
-            rows.append(f"| {float(r['mu']):g} | {float(r['S_i']):g} | {x[k]:.2f} | {loops} | "
-                        f"{int(r['seed'])} | {str(r['status'].values)} | | | | | | |")
-            continue
-        stood = int(r["stood"])
-        peak = float(r["peak_stress"]) / 1e3
-        peak_s = (f"≥ {peak:.1f}" if float(r["peak_is_bound"]) == 1 else f"{peak:.1f}")
-        tension = float(r["max_bond_tension"])
-        rows.append(
-            f"| {float(r['mu']):g} | {float(r['S_i']):g} | {x[k]:.2f} | {loops} | "
-            f"{int(r['seed'])} | {float(r['H_f_over_H_i']):.3f}"
-            f"{'' if stood else ' (collapsed)'} | {peak_s} | "
-            f"{float(r['strain_at_peak']):.3f} | "
-            f"{modes[int(r['failure_mode'])].replace('_', ' ')} | "
-            f"{int(r['grains_escaped'])} | {'–' if not np.isfinite(tension) else f'{tension:.1f}'}"
-            f" | {float(r['cpu_seconds']):.0f} |")
-    return head + "\n".join(rows) + "\n" + _pairs_table(rigid_vs_strings(ds))
-
-
-PAIR_EVEN = 0.1  # |log10 ratio| below which a pair counts as even (a factor 1.26)
-
-
-def rigid_vs_strings(ds: xr.Dataset) -> list[dict]:
-    """Rigid rings against strings on the same pour (mu, S_i, seed): the largest stress
-    each column bore up to the strain both reached (a peak that is only a bound compares
-    like with like only there), their ratio and the verdict (rigid / even / strings)."""
-    strain, stress = ds["strain"].values, ds["stress"].values
-    rigid = ds["rigid"].values.astype(bool)
-    ok = ds["status"].values == "ok"
-    key = list(zip(ds["mu"].values.round(6), ds["S_i"].values.round(6), ds["seed"].values,
-                   strict=True))
-    out = []
-    for i in np.flatnonzero(rigid & ok):
-        js = [j for j in np.flatnonzero(~rigid & ok) if key[j] == key[i]]
-        if not js:
-            continue
-        j = js[0]
-        e = min(np.nanmax(strain[i]), np.nanmax(strain[j]))
-        s_r = float(np.nanmax(np.where(strain[i] <= e, stress[i], np.nan)))
-        s_s = float(np.nanmax(np.where(strain[j] <= e, stress[j], np.nan)))
-        lr = math.log10(max(s_r, 1e-9) / max(s_s, 1e-9))
-        out.append({"mu": float(key[i][0]), "S_i": float(key[i][1]), "seed": int(key[i][2]),
-                    "strain": float(e), "rigid": s_r, "strings": s_s, "ratio": 10**lr,
-                    "stood": (int(ds["stood"].values[i]), int(ds["stood"].values[j])),
-                    "verdict": ("even" if abs(lr) < PAIR_EVEN else
-                                "rigid" if lr > 0 else "strings")})
-    return out
-
-
-def sign_test(wins: int, losses: int) -> float:
-    """Two-sided binomial sign test: the chance of a split at least this uneven if either
-    side were as likely to bear more (ties left out)."""
-    n, k = wins + losses, max(wins, losses)
-    if n == 0:
-        return 1.0
-    tail = sum(math.comb(n, m) for m in range(k, n + 1)) / 2**n
-    return min(1.0, 2 * tail)
-
-
-def _pairs_table(pairs: list[dict]) -> str:
-    if not pairs:
-        return ""
-    head = ("\n| μ | S_i/d | seed | strain compared | rigid rings [kPa] | strings [kPa] | "
-            "rigid / strings | bears more |\n|---|---|---|---|---|---|---|---|\n")
-    rows = []
-    for q in sorted(pairs, key=lambda q: (q["mu"], q["S_i"], q["seed"])):
-        fell = {(1, 1): "", (1, 0): " (strings had collapsed)",
-                (0, 1): " (rings had collapsed)", (0, 0): " (both had collapsed)"}[q["stood"]]
-        rows.append(f"| {q['mu']:g} | {q['S_i']:g} | {q['seed']} | {q['strain']:.3f} | "
-                    f"{q['rigid'] / 1e3:.1f} | {q['strings'] / 1e3:.1f} | {q['ratio']:.2g} | "
-                    f"{q['verdict']}{fell} |")
-    n = {v: sum(q["verdict"] == v for q in pairs) for v in ("rigid", "even", "strings")}
-    foot = (f"\nRigid rings bear more in {n['rigid']} of {len(pairs)} pairs, strings in "
-            f"{n['strings']}, {n['even']} even (within a factor {10**PAIR_EVEN:.2f}); "
-            f"two-sided sign test p = {sign_test(n['rigid'], n['strings']):.2g}.\n")
-    return head + "\n".join(rows) + "\n" + foot

@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from . import effects as fx
-from . import lammps_input, runner, scene, timestep
+from . import lammps_input, lammps_process, scene, timestep
 from .effects import Block, Phase, compose, contact, gravity, loops
 from .effects import probes as fx_probes
 from .effects.contact import model as contact_model
@@ -34,13 +34,13 @@ def _grain_model(p: dict) -> str:
 def restitution(p: dict, v0: float, dt: float, workdir) -> float:
     """Measured coefficient of restitution of a grain-floor impact at speed v0."""
     script = fx_probes.restitution(_grain_model(p), p["d"], p["rho_g"], v0, dt)
-    return runner.run_script(script, workdir)["vz"] / v0
+    return lammps_process.run_script(script, workdir)["vz"] / v0
 
 
 def hertz_force(p: dict, delta: float, workdir) -> float:
     """Normal force [N] between two grains at overlap delta (static, no damping)."""
     script = fx_probes.hertz(_grain_model(p), p["d"], p["rho_g"], delta)
-    return runner.run_script(script, workdir)["fx"]
+    return lammps_process.run_script(script, workdir)["fx"]
 
 
 def hertz_theory(p: dict, delta: float) -> float:
@@ -74,7 +74,7 @@ def rolling(p: dict, dt: float, workdir, delta: float = 1e-6, amplitude: float =
     cap = p["mu"] * p["mu_r_ratio"] * hertz_theory(p, delta) / K_r  # rolling displacement
     omega0 = amplitude * cap * omega_n / (2 * p["d"] / 4)
     script = fx_probes.rolling(_grain_model(p), p["d"], p["rho_g"], delta, omega0, dt, steps)
-    runner.run_script(script, workdir)
+    lammps_process.run_script(script, workdir)
     return np.loadtxt(Path(workdir) / "omega.txt", comments="#", ndmin=2)[:, 1], omega0
 
 
@@ -122,7 +122,7 @@ def loop_pair(p: dict, mode: str, workdir, force: float = 1.0, t_run: float = 0.
                      every=fx.steps(0.01, dt), n_types=2, title="loop pair probe")
     script += 'print "RESULT gap $(bound(up,zmin)-bound(low,zmax):%.9g)"\n'
     data = lammps_input.data_file(sc, blocks)
-    return runner.run_script(script, workdir, files={"data.lmp": data}, timeout=1200)["gap"]
+    return lammps_process.run_script(script, workdir, files={"data.lmp": data}, timeout=1200)["gap"]
 
 
 def loop_weight(p: dict, workdir) -> float:
@@ -137,5 +137,5 @@ def loop_weight(p: dict, workdir) -> float:
                      skin=0.1 * p["h"], every=1, n_types=2, title="loop weight probe")
     script += ("compute fzb beads reduce sum fz\nthermo_style custom step c_fzb\nrun 0\n"
                'print "RESULT fz $(c_fzb:%.12g)"\n')
-    return -runner.run_script(script, workdir,
+    return -lammps_process.run_script(script, workdir,
                               files={"data.lmp": lammps_input.data_file(sc, blocks)})["fz"]

@@ -1,6 +1,6 @@
 """The physics probes' LAMMPS scripts: one or two grains with the column's contact model.
 
-Each script prints its result as ``RESULT <name> <value>`` (runner.run_script reads it):
+Each script prints its result as ``RESULT <name> <value>`` (lammps_process.run_script reads it):
 - ``restitution``: a grain hits the floor at v0 without gravity; prints its final vz;
 - ``hertz``: two grains held at overlap delta (no motion, no damping); prints the normal
   force on the second.
