@@ -1,11 +1,11 @@
 """The paper study's passes, from their committed files: what they cost, and what B and
 grain density change in S_c.
 
-Cost: per pass listed in config/paper_passes.yaml, the columns and CPU seconds in its
-heights.nc (``cpu_seconds``, and ``pour_cpu_seconds`` once per pour); a pass in
-config/passes/ not yet listed is estimated from its plan, each of its (mu, B, seed) chains
-at its line's measured cost a seed, against the 90-minute target on 2 cores; a pass that
-has run, against the estimate its pass file recorded when it was planned.
+Cost: per shard the sheet (config/paper_shards.tsv) merges, the columns and CPU seconds
+in its heights.nc (``cpu_seconds``, and ``pour_cpu_seconds`` once per pour); a shard not
+yet run is estimated from its plan, each of its (mu, B, seed) chains at its line's
+measured cost a seed, against the 90-minute target on 2 cores; a shard that has run,
+against the cost the sheet says it was planned at (``planned_cpu_s``).
 
 Differences: transition S_c(X) - S_c(R) with its 90 % interval or bound
 (accuracy_score.difference, at the study's fit.n_boot and level) between the merged lines,
@@ -28,14 +28,12 @@ fit's gamma, and the transition S_c refitted at lower gammas on the same runs.
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
-import yaml
 
-from elastogranular import accuracy_score, config, estimates, refine, study
+from elastogranular import accuracy_score, config, estimates, refine, shards, study
 
 ROOT = Path(__file__).resolve().parents[1]
 TARGET_S = 90 * 60 * 2  # core-seconds in 90 minutes on 2 cores
@@ -79,12 +77,13 @@ def _per_seed(h: xr.Dataset) -> dict[tuple[float, float], float]:
     return out
 
 
-def _estimate(pass_file: Path, h: xr.Dataset) -> float:
-    """A pass not yet run: its planned (mu, B, seed) chains at their lines' measured cost
+def _estimate(row: dict, h: xr.Dataset) -> float:
+    """A shard not yet run: its planned (mu, B, seed) chains at their lines' measured cost
     a seed in the merged study ``h`` (its mean a seed where a line has not run)."""
-    cfg = config.load_workflow_config(ROOT / "config/config.yaml",
-                                      ROOT / "config/paper.yaml", pass_file)
-    runs = study.plan_study(cfg, _study(pass_file.stem))
+    cfg = config.deep_merge(
+        config.load_workflow_config(ROOT / "config/config.yaml", ROOT / "config/paper.yaml"),
+        shards.overlay(row, "results/paper/passes"))
+    runs = study.plan_study(cfg, row["study"])
     per = _per_seed(h)
     mean = float(np.mean(list(per.values())))
     B_rigid = h["B"].values[0]  # a rigid-ring run sweeps no B: its study's one B line
@@ -92,23 +91,18 @@ def _estimate(pass_file: Path, h: xr.Dataset) -> float:
     return sum(per.get(_key(mu, B), mean) for mu, B, _ in chains)
 
 
-def _planned(pass_file: Path) -> float | None:
-    """The CPU seconds a pass file says it was planned at ("about N CPU-s" in its header
-    comment, which may wrap), or None where it records none."""
-    text = " ".join(ln.lstrip("# ") for ln in pass_file.read_text().splitlines()
-                    if ln.startswith("#"))
-    m = re.search(r"about ((?:\d{1,3} )*\d+) CPU-s", text)
-    return float(m.group(1).replace(" ", "")) if m else None
+def sheet() -> list[dict]:
+    return shards.read((ROOT / "config/paper_shards.tsv").read_text())
 
 
 def cost() -> None:
-    listed = yaml.safe_load((ROOT / "config/paper_passes.yaml").read_text())["passes"]
+    by_name = {r["shard"]: r for r in sheet()}
+    listed = shards.passes(list(by_name.values()), "results/paper/passes")
     rows = {Path(p).name: run_cost(xr.open_dataset(_heights(ROOT / p, study)))
             for study, dirs in listed.items() for p in dirs}
     ratios = {}
     for name, (n, cpu, pour) in rows.items():
-        plan = (_planned(ROOT / f"config/passes/{name}.yaml")
-                if (ROOT / f"config/passes/{name}.yaml").exists() else None)
+        plan = by_name[name]["planned_cpu_s"]
         if plan:
             ratios[name] = (cpu + pour) / plan
         vs = f", {ratios[name]:.2f}x its plan ({plan:.0f})" if plan else ""
@@ -127,11 +121,11 @@ def cost() -> None:
         print(f"against their plans: {len(r)} passes took {r.min():.2f}-{r.max():.2f}x "
               f"(median {np.median(r):.2f}); above 1.1x: "
               + ", ".join(k for k, v in ratios.items() if v > 1.1))
-    left = sorted(p for p in (ROOT / "config/passes").glob("*.yaml") if p.stem not in rows)
+    left = [r for name, r in by_name.items() if name not in rows]
     if left:
         merged = {st: xr.open_dataset(_heights(ROOT / "results/paper", st))
                   for _, st in SHARES}
-        est = {p.stem: _estimate(p, merged[_study(p.stem)]) for p in left}
+        est = {r["shard"]: _estimate(r, merged[r["study"]]) for r in left}
         for name, e in est.items():
             print(f"{name:20s} not run: about {e:6.0f} CPU-s (its chains at their lines' "
                   "measured cost a seed)")

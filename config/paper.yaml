@@ -5,14 +5,16 @@
 #   snakemake --cores 2 beta_he_sweep --configfile config/paper.yaml    + the sweep and map
 # Cost (docs/paper_study.md; benchmarks/paper_cost.py): at most about 34
 # core-hours, 17 h on 2 cores with the more_seeds below, measured per column and
-# extrapolated; a cluster profile is in workflow/profiles/slurm. It also runs in passes of
-# about a session each: every file in config/passes/ runs a part of it (one mu line, three
-# lines of the sweep or the rigid rings, or the seeds more_seeds adds),
-# config/paper_passes.yaml merges those run (docs/paper_study.md, "The authors' regime in passes").
+# extrapolated; a cluster profile is in workflow/profiles/slurm. It also runs in shards of
+# about a session each, one a row of config/paper_shards.tsv (one mu line, three lines of
+# the sweep or the rigid rings, or the seeds more_seeds adds): --config shard=<name> runs
+# one, --config merge_shards=true merges those run (docs/paper_study.md).
 # Snakemake deep-merges this file over config/config.yaml, so every block the default
 # config switches on is set here too.
 
 results_dir: results/paper # output folder
+shard_sheet: config/paper_shards.tsv   # the study in shards: --config shard=<name>, or
+                           # --config merge_shards=true (their merge; src/elastogranular/shards.py)
 preset: standard           # the numerics the accuracy study kept (docs/numerics_and_cost.md)
 
 grid:                      # the authors' regime: 70 kg/m3 grains, 1/beta_he = 50

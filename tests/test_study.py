@@ -12,6 +12,7 @@ from elastogranular import (
     identity,
     params,
     scene,
+    shards,
     sources,
     study,
     study_kinds,
@@ -285,16 +286,32 @@ def _stand_below(runs, S=1.2):
             for r in runs}
 
 
-def test_paper_passes_split_the_full_studys_runs_and_merge_back():
-    """config/passes/line_mu*.yaml run the paper study's mu lines one pass each, seeds_*.yaml
+SHEET = shards.read((ROOT / "config/paper_shards.tsv").read_text())
+
+
+def shard_cfg(row: dict) -> dict:
+    """The paper study's config for one shard of its sheet (as --config shard=... makes)."""
+    return config.deep_merge(merged("paper.yaml"), shards.overlay(row, "results/paper/passes"))
+
+
+def merge_cfg() -> dict:
+    """The paper study's config as the merge of its shards (--config merge_shards=true)."""
+    cfg = merged("paper.yaml")
+    cfg["passes"] = shards.passes(SHEET, "results/paper/passes")
+    cfg.pop("snapshots", None)
+    return cfg
+
+
+def test_paper_shards_split_the_full_studys_runs_and_merge_back():
+    """The sheet's line_mu* shards run the paper study's mu lines one shard each, its seeds_*
     the seeds its more_seeds adds: together their runs, pours and refinement rounds are the
-    full study's (same folders below their results folders, none twice), and
-    config/paper_passes.yaml merges some of them."""
+    full study's (same folders below their results folders, none twice), and the merge
+    takes them."""
     full = merged("paper.yaml")
     pf = study.plan(full)
-    lines = sorted((ROOT / "config/passes").glob("line_mu*.yaml"))
-    files = lines + sorted((ROOT / "config/passes").glob("seeds_*.yaml"))
-    cfgs = [merged("paper.yaml", f"passes/{f.name}") for f in files]
+    lines = [r for r in SHEET if r["shard"].startswith("line_mu")]
+    rows = lines + [r for r in SHEET if r["shard"].startswith("seeds_")]
+    cfgs = [shard_cfg(r) for r in rows]
     assert sorted(m for c in cfgs[:len(lines)] for m in c["grid"]["mu"]) == sorted(
         full["grid"]["mu"])
     assert {r["seed"] for r in pf["main"]} > set(full["grid"]["seeds"])  # more_seeds
@@ -312,30 +329,29 @@ def test_paper_passes_split_the_full_studys_runs_and_merge_back():
     nxt_full = study.refine_round(full, pf["main"], _stand_below(pf["main"]), 0)["next"]
     assert sorted(nxt) == sorted(r["path"] for r in nxt_full)
 
-    merge = merged("paper.yaml", "paper_passes.yaml")
-    merge = {k: v for k, v in merge.items() if v is not None}  # as common.smk drops nulls
+    merge = merge_cfg()
     dirs = {c["results_dir"] for c in cfgs}
     assert len(dirs) == len(cfgs) and merge["results_dir"] not in dirs
     listed = study.passes(merge, study.plan(merge))["main"]
     assert listed and {f.removesuffix("/heights.nc") for f in listed} <= dirs
 
 
-@pytest.mark.parametrize("name, glob, n, seeds", [("beta_he_sweep", "sweep_b*", 6, "sweep_seeds_*"),
-                                                   ("rigid_rings", "rigid_*", 2, None)])
-def test_the_side_passes_run_every_line_of_their_study_once(name, glob, n, seeds):
-    """config/passes/sweep_b*.yaml split the beta_he sweep into six passes, rigid_*.yaml
-    the rigid rings into two, of three (mu, B) lines each at the block's own seeds;
-    sweep_seeds_*.yaml add the seeds its more_seeds gives some lines. Together their runs
-    and first refinement rounds are the full study's, each pass in a folder of its own,
-    none twice."""
+@pytest.mark.parametrize("name, prefix, n, seeds", [("beta_he_sweep", "sweep_b", 6, "sweep_seeds_"),
+                                                     ("rigid_rings", "rigid_", 2, None)])
+def test_the_side_shards_run_every_line_of_their_study_once(name, prefix, n, seeds):
+    """The sheet's sweep_b* shards split the beta_he sweep into six, its rigid_* the rigid
+    rings into two, of three (mu, B) lines each at the block's own seeds; sweep_seeds_*
+    add the seeds its more_seeds gives some lines. Together their runs and first
+    refinement rounds are the full study's, each shard in a folder of its own, none
+    twice."""
     cfg_full = merged("paper.yaml")
     full = study.plan_study(cfg_full, name)
-    files = sorted((ROOT / "config/passes").glob(f"{glob}.yaml"))
+    files = [r for r in SHEET if r["shard"].startswith(prefix)]
     assert len(files) == n
-    extra = sorted((ROOT / "config/passes").glob(f"{seeds}.yaml")) if seeds else []
+    extra = [r for r in SHEET if seeds and r["shard"].startswith(seeds)]
     paths, nxt, dirs = [], [], set()
     for f in files + extra:
-        cfg = merged("paper.yaml", f"passes/{f.name}")
+        cfg = shard_cfg(f)
         runs = study.plan_study(cfg, name)
         if f in files:
             assert len({(r["mu"], r["B"]) for r in runs}) == 3
@@ -345,7 +361,7 @@ def test_the_side_passes_run_every_line_of_their_study_once(name, glob, n, seeds
         nxt += [r["path"] for r in study.refine_round(cfg, runs, _stand_below(runs), 0,
                                                       name)["next"]]
         dirs.add(cfg["results_dir"])
-        assert cfg["results_dir"] == f"results/paper/passes/{f.stem}"
+        assert cfg["results_dir"] == f"results/paper/passes/{f['shard']}"
     assert sorted(paths) == sorted(r["path"] for r in full) and len(dirs) == len(files + extra)
     nxt_full = study.refine_round(cfg_full, full, _stand_below(full), 0, name)["next"]
     assert sorted(nxt) == sorted(r["path"] for r in nxt_full)
@@ -437,8 +453,7 @@ def test_rigid_rings_are_refined_only_when_their_block_asks():
 
 
 def test_passes_are_checked_before_anything_runs():
-    cfg = merged("paper.yaml", "paper_passes.yaml")
-    cfg = {k: v for k, v in cfg.items() if v is not None}
+    cfg = merge_cfg()
     plan = study.plan(cfg)
     for edit, match in (
             (lambda c: c["passes"].update(pile=["x"]), "passes.pile: not a gathered study"),

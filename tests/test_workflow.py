@@ -339,22 +339,23 @@ def test_paper_config_plans(tmp_path):
 
 
 def test_paper_passes_merge_into_the_committed_study_without_a_run(tmp_path):
-    """config/paper_passes.yaml builds the paper study's heights, S_c and table from its
-    committed passes alone: no column runs, a mu line run by one pass comes back with the
-    pass's own S_c (its intervals as the pass's heights give them at the study's n_boot,
-    which the passes' own files may predate), a line that passes of more seeds extend with
-    all their seeds, and the table is the committed one (the README's numbers)."""
-    from elastogranular import config
+    """--config merge_shards=true builds the paper study's heights, S_c and table from its
+    committed shards alone (config/paper_shards.tsv): no column runs, a mu line run by one
+    shard comes back with the shard's own S_c (its intervals as the shard's heights give
+    them at the study's n_boot, which the shards' own files may predate), a line that
+    shards of more seeds extend with all their seeds, and the table is the committed one."""
+    from elastogranular import config, shards
 
     shutil.copytree(ROOT / "config", tmp_path / "config")
     shutil.copytree(ROOT / "results/paper/passes", tmp_path / "results/paper/passes")
-    args = ("--configfile", "config/paper.yaml", "config/paper_passes.yaml")
+    args = ("--configfile", "config/paper.yaml", "--config", "merge_shards=true")
     jobs = job_counts(smk(tmp_path, "-n", *args))
     assert "simulate" not in jobs and "refine" not in jobs and jobs["gather"] == 1
     smk(tmp_path, "--cores", "1", *args)
     out = tmp_path / "results/paper"
     merged = xr.load_dataset(out / "critical_spacing.nc")
-    listed = yaml.safe_load((ROOT / "config/paper_passes.yaml").read_text())["passes"]["main"]
+    sheet = shards.read((ROOT / "config/paper_shards.tsv").read_text())
+    listed = shards.passes(sheet, "results/paper/passes")["main"]
     owns = [xr.load_dataset(ROOT / d / "critical_spacing.nc") for d in listed]
     mus = [m for own in owns for m in own["mu"].values.tolist()]
     fit = config.load_workflow_config(ROOT / "config/config.yaml",

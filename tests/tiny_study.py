@@ -25,7 +25,10 @@ DONE = ".tiny_study_complete"  # written last: a half-made study is never reused
 
 def smk(workdir: Path, *args, check=True):
     cmd = SNAKEMAKE + ["-s", str(ROOT / "Snakefile"), *args]
-    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=workdir)
+    # the rules call elastogranular: the one installed beside this Python, venv active or not
+    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}"
+                                 f"{os.environ.get('PATH', '')}"}
+    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=workdir, env=env)
     if check and proc.returncode != 0:
         raise AssertionError(f"snakemake failed:\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
     return proc

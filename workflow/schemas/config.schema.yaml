@@ -38,6 +38,18 @@ properties:
     type: string
     default: results
     description: where the study's outputs go
+  shard_sheet:
+    type: string
+    description: a study split into shards, one a row (config/paper_shards.tsv; columns in
+      src/elastogranular/shards.py); each shard's results go to <results_dir>/passes/<shard>
+  shard:
+    type: string
+    description: 'run one shard of the shard_sheet (snakemake --config shard=<name>)'
+  merge_shards:
+    type: boolean
+    default: false
+    description: 'merge every merged shard of the shard_sheet into the study, running
+      nothing (snakemake --config merge_shards=true)'
   passes:
     type: object
     additionalProperties: false
