@@ -549,3 +549,17 @@ def test_the_pile_takes_more_seeds_on_the_lines_it_names():
         more_seeds=[{"mu": [0.35], "seeds": [3]}]))
     with pytest.raises(params.ParameterError, match="not the block's lines"):
         study.plan_study(bad, "pile")
+
+
+def test_every_study_kind_has_one_way_to_its_dataset():
+    """A study's records become its dataset by gather (and fit), the accuracy study's own
+    rules, or a collector registered once (collectors.COLLECTORS), which the CLI's collect
+    choices and the workflow's collect rules loop over; the animation makes no dataset."""
+    from elastogranular import cli
+    from elastogranular.collectors import COLLECTORS
+
+    kinds = {s.collect for s in study_kinds.STUDIES.values()}
+    assert kinds - {"gather", "accuracy", ""} == set(COLLECTORS)
+    choices = next(a for a in cli.parser()._subparsers._group_actions[0].choices[
+        "collect"]._actions if a.dest == "study").choices
+    assert tuple(choices) == tuple(COLLECTORS)

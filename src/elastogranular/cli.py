@@ -34,6 +34,7 @@ import signal
 import sys
 
 from . import __version__, cli_analyse, cli_run, params, presets
+from .collectors import COLLECTORS
 
 
 def _sigterm(signum, frame):  # turn SIGTERM (e.g. from snakemake) into a clean interrupt
@@ -184,8 +185,7 @@ def parser() -> argparse.ArgumentParser:
     pl.add_argument("--style", help="JSON style options")
     pl.set_defaults(func=cli_analyse.cmd_plot)
     co = sub.add_parser("collect", help="side-study records -> one netCDF")
-    co.add_argument("study", choices=("repose", "ring", "pedestal", "loop_bending",
-                                      "compression"))
+    co.add_argument("study", choices=tuple(COLLECTORS))
     co.add_argument("--records", required=True,
                     help="a file listing the run records, one path per line")
     co.add_argument("--config-json", help="the study config as JSON (provenance)")

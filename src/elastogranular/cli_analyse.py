@@ -174,47 +174,15 @@ def cmd_plot(a) -> int:
 
 
 def cmd_collect(a) -> int:
-    from . import collect, gather
+    from . import gather
+    from .collectors import COLLECTORS
 
     paths = read_listing(a.records)
     cfg = json.loads(a.config_json) if a.config_json else {}
-    if a.study == "repose":
-        ds = collect.repose(paths, cfg)
-        for mu in ds["mu"].values:
-            x = ds.sel(mu=mu)
-            print(f"mu={mu:.3f}: repose angle {float(x.repose_angle_mean):.1f} deg "
-                  f"(seeds {', '.join(f'{v:.1f}' for v in x.repose_angle.values)}), "
-                  f"arctan mu = {float(x.arctan_mu):.1f} deg")
-    elif a.study == "loop_bending":
-        ds = collect.loop_bending(paths, cfg)
-        for v in ds["variable"].values:
-            x = ds.sel(variable=v)
-            print(f"{v}: slope {float(x.slope):.2f} +- {float(x.slope_sigma):.2f} "
-                  f"(of the max: {float(x.slope_of_max):.2f} +- {float(x.slope_of_max_sigma):.2f}"
-                  f"; without the saddle: {float(x.slope_of_local):.2f} +- "
-                  f"{float(x.slope_of_local_sigma):.2f}), model {float(x.model_slope):g}")
-    elif a.study == "ring":
-        ds = collect.ring(paths[0], cfg)
-        print(f"ring: max |Delta/l sim / elastica - 1| = "
-              f"{100 * ds.attrs['max_abs_relative_error']:.2f} % over F l^2/EI "
-              f"{float(ds.F_l2_over_EI.min()):.3g}..{float(ds.F_l2_over_EI.max()):.3g}")
-    elif a.study == "compression":
-        ds = compression_data.compression(paths, cfg)
-        for k in range(ds.sizes["run"]):
-            x = ds.isel(run=k)
-            kind = "rigid rings" if int(x.rigid) else f"B {float(x.B):g} J"
-            mode = str(x.failure_mode.attrs["flag_meanings"]).split()[int(x.failure_mode)] \
-                if int(x.failure_mode) >= 0 else "-"
-            print(f"{str(x.run.values)} ({kind}): peak {float(x.peak_stress):.4g} Pa"
-                  f"{' (bound)' if float(x.peak_is_bound) == 1 else ''} at strain "
-                  f"{float(x.strain_at_peak):.3f}, {mode}, {str(x.status.values)}")
-    else:
-        ds = collect.pedestal(paths, cfg)
-        for k in range(ds.sizes["run"]):
-            x = ds.isel(run=k)
-            print(f"{str(x.run.values)}: final spacing mean {float(x.spacing_mean_over_d):.3f} d,"
-                  f" median {float(x.spacing_median_over_d):.3f} d, "
-                  f"{int(x.n_removed)} grains fell off, H_f/H_i {float(x.H_f_over_H_i):.3f}")
+    c = COLLECTORS[a.study]
+    ds = c.collect(paths, cfg)
+    for line in c.summary(ds):
+        print(line)
     gather.write_netcdf(ds, a.out)
     return 0
 

@@ -4,15 +4,8 @@
 
 for _study in STUDIES:
     _kind = eg_kinds.STUDIES[_study].collect
-    if _kind not in (
-        "gather",
-        "repose",
-        "ring",
-        "pedestal",
-        "loop_bending",
-        "compression",
-    ):
-        continue
+    if _kind != "gather" and _kind not in eg_collectors.COLLECTORS:
+        continue  # the accuracy study has rules of its own
     _sfx = "" if _study == "main" else f"_{_study}"
     _out = result_files(eg_kinds.STUDIES[_study].outputs)
     if _kind == "gather" and _study in PASSES:

@@ -7,6 +7,7 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 import elastogranular.figures as eg_figures
+from elastogranular import collectors as eg_collectors
 from elastogranular import config as eg_config
 from elastogranular import params as eg_params
 from elastogranular import shards as eg_shards
