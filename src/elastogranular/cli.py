@@ -74,6 +74,14 @@ def parser() -> argparse.ArgumentParser:
     sub = ap.add_subparsers(dest="cmd", required=True)
     _add = sub.add_parser
     sub.add_parser = lambda *x, **k: _add(*x, formatter_class=_Help, **k)
+    _run_commands(sub)
+    _analysis_commands(sub)
+    _study_commands(sub)
+    return ap
+
+
+def _run_commands(sub) -> None:
+    """run, theory, params, schema: what a user runs by hand."""
     r = sub.add_parser("run", help="simulate one scene and write DIR/record.nc")
     r.add_argument("--scene", choices=params.SCENES, default="column",
                    help="column (default), rigid_rings, pedestal, pile, ring_compression")
@@ -107,6 +115,14 @@ def parser() -> argparse.ArgumentParser:
                    ("R", "column radius [m]"), ("h", "loop thickness [m]")):
         t.add_argument(f"--{k}", type=float, help=hlp)
     t.set_defaults(func=cli_run.cmd_theory)
+    pt = sub.add_parser("params", help="print the parameter table (markdown)")
+    pt.set_defaults(func=cli_run.cmd_params)
+    s = sub.add_parser("schema", help="print the JSON schema of scene/numerics keys")
+    s.set_defaults(func=cli_run.cmd_schema)
+
+
+def _analysis_commands(sub) -> None:
+    """gather, merge, fit, the reading report and the tables."""
     g = sub.add_parser("gather", help="run records -> heights.nc")
     g.add_argument("--records", required=True,
                    help="a file listing the run records, one path per line")
@@ -160,6 +176,10 @@ def parser() -> argparse.ArgumentParser:
     ct.add_argument("--out", required=True)
     ct.set_defaults(func=cli_analyse.cmd_compression_table)
 
+
+
+def _study_commands(sub) -> None:
+    """refinement rounds, figures, side studies, the accuracy study, splice."""
     rf = sub.add_parser("refine", help="one refinement round: runs so far -> the next round")
     rf.add_argument("--study", default="main", help="the refined study: main, a refined "
                     "side study (study_kinds.REFINED_SIDE) or accuracy_cost (default: main)")
@@ -210,12 +230,6 @@ def parser() -> argparse.ArgumentParser:
                     help="the markdown file holding the markers")
     sp.add_argument("--mark", default="accuracy-cost-table")
     sp.set_defaults(func=cli_analyse.cmd_splice)
-    pt = sub.add_parser("params", help="print the parameter table (markdown)")
-    pt.set_defaults(func=cli_run.cmd_params)
-    s = sub.add_parser("schema", help="print the JSON schema of scene/numerics keys")
-    s.set_defaults(func=cli_run.cmd_schema)
-    return ap
-
 
 def main(argv=None) -> int:
     signal.signal(signal.SIGTERM, _sigterm)
