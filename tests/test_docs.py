@@ -9,7 +9,8 @@ ROOT = Path(__file__).resolve().parents[1]
 # files a user's own run writes, named as outputs rather than cited as results
 OUTPUTS = {"record.nc": "every run's record", "report.html": "snakemake --report",
            "lift_animation.gif": "the animation target", "critical_spacing_v2.nc":
-           "a benchmark's output, named by its user", "traj.dump": "a run's dump"}
+           "a benchmark's output, named by its user", "traj.dump": "a run's dump",
+           "state_point.json": "every run folder's state point"}
 TOKEN = re.compile(r"`([\w./-]+\.(?:nc|png|json|gif))`")
 
 
