@@ -114,22 +114,11 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
         run_id = (identity.pour_id(p) if scene_kind == "pour"
                   else identity.run_id(scene_kind, p, preset))
     out = Path(out_dir)
-    packing, pour_info = None, {}
-    if params.uses_shared_pour(p, scene_kind) and not everything:
-        if pour is None:
-            pour = run_scene(params.pour_values(p), out / "pour", scene_kind="pour",
-                             ranks=ranks, threads=threads, timeout=timeout,
-                             progress=progress, keep_files=keep_files)
-            pour_info["pour_protocol"] = "own"
-        try:
-            packing, more = load_pour(pour, p)
-            pour_info.update(more)
-        except RunFailed as exc:
-            return _failed_before_start(p, scene_kind, preset, run_id, out, str(exc),
-                                        progress, {**pour_info, "pour_record": str(pour)})
-        pour_info.setdefault("pour_protocol", "shared")
-    else:
-        pour_info["pour_protocol"] = "inline" if scene_kind in params.POURED_SCENES else ""
+    got = _start_from_pour(p, scene_kind, preset, run_id, out, pour, everything, ranks,
+                           threads, timeout, progress, keep_files)
+    if isinstance(got, Path):
+        return got  # its pour failed: the record says so
+    packing, pour_info = got
     sc = scene.build(scene_kind, p, packing=packing)
     ts = timestep.choose(sc)
     dt = ts["dt"]
@@ -138,12 +127,7 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
     if rec_path.exists():
         rec_path.unlink()  # a stale record must not survive a rerun that fails
     work = out / "lammps"
-    if work.exists():
-        shutil.rmtree(work)
-    work.mkdir()
-    data, script, effect_names, t_total = lammps_input.build(sc, dt, everything)
-    (work / "data.lmp").write_text(data)
-    (work / "in.lmp").write_text(script)
+    effect_names, t_total = _write_input(sc, dt, everything, work)
     label = run_id
     progress(f"[{scene_kind} {label}] dt = {dt:.3g} s (limited by {ts['limited_by']}), "
              f"{len(sc.grains)} grains, {len(sc.loops.positions)} loop beads, "
@@ -161,6 +145,81 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
     log_text = (out / "lammps.log").read_text()
     steps = out_.log_steps(log_text)
     series = out_.read_series(work / "timeseries.txt")
+    attrs = _record_attrs(label, scene_kind, preset, log_text, ranks, threads, ts, sc,
+                          effect_names, everything, starts, pour_info)
+    scal = _run_scalars(p, sc, scene_kind, dt, wall, cpu, steps, ranks, threads, packing,
+                        pour_info, series)
+    status, arrays = _measured(sc, scene_kind, work, dt, series, rc, err, scal)
+    attrs["status"] = status
+    ds = record.build(p, scal, series, arrays, attrs)
+    if not keep_files:
+        shutil.rmtree(work, ignore_errors=True)
+    else:
+        (work / "data.lmp").unlink(missing_ok=True)  # large and rebuilt from the parameters
+    key = record.REQUIRED[scene_kind][-1]
+    progress(f"[{scene_kind} {label}] {status}: {key} = {scal.get(key, np.nan):.4g}, "
+             f"{steps} steps in {wall:.1f} s wall")
+    return record.write(ds, rec_path)
+
+
+def _write_input(sc, dt: float, everything: bool, work: Path) -> tuple[list[str], float]:
+    """A fresh LAMMPS folder with the scene's data file and script: (effects, total time)."""
+    if work.exists():
+        shutil.rmtree(work)
+    work.mkdir()
+    data, script, effect_names, t_total = lammps_input.build(sc, dt, everything)
+    (work / "data.lmp").write_text(data)
+    (work / "in.lmp").write_text(script)
+    return effect_names, t_total
+
+
+def _measured(sc, scene_kind: str, work: Path, dt: float, series: dict, rc: int, err: str,
+              scal: dict) -> tuple[str, dict]:
+    """(status, arrays) of a finished LAMMPS run, its measurements added to ``scal``; a run
+    that failed, or measured a required value as non-finite, is 'failed: why', with NaN."""
+    try:
+        last = "packing.dump" if scene_kind == "pour" else "final.dump"
+        if rc != 0 or not (work / last).exists():
+            raise RunFailed(out_.explain(err, dt) or f"LAMMPS exited with code {rc}")
+        res, arrays = _measure(sc, work, dt, series)
+        scal.update(res)
+        for k in record.REQUIRED[scene_kind]:
+            if not math.isfinite(scal[k]):
+                raise RunFailed(f"non-finite {k} at the end of the run")
+    except RunFailed as exc:
+        for k in record.REQUIRED[scene_kind]:
+            scal[k] = np.nan
+        return f"failed: {exc}", {}
+    return "ok", arrays
+
+
+def _start_from_pour(p, scene_kind, preset, run_id, out, pour, everything, ranks, threads,
+                     timeout, progress, keep_files):
+    """(packing, pour_info) a run starts from: the shared pour's packing (pouring it first
+    into ``out/pour`` when no record is given), or none (inline); or, when the pour
+    failed, the failed record written for this run."""
+    packing, pour_info = None, {}
+    if params.uses_shared_pour(p, scene_kind) and not everything:
+        if pour is None:
+            pour = run_scene(params.pour_values(p), out / "pour", scene_kind="pour",
+                             ranks=ranks, threads=threads, timeout=timeout,
+                             progress=progress, keep_files=keep_files)
+            pour_info["pour_protocol"] = "own"
+        try:
+            packing, more = load_pour(pour, p)
+            pour_info.update(more)
+        except RunFailed as exc:
+            return _failed_before_start(p, scene_kind, preset, run_id, out, str(exc),
+                                        progress, {**pour_info, "pour_record": str(pour)})
+        pour_info.setdefault("pour_protocol", "shared")
+    else:
+        pour_info["pour_protocol"] = "inline" if scene_kind in params.POURED_SCENES else ""
+    return packing, pour_info
+
+
+def _record_attrs(label, scene_kind, preset, log_text, ranks, threads, ts, sc, effect_names,
+                  everything, starts, pour_info) -> dict:
+    """A run record's attributes: its identity, provenance, timestep and loop numerics."""
     attrs = {
         "run_id": label,
         "scene": scene_kind,
@@ -188,6 +247,12 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
         **{k: v for k, v in pour_info.items()
            if k not in ("pour_steps", "pour_wall_time", "pour_cpu_seconds")},
     }
+    return attrs
+
+
+def _run_scalars(p, sc, scene_kind, dt, wall, cpu, steps, ranks, threads, packing, pour_info,
+                 series) -> dict:
+    """A run record's cost and size scalars, and what its time series say."""
     scal = {"dt": dt, "wall_time": wall, "core_seconds": wall * ranks * threads,
             "cpu_seconds": cpu,
             "steps": steps, "n_loops": len(sc.loops.heights),
@@ -204,32 +269,7 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
             scal["max_bond_strain"] = float(np.nanmax(series["bond_strain"]))
         if "overlap_over_d" in series:
             scal["max_overlap_over_d_run"] = float(np.nanmax(series["overlap_over_d"]))
-    status = "ok"
-    arrays: dict = {}
-    try:
-        last = "packing.dump" if scene_kind == "pour" else "final.dump"
-        if rc != 0 or not (work / last).exists():
-            raise RunFailed(out_.explain(err, dt) or f"LAMMPS exited with code {rc}")
-        res, arrays = _measure(sc, work, dt, series)
-        scal.update(res)
-        for k in record.REQUIRED[scene_kind]:
-            if not math.isfinite(scal[k]):
-                raise RunFailed(f"non-finite {k} at the end of the run")
-    except RunFailed as exc:
-        status = f"failed: {exc}"
-        for k in record.REQUIRED[scene_kind]:
-            scal[k] = np.nan
-        arrays = {}
-    attrs["status"] = status
-    ds = record.build(p, scal, series, arrays, attrs)
-    if not keep_files:
-        shutil.rmtree(work, ignore_errors=True)
-    else:
-        (work / "data.lmp").unlink(missing_ok=True)  # large and rebuilt from the parameters
-    key = record.REQUIRED[scene_kind][-1]
-    progress(f"[{scene_kind} {label}] {status}: {key} = {scal.get(key, np.nan):.4g}, "
-             f"{steps} steps in {wall:.1f} s wall")
-    return record.write(ds, rec_path)
+    return scal
 
 
 def _measure(sc: scene.Scene, work: Path, dt: float, series: dict) -> tuple[dict, dict]:
