@@ -190,13 +190,46 @@ def loop_bending(paths: list[str | Path], cfg: dict | None = None,
     enter the fits; each slope is fitted to the base runs and the runs varying that
     variable, normalised by the base value and the base runs' mean y~.
     """
-    from . import measure
 
     recs = [record.read(p) for p in paths]
     rows = record_rows(recs)
     base = (cfg or {}).get("block", {}).get("base", {})
     for r in rows:
         r["varied"] = varied_variable(r, base)
+    yt, ym, yl, mode, lam, ratio, P, D = _bending_per_run(recs, rows)
+    varied = np.array([str(r["varied"]) for r in rows])
+    standing = ratio >= gamma
+    out = xr.Dataset(
+        {"varied": ("run", varied, {"long_name": "variable varied from the base ('base')"}),
+         **{k: ("run", np.array([float(r[k]) for r in rows]), {"units": "m", "long_name": k})
+            for k in MODEL_SLOPES},
+         "seed": ("run", np.array([int(r["seed"]) for r in rows]), {"units": "1"}),
+         "status": ("run", [str(ds.attrs["status"]) for ds in recs], {"long_name": "status"}),
+         "H_f_over_H_i": ("run", ratio, {"units": "1", "long_name": "final / initial height"}),
+         "standing": ("run", standing.astype(int), {"units": "1",
+                                                    "long_name": f"H_f/H_i >= {gamma}"}),
+         "y_tilde": ("run", yt, {"units": "m", "long_name":
+                                 "mean over loops of each loop's largest out-of-plane deviation"}),
+         "y_tilde_max": ("run", ym, {"units": "m", "long_name": "largest deviation of any loop"}),
+         "y_local": ("run", yl, {"units": "m", "long_name": "as y_tilde, modes m <= 2 removed "
+                                 "(bending shorter than half the ring)"}),
+         "mode": ("run", mode, {"units": "1", "long_name": "median dominant Fourier mode (>= 2)"}),
+         "wavelength": ("run", lam, {"units": "m", "long_name": "median bending wavelength"}),
+         "profile_phi": (("run", "bead"), P, {"units": "rad",
+                                              "long_name": "angle along the most bent loop"}),
+         "profile_dev": (("run", "bead"), D, {"units": "m", "long_name":
+                                              "out-of-plane deviation of the most bent loop"})},
+        coords={"run": ("run", [r["run_id"] for r in rows])})
+    out = _with_slopes(out, varied, standing)
+    out.attrs["gamma_standing"] = gamma
+    return dataset_provenance(out, recs, cfg)
+
+
+def _bending_per_run(recs: list, rows: list[dict]) -> tuple:
+    """Per run: y~ (mean over the loops off the floor), its maximum, y_local, the median
+    mode and wavelength, H_f/H_i, and the most bent loop's profile (run x bead, NaN-padded)."""
+    from . import measure
+
     n = len(rows)
     yt, ym, yl, mode, lam, ratio = (np.full(n, np.nan) for _ in range(6))
     prof_phi, prof_dev = [], []
@@ -225,29 +258,14 @@ def loop_bending(paths: list[str | Path], cfg: dict | None = None,
     for k in range(n):
         P[k, :len(prof_phi[k])] = prof_phi[k]
         D[k, :len(prof_dev[k])] = prof_dev[k]
-    varied = np.array([str(r["varied"]) for r in rows])
-    standing = ratio >= gamma
-    out = xr.Dataset(
-        {"varied": ("run", varied, {"long_name": "variable varied from the base ('base')"}),
-         **{k: ("run", np.array([float(r[k]) for r in rows]), {"units": "m", "long_name": k})
-            for k in MODEL_SLOPES},
-         "seed": ("run", np.array([int(r["seed"]) for r in rows]), {"units": "1"}),
-         "status": ("run", [str(ds.attrs["status"]) for ds in recs], {"long_name": "status"}),
-         "H_f_over_H_i": ("run", ratio, {"units": "1", "long_name": "final / initial height"}),
-         "standing": ("run", standing.astype(int), {"units": "1",
-                                                    "long_name": f"H_f/H_i >= {gamma}"}),
-         "y_tilde": ("run", yt, {"units": "m", "long_name":
-                                 "mean over loops of each loop's largest out-of-plane deviation"}),
-         "y_tilde_max": ("run", ym, {"units": "m", "long_name": "largest deviation of any loop"}),
-         "y_local": ("run", yl, {"units": "m", "long_name": "as y_tilde, modes m <= 2 removed "
-                                 "(bending shorter than half the ring)"}),
-         "mode": ("run", mode, {"units": "1", "long_name": "median dominant Fourier mode (>= 2)"}),
-         "wavelength": ("run", lam, {"units": "m", "long_name": "median bending wavelength"}),
-         "profile_phi": (("run", "bead"), P, {"units": "rad",
-                                              "long_name": "angle along the most bent loop"}),
-         "profile_dev": (("run", "bead"), D, {"units": "m", "long_name":
-                                              "out-of-plane deviation of the most bent loop"})},
-        coords={"run": ("run", [r["run_id"] for r in rows])})
+    return yt, ym, yl, mode, lam, ratio, P, D
+
+
+def _with_slopes(out: xr.Dataset, varied: np.ndarray, standing: np.ndarray) -> xr.Dataset:
+    """The log-log slope of y~ (its mean, maximum and local part) against each varied
+    variable, over the standing base runs and the runs varying it."""
+    from . import measure
+
     base = (varied == "base") & standing
     slopes, sig, slopes_m, sig_m, slopes_l, sig_l = [], [], [], [], [], []
     for var in MODEL_SLOPES:
@@ -277,7 +295,6 @@ def loop_bending(paths: list[str | Path], cfg: dict | None = None,
     out["slope_of_local_sigma"] = ("variable", sig_l, {"units": "1"})
     out["model_slope"] = ("variable", list(MODEL_SLOPES.values()),
                           {"units": "1", "long_name": "the paper's model: y~ ~ H R^4 d^0 / h"})
-    out.attrs["gamma_standing"] = gamma
-    return dataset_provenance(out, recs, cfg)
+    return out
 
 
