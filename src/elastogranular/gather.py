@@ -94,6 +94,14 @@ def gather(record_paths: list[str | Path], cfg: dict | None = None,
     out.attrs["config"] = json.dumps(cfg or {}, sort_keys=True, default=str)
     out.attrs["n_runs_ok"] = int((status == "ok").sum())
     out.attrs["n_runs"] = len(recs)
+    return _with_rounds(out, coords, shape, status, run_ids, refine_state)
+
+
+def _with_rounds(out: xr.Dataset, coords: dict, shape: tuple, status: np.ndarray,
+                 run_ids: np.ndarray, refine_state: dict | None) -> xr.Dataset:
+    """Each run's refinement round and, for a refined study, how each seed's chain ended
+    and the refinement's settings."""
+    dims = ("mu", "B", "S_i", "seed")
     rounds = np.full(shape, -1)
     if refine_state is None:
         rounds[status != "not run"] = 0
