@@ -139,24 +139,7 @@ def variants(cfg: dict) -> list[dict]:
         v["max_rounds"] = rounds if v["start"] is None else rounds_started
     full = cfg.get("full_reference")
     if full:
-        where = [i for i, ln in enumerate(lines(cfg))
-                 if np.isclose(ln["mu"], full["mu"]) and np.isclose(ln["B"], full["B"])]
-        if not where:
-            raise params.ParameterError(f"accuracy_cost.full_reference (mu {full['mu']}, B "
-                                        f"{full['B']}) is not one of accuracy_cost.lines")
-        if not set(where) <= set(out[1]["lines"] or range(n_lines)):
-            raise params.ParameterError(f"accuracy_cost.full_reference (mu {full['mu']}, B "
-                                        f"{full['B']}) is not one of accuracy_cost.reference."
-                                        "lines (it starts from the reference's brackets)")
-        fseeds = _seeds("accuracy_cost.full_reference.seeds", full["seeds"])
-        missing = sorted(set(fseeds) - set(out[1]["seeds"]))
-        if missing:
-            raise params.ParameterError(f"accuracy_cost.full_reference.seeds {missing} are not "
-                                        "seeds of accuracy_cost.reference")
-        out.append({"id": full["preset"], "preset": full["preset"], "numerics": {},
-                    "part": "full_reference", "seeds": fseeds, "start": ref_id,
-                    "lines": where, "max_rounds": int(full.get("max_rounds", 0))})
-        presets.numerics(full["preset"])
+        out.append(_full_reference(cfg, full, out[1], ref_id, n_lines))
     ids = [v["id"] for v in out]
     dup = sorted({i for i in ids if ids.count(i) > 1})
     if dup:
@@ -166,6 +149,29 @@ def variants(cfg: dict) -> list[dict]:
         num = presets.numerics(v["preset"], v["numerics"])
         v["paired"] = all(num[k] == base_num[k] for k in GRAIN_KNOBS)
     return out
+
+
+def _full_reference(cfg: dict, full: dict, ref: dict, ref_id: str, n_lines: int) -> dict:
+    """The paper-faithful variant on one line of the numerics reference (``ref``), started
+    from its brackets: checked against the reference's lines and seeds."""
+    where = [i for i, ln in enumerate(lines(cfg))
+             if np.isclose(ln["mu"], full["mu"]) and np.isclose(ln["B"], full["B"])]
+    if not where:
+        raise params.ParameterError(f"accuracy_cost.full_reference (mu {full['mu']}, B "
+                                    f"{full['B']}) is not one of accuracy_cost.lines")
+    if not set(where) <= set(ref["lines"] or range(n_lines)):
+        raise params.ParameterError(f"accuracy_cost.full_reference (mu {full['mu']}, B "
+                                    f"{full['B']}) is not one of accuracy_cost.reference."
+                                    "lines (it starts from the reference's brackets)")
+    fseeds = _seeds("accuracy_cost.full_reference.seeds", full["seeds"])
+    missing = sorted(set(fseeds) - set(ref["seeds"]))
+    if missing:
+        raise params.ParameterError(f"accuracy_cost.full_reference.seeds {missing} are not "
+                                    "seeds of accuracy_cost.reference")
+    presets.numerics(full["preset"])
+    return {"id": full["preset"], "preset": full["preset"], "numerics": {},
+            "part": "full_reference", "seeds": fseeds, "start": ref_id, "lines": where,
+            "max_rounds": int(full.get("max_rounds", 0))}
 
 
 def start_points(cfg: dict) -> list[dict]:
