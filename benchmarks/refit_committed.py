@@ -4,11 +4,12 @@ was there before is unchanged.
 The committed studies' runs are not in git, so their critical_spacing.nc cannot be
 remade by Snakemake without rerunning them; their heights.nc can be refitted. Each is
 refitted with its config's fit: block (config/config.yaml, or config/paper.yaml deep-merged
-over it) by estimates.fit_all, exactly as the fit rule runs it, and the main studies join
-their pile's repose.nc where it is committed. Every variable the old file had must come
-back identical, to 1e-12 (the transition and Appendix-A estimates: same code, same
-bootstrap draw, its n_boot read from the old file); the reading's variables are new. Writes
-the files in place, and redraws every committed figure made from committed files.
+over it; the paper study's shards too) by estimates.fit_all, exactly as the fit rule runs
+it, and the main studies join their pile's repose.nc where it is committed. Every
+variable the old file had must come back identical, to 1e-12 (the transition and
+Appendix-A estimates: same code, same bootstrap draw, its n_boot read from the old file);
+the reading's variables are new. Writes the files in place, and redraws every committed
+figure made from committed files.
 
     python benchmarks/refit_committed.py [--check]   # --check: compare only, write nothing
 """
@@ -40,6 +41,22 @@ STUDIES = {
                                             "results/paper/repose.nc"),
 }
 
+
+def _shards() -> dict:
+    """Every shard of the paper study that has run (config/paper_shards.tsv): its
+    heights.nc, refitted with the paper study's fit: block (no pile joins a shard)."""
+    from elastogranular import shards
+
+    out = {}
+    for r in shards.read((ROOT / "config/paper_shards.tsv").read_text()):
+        d = f"results/paper/passes/{r['shard']}"
+        h = f"{d}/heights.nc" if r["study"] == "main" else f"{d}/{r['study']}/heights.nc"
+        if (ROOT / h).exists():
+            out[h] = (("config/config.yaml", "config/paper.yaml"), None)
+    return out
+
+
+STUDIES.update(_shards())
 
 # the variables the reading adds (reading.variables, reading.measured_alpha)
 READING_VARS = ("S_c_mle", "S_c_escape", "gamma_", "n_disagree_", "alpha_measured",
