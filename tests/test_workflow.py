@@ -461,7 +461,9 @@ def test_a_side_study_switched_off_with_null_is_not_planned(tmp_path):
 
 def test_large_grid_commands_stay_far_below_the_argument_limit(tmp_path):
     """A 5000-run grid plans, and no shell command grows with the number of runs (Linux
-    caps one argument, and so a whole bash -c command, at 128 KiB)."""
+    caps one argument, and so a whole bash -c command, at 128 KiB). The simulate rule's
+    command names its run's state-point file (written by the rule, so a dry run prints no
+    command for it), never the run's values."""
     def edit(c):
         c["grid"].update(mu=[round(0.05 * k, 2) for k in range(1, 11)],
                          B=[0.0166, 0.166, 1.66, 16.6, 50.0],
@@ -474,10 +476,17 @@ def test_large_grid_commands_stay_far_below_the_argument_limit(tmp_path):
     lines = (proc.stdout + proc.stderr).splitlines()
     cmds = [ln.split("Shell command: ", 1)[1].strip() for ln in lines if "Shell command: " in ln]
     cmds = [c for c in cmds if c and c != "None"]  # record_list runs Python, no shell
-    assert {c.split()[1] for c in cmds} >= {"run", "gather", "fit", "plot"}
-    assert len(cmds) >= 5000
+    assert {c.split()[1] for c in cmds} >= {"gather", "fit", "plot"}
     longest = max(len(c.encode()) for c in cmds)
     assert longest < 16 * 1024, longest
+    from elastogranular import config, study
+
+    cfg = config.load_workflow_config(ROOT / "config/config.yaml", wd / "study.yaml")
+    runs = study.plan(cfg)["main"]
+    assert len(runs) == 5000
+    assert max(len(json.dumps(study.state_point(r))) for r in runs[::250]) < 16 * 1024
+    rule = (ROOT / "workflow/rules/simulate.smk").read_text()
+    assert "--state-point {params.out}/state_point.json" in rule and "{params.point}" not in rule
 
 
 def test_studies_with_different_overrides_keep_their_own_runs(tmp_path):
