@@ -8,7 +8,7 @@ measured cost a seed, against the 90-minute target on 2 cores; a shard that has 
 against the cost the sheet says it was planned at (``planned_cpu_s``).
 
 Differences: transition S_c(X) - S_c(R) with its 90 % interval or bound
-(accuracy_score.difference, at the study's fit.n_boot and level) between the merged lines,
+(differences.difference, at the study's fit.n_boot and level) between the merged lines,
 paired where both lift the same pours
 (the glass sweep's B values: a pour does not depend on B; the rigid rings and the light
 strings, once the rigid passes are merged), seed ensembles across grain densities; beside
@@ -33,7 +33,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from elastogranular import accuracy_score, config, estimates, refine, shards, study
+from elastogranular import config, estimates, refine, shards, study
+from elastogranular.differences import difference as sc_difference
 
 ROOT = Path(__file__).resolve().parents[1]
 TARGET_S = 90 * 60 * 2  # core-seconds in 90 minutes on 2 cores
@@ -181,14 +182,14 @@ def differences() -> None:
             lx, lr = _limits(x, mu, Bx, seeds), _limits(r, mu, Br, seeds)
             if not (np.isfinite(lx[1]).any() and np.isfinite(lr[1]).any()):
                 continue  # a line not run yet
-            d = accuracy_score.difference(lx, lr, paired, n_boot, level)
+            d = sc_difference(lx, lr, paired, n_boot, level)
             th = float(x["theory_S_c_over_d"].sel(mu=mu, B=Bx)
                        - r["theory_S_c_over_d"].sel(mu=mu, B=Br))
             print(f"  mu={mu:.2f}: {_fmt(d)} d, theory {th:+.2f} d")
     # the light lines' rise with friction over the lines with a value (mu = 0.05 is a bound)
     seeds = light["seed"].values
     lo, hi = 0.15, 0.55
-    d = accuracy_score.difference(_limits(light, hi, B_light, seeds),
+    d = sc_difference(_limits(light, hi, B_light, seeds),
                             _limits(light, lo, B_light, seeds), False, n_boot, level)
     th = float(light["theory_S_c_over_d"].sel(mu=hi, B=B_light)
                - light["theory_S_c_over_d"].sel(mu=lo, B=B_light))

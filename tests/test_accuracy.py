@@ -13,6 +13,7 @@ from elastogranular import (
     accuracy,
     accuracy_score,
     accuracy_table,
+    differences,
     estimates,
     gather,
     params,
@@ -257,12 +258,12 @@ def test_budget_costs_and_seeds(scored):
 def test_difference_is_a_bound_when_a_crossing_is_censored():
     r = ([0.9, 1.0, 1.1], [1.0, 1.1, 1.2], ["bracket"] * 3)
     x = ([np.nan, 1.3, 1.4], [0.5, 1.4, 1.5], ["all_fall", "bracket", "bracket"])
-    d = accuracy_score.difference(x, r, paired=True)
+    d = differences.difference(x, r, paired=True)
     assert d["bound"] == "<" and np.isnan(d["value"])
     # the largest differences per seed: 0.5-0.9, 1.4-1.0, 1.5-1.1 -> mean 0.267
     assert d["bound_value"] >= (0.5 - 0.9 + 0.4 + 0.4) / 3 - 1e-9
     both = ([1.0, np.nan], [np.nan, 0.5], ["all_stand", "all_fall"])
-    assert accuracy_score.difference(both, r, paired=False)["reason"].startswith(
+    assert differences.difference(both, r, paired=False)["reason"].startswith(
         "crossings censored both ways")
 
 
