@@ -8,6 +8,7 @@ results_dir: results/paper/instant_removal   # output folder
 grid:
   mu: [0.05]               # [1] the line that falls far below the theory
   S_i: [0.5]               # [d] its smallest spacing
+  more_seeds: []           # (paper.yaml's name other lines)
 
 numerics:
   ke_rest: 1.0e-6          # [J] the loose-rest pass's criterion: its pours, so these columns

@@ -10,6 +10,7 @@ results_dir: results/paper/settle_check   # output folder
 grid:
   mu: [0.25, 0.55]         # [1] two lines of the first pass
   S_i: [1.5]               # [d] where their seeds stand or fall (first pass)
+  more_seeds: []           # (paper.yaml's name other lines)
 
 numerics:
   ke_rest: 1.0e-6          # [J] the loose-rest pass's criterion: its pours, so these columns

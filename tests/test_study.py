@@ -563,3 +563,17 @@ def test_every_study_kind_has_one_way_to_its_dataset():
     choices = next(a for a in cli.parser()._subparsers._group_actions[0].choices[
         "collect"]._actions if a.dest == "study").choices
     assert tuple(choices) == tuple(COLLECTORS)
+
+
+@pytest.mark.parametrize("name, results", [
+    ("paper_instant_removal", "results/paper/instant_removal"),
+    ("paper_settle_check", "results/paper/settle_check")])
+def test_the_paper_checks_plan_the_runs_their_committed_heights_hold(name, results):
+    """The rest-criterion checks merge over config/paper.yaml, whose more_seeds names other
+    lines: each still plans, and plans exactly the runs its committed heights.nc holds."""
+    import xarray as xr
+
+    cfg = merged("paper.yaml", f"{name}.yaml")
+    ids = {r["run_id"] for r in study.plan(cfg)["main"]}
+    h = xr.open_dataset(ROOT / results / "heights.nc")
+    assert ids == {x for x in h["run_id"].values.ravel() if x}
