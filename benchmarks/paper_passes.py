@@ -40,24 +40,8 @@ ROOT = Path(__file__).resolve().parents[1]
 TARGET_S = 90 * 60 * 2  # core-seconds in 90 minutes on 2 cores
 
 
-def _heights(pass_dir: Path, study: str) -> Path:
-    return pass_dir / "heights.nc" if study == "main" else pass_dir / study / "heights.nc"
-
-
-def run_cost(h: xr.Dataset) -> tuple[int, float, float]:
-    """(columns run, their CPU seconds, the pours' CPU seconds) of a heights.nc or a part."""
-    cpu = h["cpu_seconds"].values
-    pours = h["pour_cpu_seconds"].max("S_i").values  # one pour per (mu, B, seed)
-    return int(np.isfinite(cpu).sum()), float(np.nansum(cpu)), float(np.nansum(pours))
-
-
-STUDY_OF = {"line": "main", "seeds": "main", "sweep": "beta_he_sweep", "rigid": "rigid_rings"}
 SHARES = (("light lines", "main"), ("glass sweep", "beta_he_sweep"),
           ("rigid rings", "rigid_rings"))
-
-
-def _study(pass_name: str) -> str:
-    return STUDY_OF[pass_name.split("_")[0]]
 
 
 def _key(mu, B) -> tuple[float, float]:
@@ -73,7 +57,7 @@ def _per_seed(h: xr.Dataset) -> dict[tuple[float, float], float]:
             line = h.sel(mu=mu, B=B)
             n = int(np.isfinite(line["cpu_seconds"]).any("S_i").sum())
             if n:
-                _, cpu, pour = run_cost(line)
+                _, cpu, pour = shards.cost(line)
                 out[_key(mu, B)] = (cpu + pour) / n
     return out
 
@@ -99,8 +83,8 @@ def sheet() -> list[dict]:
 def cost() -> None:
     by_name = {r["shard"]: r for r in sheet()}
     listed = shards.passes(list(by_name.values()), "results/paper/passes")
-    rows = {Path(p).name: run_cost(xr.open_dataset(_heights(ROOT / p, study)))
-            for study, dirs in listed.items() for p in dirs}
+    rows = {Path(p).name: shards.cost(xr.open_dataset(ROOT / shards.heights_file(p, st)))
+            for st, dirs in listed.items() for p in dirs}
     ratios = {}
     for name, (n, cpu, pour) in rows.items():
         plan = by_name[name]["planned_cpu_s"]
@@ -112,9 +96,9 @@ def cost() -> None:
     n = sum(r[0] for r in rows.values())
     cpu = sum(r[1] for r in rows.values())
     pour = sum(r[2] for r in rows.values())
-    share = ", ".join(
-        f"{what} {sum(r[1] + r[2] for k, r in rows.items() if _study(k) == st) / 3600:.1f}"
-        for what, st in SHARES)
+    by_study = {st: sum(r[1] + r[2] for k, r in rows.items() if by_name[k]["study"] == st)
+                for _, st in SHARES}
+    share = ", ".join(f"{what} {by_study[st] / 3600:.1f}" for what, st in SHARES)
     print(f"measured: {len(rows)} passes, {n} columns, {cpu:.0f} CPU-s + {pour:.0f} of "
           f"pours = {(cpu + pour) / 3600:.1f} core-h ({share})")
     if ratios:
@@ -124,7 +108,7 @@ def cost() -> None:
               + ", ".join(k for k, v in ratios.items() if v > 1.1))
     left = [r for name, r in by_name.items() if name not in rows]
     if left:
-        merged = {st: xr.open_dataset(_heights(ROOT / "results/paper", st))
+        merged = {st: xr.open_dataset(ROOT / shards.heights_file("results/paper", st))
                   for _, st in SHARES}
         est = {r["shard"]: _estimate(r, merged[r["study"]]) for r in left}
         for name, e in est.items():
@@ -231,7 +215,7 @@ def seeds_needed(target: float = 0.1, draws: int = 50) -> None:
                 if not np.isfinite(hi - lo):
                     continue  # a bound, or not run
                 half, n = (hi - lo) / 2, int(c["n_seeds"])
-                cols = run_cost(hs.sel(mu=mu, B=B))[0]
+                cols = shards.cost(hs.sel(mu=mu, B=B))[0]
                 need = max(n, int(np.ceil(n * (half / target) ** 2)))
                 extra = (need - n) * per[_key(mu, B)]
                 hw = _half_width_draws(hs.sel(mu=mu, B=B), fit, draws)

@@ -49,8 +49,7 @@ def _shards() -> dict:
 
     out = {}
     for r in shards.read((ROOT / "config/paper_shards.tsv").read_text()):
-        d = f"results/paper/passes/{r['shard']}"
-        h = f"{d}/heights.nc" if r["study"] == "main" else f"{d}/{r['study']}/heights.nc"
+        h = shards.heights_file(f"results/paper/passes/{r['shard']}", r["study"])
         if (ROOT / h).exists():
             out[h] = (("config/config.yaml", "config/paper.yaml"), None)
     return out
@@ -90,8 +89,8 @@ def refit(heights: str, cfg_files, repose: str | None) -> tuple[xr.Dataset, list
     # the bootstrap draw the file was made with (400 before files recorded n_boot)
     n_boot = int(old.attrs.get("n_boot", 400)) if old is not None else fit["n_boot"]
     new = estimates.fit_all(h, gamma=fit["gamma"], min_points=fit["min_points"],
-                         n_boot=n_boot, level=fit.get("level", 0.9),
-                         reading_cfg=reading_cfg(fit), repose=rep)
+                            n_boot=n_boot, level=fit.get("level", 0.9),
+                            reading_cfg=reading_cfg(fit), repose=rep)
     changed = []
     if old is not None:
         for v in old.data_vars:

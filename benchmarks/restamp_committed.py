@@ -32,10 +32,9 @@ def restamped(ds: xr.Dataset) -> tuple[xr.Dataset, list[str]]:
     """``ds`` with S_i dimensionless and its geometry's units named; what changed."""
     out = ds.copy(deep=False)
     done = []
-    for k in ("S_i",):
-        if k in out.variables and out[k].attrs.get("units") == "d":
-            out[k].attrs.update(units="1", long_name=cf.S_I_LONG_NAME)
-            done.append(f"{k} units")
+    if "S_i" in out.variables and out["S_i"].attrs.get("units") == "d":
+        out["S_i"].attrs.update(units="1", long_name=cf.S_I_LONG_NAME)
+        done.append("S_i units")
     for k in [a for a in out.attrs if a.startswith("geometry_") and not a.endswith("_units")]:
         key = k[len("geometry_"):]
         if f"{k}_units" not in out.attrs and key in params.PHYSICS:

@@ -72,18 +72,14 @@ def test_select_asks_for_one_shard_or_the_merge():
         shards.select({**base, "shard": "line_mu0.25", "merge_shards": True})
 
 
-def _heights(row: dict) -> Path:
-    d = ROOT / "results/paper/passes" / row["shard"]
-    return d / "heights.nc" if row["study"] == "main" else d / row["study"] / "heights.nc"
-
-
 def test_the_sheet_describes_the_committed_shards():
     """Every merged shard's committed heights.nc (in the sheet's folder) ran the sheet's
     study, lines and seeds, and cost what the sheet says; a planned shard has not run."""
     rows = shards.read(SHEET)
     assert len(rows) >= 50 and {r["study"] for r in rows} == set(shards.STUDIES)
     for r in rows:
-        path = _heights(r)
+        path = ROOT / shards.heights_file(f"results/paper/passes/{r['shard']}",
+                                          r["study"])
         if r["status"] == "planned":
             assert not path.exists() and r["measured_cpu_s"] is None, r["shard"]
             continue

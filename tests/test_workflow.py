@@ -368,8 +368,8 @@ def test_paper_passes_merge_into_the_committed_study_without_a_run(tmp_path):
                     np.testing.assert_array_equal(merged[v].sel(mu=mu).values,
                                                   own[v].sel(mu=mu).values)
                 refit = estimates.fit_all(xr.load_dataset(ROOT / d / "heights.nc").sel(mu=[mu]),
-                                       fit["gamma"], fit["min_points"], fit["n_boot"],
-                                       level=fit["level"])
+                                          fit["gamma"], fit["min_points"], fit["n_boot"],
+                                          level=fit["level"])
                 for v in ("S_c_transition_lo_over_d", "S_c_transition_hi_over_d"):
                     np.testing.assert_array_equal(merged[v].sel(mu=mu).values,
                                                   refit[v].sel(mu=mu).values)

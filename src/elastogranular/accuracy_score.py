@@ -155,8 +155,8 @@ def _differences(vs: list, refs: dict, o: dict, n_boot: int, level: float) -> tu
                          "n": n, "reason": "itself" if n else "no seed with finished runs"}
                 else:
                     d = differences.difference((blo[i, j], bhi[i, j], bkind[i, j]),
-                                   (blo[r, j], bhi[r, j], bkind[r, j]), paired, n_boot,
-                                   level, rng_seed=i * 31 + j)
+                                               (blo[r, j], bhi[r, j], bkind[r, j]), paired,
+                                               n_boot, level, rng_seed=i * 31 + j)
                 for f in diff[k]:
                     diff[k][f][i, j] = d[f]
                 for f in diff_t[k]:

@@ -49,8 +49,9 @@ def cmd_fit(a) -> int:
                    "plateau_fraction": a.plateau_fraction, "keep": a.keep}
     repose = xr.load_dataset(a.repose) if a.repose else None
     with xr.open_dataset(a.heights) as h:
-        ds = estimates.fit_all(h.load(), gamma=a.gamma, min_points=a.min_points, n_boot=a.n_boot,
-                            level=a.level, reading_cfg=reading_cfg, repose=repose)
+        ds = estimates.fit_all(h.load(), gamma=a.gamma, min_points=a.min_points,
+                               n_boot=a.n_boot, level=a.level, reading_cfg=reading_cfg,
+                               repose=repose)
     gather.write_netcdf(ds, a.out)
     for mu in ds["mu"].values:
         for B in ds["B"].values:
@@ -207,7 +208,7 @@ def _accuracy_collect(cfg: dict, state: dict, paths: list[Path], partial: bool):
     for vid, mine in groups.items():
         heights[vid] = gather.gather(mine, cfg)
         crit[vid] = estimates.fit_all(heights[vid], cfg["gamma"], n_boot=cfg["n_boot"],
-                                   level=cfg["level"])
+                                      level=cfg["level"])
     ds = accuracy_score.score(cfg["study"], heights, crit, state, cfg["n_boot"], cfg["level"])
     ds.attrs.update(provenance.attrs())
     ds.attrs["lammps_version"] = ",".join(sorted({h.attrs.get("lammps_version", "")

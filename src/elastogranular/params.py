@@ -158,6 +158,12 @@ def pour_values(p: dict[str, Any]) -> dict[str, Any]:
     return {**defaults(), **{k: p[k] for k in POUR_KEYS}, "shared_pour": True}
 
 
+def for_scene(p: dict[str, Any], scene: str) -> dict[str, Any]:
+    """Validated parameters ``p`` as ``scene`` runs them: a pour's reduced to its POUR_KEYS
+    (pour_values), so every run that shares a pour resolves it identically."""
+    return validate(pour_values(p), "pour") if scene == "pour" else p
+
+
 def uses_shared_pour(p: dict[str, Any], scene: str) -> bool:
     return scene in POURED_SCENES and bool(p["shared_pour"])
 

@@ -137,5 +137,5 @@ def loop_weight(p: dict, workdir) -> float:
                      skin=0.1 * p["h"], every=1, n_types=2, title="loop weight probe")
     script += ("compute fzb beads reduce sum fz\nthermo_style custom step c_fzb\nrun 0\n"
                'print "RESULT fz $(c_fzb:%.12g)"\n')
-    return -lammps_process.run_script(script, workdir,
-                              files={"data.lmp": lammps_input.data_file(sc, blocks)})["fz"]
+    data = lammps_input.data_file(sc, blocks)
+    return -lammps_process.run_script(script, workdir, files={"data.lmp": data})["fz"]

@@ -104,12 +104,8 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
     are, with its ``run_id``).
     """
     progress = progress or (lambda s: print(s, file=sys.stderr, flush=True))
-    if validated:
-        p = dict(values)
-    else:
-        p = params.validate(values, scene_kind)
-        if scene_kind == "pour":
-            p = params.validate(params.pour_values(p), "pour")
+    p = (dict(values) if validated
+         else params.for_scene(params.validate(values, scene_kind), scene_kind))
     if run_id is None:
         run_id = (identity.pour_id(p) if scene_kind == "pour"
                   else identity.run_id(scene_kind, p, preset))

@@ -29,7 +29,9 @@ from __future__ import annotations
 
 import csv
 import io
+from pathlib import Path
 
+import numpy as np
 import yaml
 
 from .params import ParameterError
@@ -129,6 +131,12 @@ def overlay(row: dict, root: str) -> dict:
     return out
 
 
+def heights_file(folder: str, study: str) -> str:
+    """A study's heights.nc in a results folder (a side study's in its own subfolder)."""
+    folder = folder.rstrip("/")
+    return f"{folder}/heights.nc" if study == "main" else f"{folder}/{study}/heights.nc"
+
+
 def passes(rows: list[dict], root: str) -> dict[str, list[str]]:
     """The config's ``passes``: per study, the results folders of its merged shards."""
     out: dict[str, list[str]] = {}
@@ -143,8 +151,6 @@ def select(cfg: dict) -> dict:
     (one shard's runs, into ``<results_dir>/passes/<shard>``) or ``merge_shards`` (the
     study as the merge of its merged shards: their ``passes``, no snapshots). The sheet is
     ``shard_sheet``, a path relative to the working directory."""
-    from pathlib import Path
-
     if cfg.get("shard") and cfg.get("merge_shards"):
         raise ParameterError("shard and merge_shards: give one (a shard runs, a merge runs "
                              "nothing)")
@@ -158,10 +164,16 @@ def select(cfg: dict) -> dict:
     return {"passes": passes(rows, root), "snapshots": None}
 
 
-def measured_cpu_s(heights) -> float:
-    """The CPU seconds a shard's heights.nc records: its columns', and each pour's once (a
-    pour is shared by every spacing of a (mu, B, seed))."""
-    import numpy as np
-
+def cost(heights) -> tuple[int, float, float]:
+    """(columns run, their CPU seconds, the pours' CPU seconds) of a shard's heights.nc or
+    a part of it; each pour counted once (it is shared by every spacing of a (mu, B,
+    seed))."""
+    cpu = heights["cpu_seconds"].values
     pours = heights["pour_cpu_seconds"].max("S_i").values
-    return float(np.nansum(heights["cpu_seconds"].values) + np.nansum(pours))
+    return int(np.isfinite(cpu).sum()), float(np.nansum(cpu)), float(np.nansum(pours))
+
+
+def measured_cpu_s(heights) -> float:
+    """The CPU seconds a shard's heights.nc records: its columns' and its pours'."""
+    _, cpu, pours = cost(heights)
+    return cpu + pours

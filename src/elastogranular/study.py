@@ -132,9 +132,8 @@ def state_point(run: dict) -> dict:
     every parameter. The simulate rule writes it into the run folder and the runner reads
     it from there (``elastogranular run --state-point``), re-resolving nothing."""
     sweep = {k: run[k] for k in params.SWEEP_KEYS}
-    p = config.resolve(run["blocks"], sweep, scene=run["scene"])
-    if run["scene"] == "pour":
-        p = params.validate(params.pour_values(p), "pour")
+    p = params.for_scene(config.resolve(run["blocks"], sweep, scene=run["scene"]),
+                         run["scene"])
     return {"scene": run["scene"], "preset": run["preset"], "run_id": run["run_id"],
             "params": p}
 

@@ -14,11 +14,6 @@ from elastogranular import shards as eg_shards
 from elastogranular import study as eg_study
 from elastogranular import study_kinds as eg_kinds
 
-# A block set to null in a --configfile switches off what config/config.yaml turns on.
-for _off in [k for k, v in config.items() if v is None]:
-    del config[_off]
-for _off in [k for k, v in (config.get("scenes") or {}).items() if v is None]:
-    del config["scenes"][_off]  # a side study switched off the same way
 # A study split into shards (shard_sheet): one shard's runs, or the merge of them all.
 if isinstance(config.get("merge_shards"), str):  # --config merge_shards=true
     config["merge_shards"] = config["merge_shards"].lower() in ("true", "yes", "1")
@@ -27,9 +22,12 @@ if config.get("shard") or config.get("merge_shards"):
         _over = eg_shards.select(config)
     except (eg_params.ParameterError, OSError) as exc:
         raise WorkflowError(str(exc)) from None
-    config.update(eg_config.deep_merge(config, _over))
-    if "snapshots" in _over and _over["snapshots"] is None:
-        del config["snapshots"]  # a merge draws no runs
+    config.update(eg_config.deep_merge(config, _over))  # a merge's snapshots: null
+# A block set to null in a --configfile switches off what config/config.yaml turns on.
+for _off in [k for k, v in config.items() if v is None]:
+    del config[_off]
+for _off in [k for k, v in (config.get("scenes") or {}).items() if v is None]:
+    del config["scenes"][_off]  # a side study switched off the same way
 try:
     validate(config, workflow.source_path("../schemas/config.schema.yaml"))
 except WorkflowError as exc:
