@@ -4,20 +4,20 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from elastogranular import cf, gather, record
+from elastogranular import cf, gather, record, study_kinds
 
 
 def test_every_written_file_carries_the_cf_globals_and_history_grows(tmp_path):
     ds = xr.Dataset({"x": ("n", np.arange(3.0), {"units": "m", "long_name": "x"})})
     first = record.read(record.write(ds, tmp_path / "heights.nc"))
     assert first.attrs["Conventions"] == "CF-1.10"
-    assert first.attrs["title"] == cf.TITLES["heights.nc"]
+    assert first.attrs["title"] == study_kinds.TITLES["heights.nc"]
     assert "Soft Matter 17" in first.attrs["references"]
     assert first.attrs["source"].startswith("elastogranular ")
     assert len(first.attrs["history"].splitlines()) == 1
     # a file derived from another keeps its parent's history and adds a line
     second = record.read(record.write(first, tmp_path / "critical_spacing.nc"))
-    assert second.attrs["title"] == cf.TITLES["critical_spacing.nc"]
+    assert second.attrs["title"] == study_kinds.TITLES["critical_spacing.nc"]
     assert len(second.attrs["history"].splitlines()) == 2
     assert "history" not in ds.attrs  # the caller's dataset is left alone
     assert cf.title("other.nc") == "elastogranular dataset other.nc"

@@ -17,6 +17,7 @@ from elastogranular import (
     scene,
     timestep,
 )
+from elastogranular.kinds.compression import compression
 from elastogranular.scene import BEAD
 
 SMALL = {"R_mold": 0.025, "H_i": 0.06}
@@ -249,7 +250,7 @@ def rings_and_strings(tmp_path_factory):
             path = runner.run_scene(vals, tmp_path_factory.mktemp(f"{kind}{seed}"), kind,
                                     progress=lambda s: None)
             out.append(path)
-    return compression_data.compression(out, {"fit": {"gamma": 0.0}})
+    return compression(out, {"fit": {"gamma": 0.0}})
 
 
 @pytest.mark.lammps

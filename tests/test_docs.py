@@ -43,3 +43,27 @@ def test_every_cited_result_file_is_in_git():
 
 def test_the_check_sees_a_missing_file():
     assert _cited("see `results/nowhere.nc` and `a.png`") == {"results/nowhere.nc", "a.png"}
+
+
+def test_every_generated_block_of_the_docs_is_what_its_files_give():
+    """docs/ holds, between each block's markers, what findings.blocks writes from the
+    committed files (rewrite them with `elastogranular docs`)."""
+    from elastogranular import findings
+
+    for page, text in findings.render(ROOT).items():
+        assert (ROOT / "docs" / page).read_text() == text, f"docs/{page} is stale"
+
+
+def test_the_docs_check_sees_a_stale_block(tmp_path):
+    import shutil
+    import sys
+
+    for d in ("docs", "results", "config"):
+        shutil.copytree(ROOT / d, tmp_path / d)
+    page = tmp_path / "docs/critical_spacing.md"
+    page.write_text(page.read_text().replace("(3 seeds): by escape", "(4 seeds): by escape", 1))
+    cmd = [sys.executable, "-m", "elastogranular.cli", "docs", "--root", str(tmp_path)]
+    proc = subprocess.run([*cmd, "--check"], capture_output=True, text=True)
+    assert proc.returncode == 1 and "critical_spacing.md" in proc.stdout
+    subprocess.run(cmd, check=True, capture_output=True)
+    assert page.read_text() == (ROOT / "docs/critical_spacing.md").read_text()

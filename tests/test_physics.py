@@ -4,7 +4,6 @@ import numpy as np
 import pytest
 
 from elastogranular import (
-    collect,
     config,
     lammps_process,
     params,
@@ -14,6 +13,7 @@ from elastogranular import (
     runner,
     timestep,
 )
+from elastogranular.kinds.ring_compression import ring as ring_dataset
 from elastogranular.scene import build_column, build_loops
 
 pytestmark = pytest.mark.lammps
@@ -84,7 +84,7 @@ def ring(tmp_path, name, **kw):
     """The ring_compression scene (one loop, two point loads) as its collected dataset."""
     p = params.validate({**PAPER_LOOPS, **kw}, "ring_compression")
     path = runner.run_scene(p, tmp_path / name, "ring_compression", progress=lambda s: None)
-    return collect.ring(path)
+    return ring_dataset(path)
 
 
 @pytest.mark.smoke
@@ -113,7 +113,7 @@ def test_ring_response_scales_with_B(tmp_path):
 def test_ring_compression_follows_elastica_small_to_large_deflection(tmp_path):
     """The standard loops (beads at 2h, EA/10, 15x mass) within 3 % of the elastica
     from F l^2/EI = 1 to 250, where the linear theory is 40 % off."""
-    ds = collect.ring(runner.run_scene(params.validate({"B": 0.166}, "ring_compression"),
+    ds = ring_dataset(runner.run_scene(params.validate({"B": 0.166}, "ring_compression"),
                                        tmp_path / "std", "ring_compression",
                                        progress=lambda s: None))
     assert float(ds.F_l2_over_EI.max()) == pytest.approx(250)

@@ -423,7 +423,7 @@ def test_more_seeds_give_some_lines_seeds_of_their_own():
     ("grid", {"mu": [0.45]}, r"grid.more_seeds\[0\]: give seeds"),
     ("beta_he_sweep", {"B": [0.1], "seeds": [4]}, r"beta_he_sweep.more_seeds\[0\].B values"),
     ("rigid_rings", {"B": [0.0838456], "seeds": [4]}, r"rigid_rings.more_seeds\[0\]: give"),
-    ("pedestal", {"seeds": [4]}, r"pedestal.more_seeds: only main, beta_he_sweep, rigid_rings"),
+    ("pedestal", {"seeds": [4]}, r"pedestal.more_seeds: only main, rigid_rings, pile"),
 ])
 def test_more_seeds_are_checked_before_anything_runs(where, entry, msg):
     def edit(c):
@@ -553,10 +553,10 @@ def test_the_pile_takes_more_seeds_on_the_lines_it_names():
 
 def test_every_study_kind_has_one_way_to_its_dataset():
     """A study's records become its dataset by gather (and fit), the accuracy study's own
-    rules, or a collector registered once (collectors.COLLECTORS), which the CLI's collect
-    choices and the workflow's collect rules loop over; the animation makes no dataset."""
+    rules, or its kind's own dataset function (study_kinds.COLLECTORS), which the CLI's
+    collect choices and the workflow's collect rules loop over; the animation makes none."""
     from elastogranular import cli
-    from elastogranular.collectors import COLLECTORS
+    from elastogranular.study_kinds import COLLECTORS
 
     kinds = {s.collect for s in study_kinds.STUDIES.values()}
     assert kinds - {"gather", "accuracy", ""} == set(COLLECTORS)

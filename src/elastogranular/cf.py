@@ -21,23 +21,17 @@ CONVENTIONS = "CF-1.10"
 S_I_LONG_NAME = "initial loop spacing in units of the grain diameter, S_i/d"
 REFERENCES = ("A. Guerra and D. P. Holmes, Emergence of structure in columns of grains and "
               "elastic loops, Soft Matter 17, 7662-7669 (2021), doi:10.1039/D1SM00787D")
-TITLES = {
-    "record.nc": "elastogranular run record: one LAMMPS run's parameters, measurements, "
-                 "time series, provenance and health",
-    "heights.nc": "elastogranular column heights per (mu, B, S_i, seed)",
-    "critical_spacing.nc": "elastogranular critical loop spacing S_c per (mu, B), read "
-                           "every way, with the reduced-order theory",
-    "repose.nc": "elastogranular pile angles of repose per (mu, seed)",
-    "pedestal.nc": "elastogranular columns on a pedestal: final loop spacings",
-    "ring_compression.nc": "elastogranular one loop pinched by two point forces",
-    "loop_bending.nc": "elastogranular loop bending against the column's geometry",
-    "compression.nc": "elastogranular standing columns under a plate: stress-strain",
-    "accuracy_cost.nc": "elastogranular what S_c's accuracy costs: paired variants",
-}
+# the run record's; every dataset's title is its study kind's (kinds/, study_kinds.TITLES)
+RECORD_TITLE = ("elastogranular run record: one LAMMPS run's parameters, measurements, "
+                "time series, provenance and health")
 
 
 def title(path: str | Path) -> str:
+    from .study_kinds import TITLES  # the kinds import the datasets, which stamp with this
+
     name = Path(path).name
+    if name == "record.nc":
+        return RECORD_TITLE
     return TITLES.get(name, f"elastogranular dataset {name}")
 
 

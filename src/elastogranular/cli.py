@@ -34,7 +34,7 @@ import signal
 import sys
 
 from . import __version__, cli_analyse, cli_run, params, presets
-from .collectors import COLLECTORS
+from .study_kinds import COLLECTORS
 
 
 def _sigterm(signum, frame):  # turn SIGTERM (e.g. from snakemake) into a clean interrupt
@@ -118,6 +118,10 @@ def _run_commands(sub) -> None:
     pt = sub.add_parser("params", help="print the parameter table (markdown)")
     pt.set_defaults(func=cli_run.cmd_params)
     s = sub.add_parser("schema", help="print the JSON schema of scene/numerics keys")
+    s.add_argument("--workflow", action="store_true",
+                   help="print the whole workflow config's schema instead: the shared blocks "
+                   "(workflow/schemas/config.schema.yaml) with every study kind's block, as "
+                   "YAML (what the workflow validates against)")
     s.set_defaults(func=cli_run.cmd_schema)
 
 
@@ -230,6 +234,12 @@ def _study_commands(sub) -> None:
                     help="the markdown file holding the markers")
     sp.add_argument("--mark", default="accuracy-cost-table")
     sp.set_defaults(func=cli_analyse.cmd_splice)
+    dc = sub.add_parser("docs", help="rewrite every generated block of docs/ from the "
+                        "committed files (findings.blocks), or check that they are current")
+    dc.add_argument("--root", default=".", help="the repository's top folder")
+    dc.add_argument("--check", action="store_true",
+                    help="write nothing; exit 1 naming each page whose blocks are stale")
+    dc.set_defaults(func=cli_analyse.cmd_docs)
 
 def main(argv=None) -> int:
     signal.signal(signal.SIGTERM, _sigterm)

@@ -176,12 +176,12 @@ def cmd_plot(a) -> int:
 
 def cmd_collect(a) -> int:
     from . import gather
-    from .collectors import COLLECTORS
+    from .study_kinds import COLLECTORS
 
     paths = read_listing(a.records)
     cfg = json.loads(a.config_json) if a.config_json else {}
     c = COLLECTORS[a.study]
-    ds = c.collect(paths, cfg)
+    ds = c.dataset(paths, cfg)
     for line in c.summary(ds):
         print(line)
     gather.write_netcdf(ds, a.out)
@@ -258,6 +258,23 @@ def cmd_accuracy(a) -> int:
     Path(a.out).write_text(table)
     print(table)
     return 0
+
+
+def cmd_docs(a) -> int:
+    """Every generated block of docs/ from the files it is made of (findings.blocks)."""
+    from . import findings
+
+    stale = []
+    for page, text in findings.render(a.root).items():
+        path = Path(a.root, "docs", page)
+        if path.read_text() != text:
+            stale.append(page)
+            if not a.check:
+                path.write_text(text)
+    verb = "stale" if a.check else "rewritten"
+    print(f"docs: {verb}: {', '.join(stale)}" if stale else "docs: every generated block "
+          "is current")
+    return 1 if stale and a.check else 0
 
 
 def cmd_splice(a) -> int:

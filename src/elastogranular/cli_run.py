@@ -7,6 +7,7 @@ import json
 from pathlib import Path
 
 import numpy as np
+import yaml
 
 from . import config, params, sources
 
@@ -87,12 +88,26 @@ def cmd_theory(a) -> int:
 
 
 def cmd_schema(a) -> int:
+    if a.workflow:
+        print(yaml.safe_dump(workflow_schema(), sort_keys=False), end="")
+        return 0
     out = {"scene": params.json_schema_properties(params.PHYSICS),
            "numerics": params.json_schema_properties(params.NUMERICS)}
     for k in params.SWEEP_KEYS:
         out["scene"].pop(k)
     print(json.dumps(out, indent=2))
     return 0
+
+
+def workflow_schema() -> dict:
+    """The workflow config's schema: the shared blocks' file with the kinds' blocks."""
+    from . import study_kinds
+
+    base = Path(__file__).resolve().parents[2] / "workflow" / "schemas" / "config.schema.yaml"
+    if not base.exists():
+        raise params.ParameterError(f"{base} not found: the workflow's schema ships with "
+                                    "the repository, not with the installed package")
+    return study_kinds.workflow_schema(yaml.safe_load(base.read_text()))
 
 
 def parameter_table() -> str:

@@ -1,87 +1,13 @@
-"""The compression study's dataset (standing columns under a plate: stress-strain, peak,
-failure mode), its table, and rigid rings against strings on the same pours."""
+"""The compression study's table (standing columns under a plate: peak stress, failure
+mode, S_i/S_c) and rigid rings against strings on the same pours; its dataset is its
+kind's (kinds/compression.py)."""
 
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
 import xarray as xr
-
-from . import cf, record
-from .collect import dataset_provenance, record_rows
-
-# The compression dataset's per-run scalars; their units and long names are the record's.
-COMPRESSION_VARS = (
-    "H_f_over_H_i", "H_c", "peak_stress", "peak_is_bound", "strain_at_peak", "final_strain",
-    "grains_escaped", "max_loop_slip_over_d", "max_bond_tension", "max_bond_strain_load",
-    "max_loop_tension_final", "inertial_number_peak", "inertial_number_weight",
-    "plate_froude", "cpu_seconds", "wall_time", "dt",
-)
-
-
-def compression(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
-    """Per run: the standing column, its peak (or bound), failure mode, loop tensions, and
-    its stress-strain curve (run x sample, NaN past its end). Rigid rings have B = inf."""
-    from .measure import FAILURE_MODES, failure_mode, peak_state
-
-    recs = [record.read(p) for p in paths]
-    rows = record_rows(recs)
-    n = len(rows)
-    gamma = float(((cfg or {}).get("fit") or {}).get("gamma", 0.9))
-    rigid = np.array([ds.attrs.get("scene") == "compression_rigid" for ds in recs])
-    ok = np.array([ds.attrs.get("status") == "ok" for ds in recs])
-    data = {}
-    for k in COMPRESSION_VARS:
-        units, long = record.SCALARS.get(k) or record.SCENE_SCALARS[k]
-        v = np.full(n, np.nan)
-        for i, ds in enumerate(recs):
-            if ok[i] and k in ds:
-                v[i] = float(ds[k])
-        data[k] = ("run", v, {"units": units, "long_name": long.removeprefix("compression: ")})
-    # the peak and the failure mode from each record's curve (analysis, not simulation:
-    # a change to their criteria re-collects, it reruns nothing)
-    mode = np.full(n, -1)
-    for i, ds in enumerate(recs):
-        if not (ok[i] and "plate_stress" in ds):
-            continue
-        e, sig = ds["plate_strain"].values, ds["plate_stress"].values
-        k, held = peak_state(e, sig)
-        data["peak_stress"][1][i], data["strain_at_peak"][1][i] = sig[k], e[k]
-        data["peak_is_bound"][1][i] = int(held)
-        mode[i] = FAILURE_MODES.index(failure_mode(
-            held, float(ds["max_loop_slip_over_d"]), int(ds["grains_escaped"]),
-            float(ds["plate_n_footprint"].values[0])))
-    ns = max((ds.sizes.get("plate_time", 0) for ds in recs), default=0)
-    stress, strain = np.full((n, ns), np.nan), np.full((n, ns), np.nan)
-    for i, ds in enumerate(recs):
-        if ok[i] and "plate_stress" in ds:
-            m = ds.sizes["plate_time"]
-            stress[i, :m] = ds["plate_stress"].values
-            strain[i, :m] = ds["plate_strain"].values
-    out = xr.Dataset(
-        {"mu": ("run", [r["mu"] for r in rows], {"units": "1", "long_name": "mu_s"}),
-         "B": ("run", np.where(rigid, np.inf, [r["B"] for r in rows]),
-               {"units": "J", "long_name": "loop B (inf: rigid rings)"}),
-         "S_i": ("run", [r["S_i"] for r in rows], {"units": "1", "long_name": cf.S_I_LONG_NAME}),
-         "seed": ("run", [r["seed"] for r in rows], {"units": "1", "long_name": "seed"}),
-         "rigid": ("run", rigid.astype(int), {"units": "1", "long_name": "1: rigid rings"}),
-         "plate_speed": ("run", [float(record.params_of(ds)["plate_speed"]) for ds in recs],
-                         {"units": "m s-1", "long_name": "plate speed"}),
-         "status": ("run", [str(ds.attrs["status"]) for ds in recs], {"long_name": "status"}),
-         "stood": ("run", (data["H_f_over_H_i"][1] >= gamma).astype(int), {
-             "units": "1", "long_name": f"1: the column stood (H_f/H_i >= gamma = {gamma:g}) "
-             "before the plate came; 0: it had fallen, and the plate pressed a heap"}),
-         "failure_mode": ("run", mode, {
-             "units": "1", "long_name": "what ended the column's load-bearing",
-             "flag_values": np.arange(len(FAILURE_MODES)),
-             "flag_meanings": " ".join(m.replace(" ", "_") for m in FAILURE_MODES)}),
-         **data,
-         "stress": (("run", "sample"), stress, {"units": "Pa", "long_name": "plate stress"}),
-         "strain": (("run", "sample"), strain, {"units": "1", "long_name": "plate strain"})},
-        coords={"run": [r["run_id"] for r in rows]})
-    return dataset_provenance(out, recs, cfg)
 
 
 def compression_table(ds: xr.Dataset, critical: xr.Dataset) -> str:

@@ -43,7 +43,7 @@ def _as_list(x) -> list:
     return x if isinstance(x, list) else [x]
 
 
-def _sweep_rows(block: dict, keys: tuple[str, ...]) -> list[dict]:
+def sweep_rows(block: dict, keys: tuple[str, ...]) -> list[dict]:
     """Every combination of a block's sweep lists (mu, B, S_i, seeds) the scene uses."""
     names = {"mu": "mu", "B": "B", "S_i": "S_i", "seed": "seeds"}
     rows = [{}]
@@ -79,23 +79,15 @@ def _more_seeds_rows(block: dict, keys: tuple[str, ...], where: str) -> list[dic
         if both:
             raise params.ParameterError(f"{at}.seeds {both} are the block's own seeds "
                                         f"({where}.seeds: {block['seeds']}); give others")
-        rows += _sweep_rows({**block, **entry}, keys)
+        rows += sweep_rows({**block, **entry}, keys)
     return rows
 
 
-def _blocks(cfg: dict, block: dict, geometry: dict | None = None) -> dict:
+def side_blocks(cfg: dict, block: dict, geometry: dict | None = None) -> dict:
     """A side study's run blocks: the config's, with the study's own overrides on top."""
     return {"preset": block.get("preset", cfg["preset"]),
             "scene": {**cfg.get("scene", {}), **block.get("scene", {}), **(geometry or {})},
             "numerics": {**cfg.get("numerics", {}), **block.get("numerics", {})}}
-
-
-def _loop_bending_cases(block: dict) -> list[tuple[str, dict]]:
-    """(varied, geometry): the base, then each of vary's variables moved alone."""
-    cases = [("base", dict(block["base"]))]
-    for var, values in (block.get("vary") or {}).items():
-        cases += [(var, {**block["base"], var: v}) for v in values]
-    return cases
 
 
 def planned_run(cfg: dict, study: str, scene: str, sweep: dict, blocks: dict, folder: str,
@@ -169,34 +161,28 @@ def staircase(cfg: dict, name: str, runs: list[dict] | None = None) -> dict | No
 def _plan_all(cfg: dict, name: str) -> list[dict]:
     block = study_blocks(cfg)[name]
     s = STUDIES[name]
-    keys = config.SCENE_KEYS[s.scene]
     if name == "main":
         refine_settings(cfg)  # checked before any run starts
+        keys = config.SCENE_KEYS[s.scene]
         blocks = main_blocks(cfg)
-        rows = (_sweep_rows({**block["grid"]}, keys)
+        rows = (sweep_rows({**block["grid"]}, keys)
                 + _more_seeds_rows(block["grid"], keys, "grid"))
         return [planned_run(cfg, name, s.scene, r, blocks, f"runs/{blocks['preset']}", round=0)
                 for r in rows]
-    if name == "accuracy_cost":
-        from . import accuracy  # it plans with this module's planned_run
+    return (s.plan or side_runs)(cfg, name, block)
 
-        return accuracy.plan_accuracy(cfg, block)
-    if name == "loop_bending":
-        rows = []
-        for varied, geo in _loop_bending_cases(block):
-            b = _blocks(cfg, block, {k: float(v) for k, v in geo.items()})
-            for seed in block["seeds"]:
-                sweep = {"mu": float(block["mu"]), "B": float(block["B"]),
-                         "S_i": float(block["S_i"]), "seed": int(seed)}
-                rows.append(planned_run(cfg, name, s.scene, sweep, b,
-                                 f"{s.prefix}runs/{b['preset']}", varied=varied))
-        return rows
-    b = _blocks(cfg, block)
+
+def side_runs(cfg: dict, name: str, block: dict) -> list[dict]:
+    """A side study's runs: every combination of its block's sweep lists the scene uses,
+    and its more_seeds (a kind with a plan of its own may start from these)."""
+    s = STUDIES[name]
+    keys = config.SCENE_KEYS[s.scene]
+    b = side_blocks(cfg, block)
     if block.get("more_seeds") and name not in MORE_SEEDS:
         raise params.ParameterError(f"scenes.{name}.more_seeds: only {', '.join(MORE_SEEDS)} "
                                     "lines take seeds of their own")
     try:
-        sweeps = _sweep_rows(block, keys)
+        sweeps = sweep_rows(block, keys)
     except params.ParameterError as exc:
         raise params.ParameterError(f"{name}: {exc}") from None
     extra = {"round": 0} if _side_refined(cfg, name) else {}
@@ -205,12 +191,6 @@ def _plan_all(cfg: dict, name: str) -> list[dict]:
             for r in sweeps]
     runs += [planned_run(cfg, name, s.scene, r, b, f"{s.prefix}runs/{b['preset']}", **extra)
              for r in _more_seeds_rows(block, keys, f"scenes.{name}")]
-    if name == "compression" and block.get("rigid_S_i"):
-        # rigid rings at the same (mu, seed): the same pours, so rings and strings pair
-        rigid = _sweep_rows({**block, "S_i": block["rigid_S_i"]},
-                            config.SCENE_KEYS["compression_rigid"])
-        runs += [planned_run(cfg, name, "compression_rigid", r, b, f"{s.prefix}runs/{b['preset']}")
-                 for r in rigid]
     return runs
 
 
@@ -269,7 +249,7 @@ def plan_round(cfg: dict, points: list[dict], round_k: int, name: str = "main"
     """The runs of study ``name`` (main or one of REFINED_SIDE) in refinement round
     ``round_k`` at ``points`` (mu, B, seed, S_i): planned and checked like its start grid's
     (round 0), with the same blocks and folder."""
-    b = main_blocks(cfg) if name == "main" else _blocks(cfg, study_blocks(cfg)[name])
+    b = main_blocks(cfg) if name == "main" else side_blocks(cfg, study_blocks(cfg)[name])
     return [planned_run(cfg, name, STUDIES[name].scene, {k: pt[k] for k in params.SWEEP_KEYS}, b,
                  f"{STUDIES[name].prefix}runs/{b['preset']}", round=round_k) for pt in points]
 
@@ -310,7 +290,7 @@ def plan(cfg: dict) -> dict[str, list[dict]]:
             dup = sorted({p for p in paths if paths.count(p) > 1})
             raise params.ParameterError(f"{name}: runs collide after rounding the run id "
                                         f"(mu, S_i: 3 decimals; B: 4 significant digits): {dup}")
-    _check_pedestal(cfg, out)
+    _check_grid_lines(cfg, out)
     return out
 
 
@@ -340,11 +320,11 @@ def passes(cfg: dict, studies) -> dict[str, list[str]]:
     return out
 
 
-def _check_pedestal(cfg: dict, runs: dict) -> None:
-    """The pedestal and compression figures normalise by the main study's S_c at the same
-    mu and B (the strings' B: rigid rings have none)."""
-    for name in ("pedestal", "compression"):
-        if name not in runs:
+def _check_grid_lines(cfg: dict, runs: dict) -> None:
+    """Some kinds' figures (the pedestal's, the compression study's) normalise by the main
+    study's S_c at the same mu and B (the strings' B: rigid rings have none)."""
+    for name in runs:
+        if not STUDIES[name].on_grid_lines:
             continue
         for k, g in (("mu", "mu"), ("B", "B")):
             have = {float(x) for x in cfg["grid"][g]}

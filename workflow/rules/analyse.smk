@@ -4,7 +4,7 @@
 
 for _study in STUDIES:
     _kind = eg_kinds.STUDIES[_study].collect
-    if _kind != "gather" and _kind not in eg_collectors.COLLECTORS:
+    if _kind != "gather" and _kind not in eg_kinds.COLLECTORS:
         continue  # the accuracy study has rules of its own
     _sfx = "" if _study == "main" else f"_{_study}"
     _out = result_files(eg_kinds.STUDIES[_study].outputs)

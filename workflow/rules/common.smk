@@ -1,13 +1,15 @@
 # Config validation and thin lookups into the study plan (elastogranular.study): every
 # run's folder, sweep values and blocks are planned there, checked before any run starts.
 import json
+import os
 from pathlib import Path
+
+import yaml
 
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 import elastogranular.figures as eg_figures
-from elastogranular import collectors as eg_collectors
 from elastogranular import config as eg_config
 from elastogranular import params as eg_params
 from elastogranular import shards as eg_shards
@@ -28,15 +30,45 @@ for _off in [k for k, v in config.items() if v is None]:
     del config[_off]
 for _off in [k for k, v in (config.get("scenes") or {}).items() if v is None]:
     del config["scenes"][_off]  # a side study switched off the same way
+# What the kinds (elastogranular/kinds/) add to the workflow: their config blocks' schema
+# and their figures' report captions, written where Snakemake reads them from.
+GENERATED = Path(".snakemake", "elastogranular").absolute()
+
+
+def write_generated(name, text):
+    """A generated file, replaced whole (and only when its text changes)."""
+    path = GENERATED / name
+    if not path.exists() or path.read_text() != text:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(f"{path.name}.{os.getpid()}.partial")
+        tmp.write_text(text)
+        tmp.replace(path)
+    return str(path)
+
+
+_schema = write_generated(
+    "config.schema.yaml",
+    yaml.safe_dump(
+        eg_kinds.workflow_schema(
+            yaml.safe_load(
+                Path(workflow.source_path("../schemas/config.schema.yaml")).read_text()
+            )
+        ),
+        sort_keys=False,
+    ),
+)
+CAPTIONS = {
+    f: write_generated(f"report/{f}.rst", text) for f, text in eg_kinds.CAPTIONS.items()
+}
 try:
-    validate(config, workflow.source_path("../schemas/config.schema.yaml"))
+    validate(config, _schema)
 except WorkflowError as exc:
     # the validator's message, without the schema it dumps after it (thousands of lines)
     text = str(exc).split("\n\nFailed validating")[0].strip()
     where = [x for x in str(exc).splitlines() if x.startswith("On instance")]
     raise WorkflowError(
         f"{text}\n{where[0] if where else ''}\n"
-        "(allowed keys and ranges: workflow/schemas/config.schema.yaml)"
+        "(allowed keys and ranges: elastogranular schema --workflow)"
     ) from None
 
 RESULTS = config["results_dir"]
@@ -167,7 +199,11 @@ def provenance(study):
             "run": config["run"],
             "refine": config.get("refine", False) if study == "main" else False,
             # gamma: which compressed columns stood before the plate came
-            **({"fit": config["fit"]} if study == "compression" else {}),
+            **(
+                {"fit": config["fit"]}
+                if eg_kinds.STUDIES[study].fit_in_provenance
+                else {}
+            ),
         },
         sort_keys=True,
     )
@@ -194,16 +230,11 @@ def study_target(name):
     return result_files(eg_study.targets(config, PLAN, name))
 
 
-# Studies whose grains are the pile's (the pile pours the main study's grains): their
-# fit joins the measured angle of repose when fit.measured_alpha is on.
-MEASURED_ALPHA = ("main", "rigid_rings")
-
-
 def repose_input(study):
     """The pile study's repose.nc for a fit that compares at the measured alpha, or none."""
     if (
         config["fit"].get("measured_alpha")
-        and study in MEASURED_ALPHA
+        and study in eg_kinds.MEASURED_ALPHA
         and "pile" in PLAN
     ):
         return result_files(eg_kinds.STUDIES["pile"].outputs)[0]

@@ -5,7 +5,7 @@
 # figure -> (report category, input files by the figure module's keyword)
 FIGURE_RULES = {}
 for _fig in FIGURES:
-    if _fig in ("column_snapshots", "lift_animation"):
+    if _fig in eg_kinds.RECORD_FIGURES:
         continue
     _inputs = eg_study.figure_inputs(_fig, PLAN)
     if _inputs:
@@ -30,7 +30,7 @@ for _fig, (_category, _inputs) in FIGURE_RULES.items():
         output:
             png=report(
                 f"{RESULTS}/figures/{_fig}.png",
-                caption=f"../report/{_fig}.rst",
+                caption=CAPTIONS[_fig],
                 category=_category,
             ),
             pdf=f"{RESULTS}/figures/{_fig}.pdf",
@@ -83,7 +83,7 @@ for _fig, (_records, _category, _extra) in RECORD_FIGURES.items():
         output:
             [
                 (
-                    report(f, caption=f"../report/{_fig}.rst", category=_category)
+                    report(f, caption=CAPTIONS[_fig], category=_category)
                     if f.endswith((".png", ".gif"))
                     else f
                 )

@@ -1,7 +1,9 @@
 $schema: https://json-schema.org/draft/2020-12/schema
-description: 'elastogranular study configuration. Units: SI, except S_i in units of the grain diameter
-  d. The scene and numerics properties are generated from src/elastogranular/params.py (elastogranular
-  schema); tests check they agree.'
+description: 'elastogranular study configuration: the blocks every study shares. Units: SI, except S_i
+  in units of the grain diameter d. The scene and numerics properties are generated from src/elastogranular/params.py
+  (elastogranular schema); each study kind adds its own block (src/elastogranular/kinds/<name>.py, under
+  scenes: or at the top level): the schema the workflow validates against is this one with those blocks,
+  printed by elastogranular schema --workflow. Tests check both agree.'
 $defs:
   more_seeds:
     type: array
@@ -14,12 +16,14 @@ $defs:
         mu:
           type: array
           minItems: 1
-          items: {type: number}
+          items:
+            type: number
           description: which of the block's mu lines [1] (default all)
         B:
           type: array
           minItems: 1
-          items: {type: number}
+          items:
+            type: number
           description: which of the block's B lines [J] (default all; not for rigid rings)
         seeds:
           type: array
@@ -29,8 +33,8 @@ $defs:
             type: integer
             minimum: 0
           description: packing seeds beyond the block's own
-    description: lines that take more seeds than the block's (where their seeds spread
-      most), at the block's start spacings and refined alike
+    description: lines that take more seeds than the block's (where their seeds spread most), at the block's
+      start spacings and refined alike
 type: object
 additionalProperties: false
 properties:
@@ -40,32 +44,35 @@ properties:
     description: where the study's outputs go
   shard_sheet:
     type: string
-    description: a study split into shards, one a row (config/paper_shards.tsv; columns in
-      src/elastogranular/shards.py); each shard's results go to <results_dir>/passes/<shard>
+    description: a study split into shards, one a row (config/paper_shards.tsv; columns in src/elastogranular/shards.py);
+      each shard's results go to <results_dir>/passes/<shard>
   shard:
     type: string
-    description: 'run one shard of the shard_sheet (snakemake --config shard=<name>)'
+    description: run one shard of the shard_sheet (snakemake --config shard=<name>)
   merge_shards:
     type: boolean
     default: false
-    description: 'merge every merged shard of the shard_sheet into the study, running
-      nothing (snakemake --config merge_shards=true)'
+    description: merge every merged shard of the shard_sheet into the study, running nothing (snakemake
+      --config merge_shards=true)
   passes:
     type: object
     additionalProperties: false
     properties:
       main:
         type: array
-        items: {type: string}
+        items:
+          type: string
       rigid_rings:
         type: array
-        items: {type: string}
+        items:
+          type: string
       beta_he_sweep:
         type: array
-        items: {type: string}
-    description: a gathered study split into passes, each run with a results_dir of its own
-      (e.g. a few mu lines per session); this study then runs nothing, and merges the passes'
-      heights.nc (elastogranular merge) before fitting and drawing
+        items:
+          type: string
+    description: a gathered study split into passes, each run with a results_dir of its own (e.g. a few
+      mu lines per session); this study then runs nothing, and merges the passes' heights.nc (elastogranular
+      merge) before fitting and drawing
   preset:
     type: string
     enum:
@@ -111,7 +118,7 @@ properties:
           exclusiveMinimum: 0
           maximum: 100
         description: initial loop spacings [d]
-      seeds: &id002
+      seeds:
         type: array
         minItems: 1
         uniqueItems: true
@@ -119,7 +126,8 @@ properties:
           type: integer
           minimum: 0
         description: packing seeds
-      more_seeds: {$ref: '#/$defs/more_seeds'}
+      more_seeds:
+        $ref: '#/$defs/more_seeds'
   scene:
     type: object
     additionalProperties: false
@@ -358,9 +366,9 @@ properties:
         maximum: 0.9
       stress_max:
         type: number
-        description: 'compression: the plate stops once its stress (force / pi R_mold^2) reaches this; with
-          the strings'' hoop tension p R_mold S_i it bounds the bond strain (checked before the run) [Pa]
-          (default 200000)'
+        description: 'compression: the plate stops once its stress (force / pi R_mold^2) reaches this;
+          with the strings'' hoop tension p R_mold S_i it bounds the bond strain (checked before the run)
+          [Pa] (default 200000)'
         exclusiveMinimum: 0.0
         maximum: 100000000.0
   run:
@@ -408,37 +416,37 @@ properties:
         description: confidence level of the S_c intervals (seed bootstrap) [1]
       gamma_rule:
         type: string
-        enum: [plateau, fixed]
+        enum:
+        - plateau
+        - fixed
         default: plateau
-        description: 'the gamma each line is read at: plateau = the paper''s rule (the
-          gamma_quantile of H_f/H_i over the columns at S_i <= plateau_fraction S_c), fixed =
-          gamma on every line'
+        description: 'the gamma each line is read at: plateau = the paper''s rule (the gamma_quantile
+          of H_f/H_i over the columns at S_i <= plateau_fraction S_c), fixed = gamma on every line'
       gamma_quantile:
         type: number
         exclusiveMinimum: 0
         exclusiveMaximum: 1
         default: 0.1
-        description: 'plateau gamma: the quantile of the plateau''s H_f/H_i (0.1: nine
-          columns in ten surpass it) [1]'
+        description: 'plateau gamma: the quantile of the plateau''s H_f/H_i (0.1: nine columns in ten
+          surpass it) [1]'
       plateau_fraction:
         type: number
         exclusiveMinimum: 0
         maximum: 1
         default: 0.6
-        description: 'plateau gamma: columns at S_i <= this x the escape S_c count as S_i <<
-          S_c [1]'
+        description: 'plateau gamma: columns at S_i <= this x the escape S_c count as S_i << S_c [1]'
       keep:
         type: number
         exclusiveMinimum: 0
         exclusiveMaximum: 1
         default: 0.9
-        description: 'escape criterion: a column stands while this fraction of its grains
-          stays on its footprint [1]'
+        description: 'escape criterion: a column stands while this fraction of its grains stays on its
+          footprint [1]'
       measured_alpha:
         type: boolean
         default: false
-        description: 'join the pile study''s measured angle of repose (repose.nc) into
-          critical_spacing.nc and compare the theory at it (runs the pile scene first)'
+        description: join the pile study's measured angle of repose (repose.nc) into critical_spacing.nc
+          and compare the theory at it (runs the pile scene first)
   refine:
     description: 'adaptive refinement of S_i per (mu, B, seed): the grid''s S_i are the start spacings;
       each round bisects every seed''s bracket (largest standing spacing below its first collapsed one,
@@ -466,11 +474,13 @@ properties:
           description: bisection rounds after the start grid [1]
         design:
           type: string
-          enum: [bisect, staircase]
+          enum:
+          - bisect
+          - staircase
           default: bisect
-          description: 'bisect: every seed runs the start grid and bisects; staircase: only
-            each line''s first pilot_seeds seeds do (the pilot), the others start at the
-            pilot''s S_c and step by step (docs/s_c_reading.md, the design replay)'
+          description: 'bisect: every seed runs the start grid and bisects; staircase: only each line''s
+            first pilot_seeds seeds do (the pilot), the others start at the pilot''s S_c and step by step
+            (docs/s_c_reading.md, the design replay)'
         pilot_seeds:
           type: integer
           minimum: 1
@@ -516,318 +526,9 @@ properties:
   scenes:
     type: object
     additionalProperties: false
-    description: side studies; each is its own target (snakemake --cores 2 <name>); one set
-      to null in a --configfile is switched off
-    properties:
-      rigid_rings:
-        type: object
-        additionalProperties: false
-        required:
-        - mu
-        - S_i
-        - seeds
-        description: 'the column with rigid rings: S_c sweep comparable to strings'
-        properties:
-          mu:
-            type: array
-            minItems: 1
-            uniqueItems: true
-            items:
-              type: number
-              minimum: 0
-              maximum: 2
-            description: sliding friction coefficients [1]
-          S_i:
-            type: array
-            minItems: 1
-            uniqueItems: true
-            items:
-              type: number
-              exclusiveMinimum: 0
-              maximum: 100
-            description: initial ring spacings [d]
-          refine:
-            type: boolean
-            default: false
-            description: refine each (mu, seed)'s spacings from S_i by the config's refine
-              block, as the main study's (false - the S_i grid alone)
-          seeds:
-            type: array
-            minItems: 1
-            uniqueItems: true
-            items:
-              type: integer
-              minimum: 0
-            description: packing seeds
-          more_seeds: {$ref: '#/$defs/more_seeds'}
-          scene:
-            type: object
-            default: {}
-            description: physical overrides for this scene only (keys of scene:) [SI]
-          numerics:
-            type: object
-            default: {}
-            description: numerics overrides for this scene only (keys of numerics:)
-          preset:
-            type: string
-            enum: &id001
-            - reference
-            - standard
-            - fast
-            description: 'numerics preset for this study only (default: the top-level preset)'
-      pedestal:
-        type: object
-        additionalProperties: false
-        required:
-        - mu
-        - B
-        - S_i
-        - seeds
-        description: 'the column on a pedestal of its diameter (S_i > S_c): loop spacings vs time'
-        properties:
-          mu:
-            type: array
-            minItems: 1
-            uniqueItems: true
-            items:
-              type: number
-              minimum: 0
-              maximum: 2
-            description: sliding friction coefficients [1] (each must be in grid.mu)
-          B:
-            type: array
-            minItems: 1
-            uniqueItems: true
-            items:
-              type: number
-              minimum: 0
-              maximum: 100
-            description: loop bending coefficients [J] (each in grid.B)
-          S_i:
-            type: array
-            minItems: 1
-            uniqueItems: true
-            items:
-              type: number
-              exclusiveMinimum: 0
-              maximum: 100
-            description: initial loop spacings [d]
-          seeds:
-            type: array
-            minItems: 1
-            uniqueItems: true
-            items:
-              type: integer
-              minimum: 0
-            description: packing seeds
-          scene:
-            type: object
-            default: {}
-            description: physical overrides for this scene only (keys of scene:) [SI]
-          numerics:
-            type: object
-            default: {}
-            description: numerics overrides for this scene only (keys of numerics:)
-          preset:
-            type: string
-            enum: *id001
-            description: 'numerics preset for this study only (default: the top-level preset)'
-      compression:
-        type:
-        - object
-        - 'null'
-        additionalProperties: false
-        required:
-        - mu
-        - B
-        - S_i
-        - seeds
-        description: 'standing columns loaded by a plate (the paper''s Fig. 1b): stress-strain,
-          peak stress, failure mode; the figures normalise S_i by the main study''s S_c'
-        properties:
-          mu:
-            type: array
-            minItems: 1
-            uniqueItems: true
-            items:
-              type: number
-              minimum: 0
-              maximum: 2
-            description: sliding friction coefficients [1] (each in grid.mu, for S_c)
-          B:
-            type: array
-            minItems: 1
-            uniqueItems: true
-            items:
-              type: number
-              minimum: 0
-              maximum: 100
-            description: loop bending coefficients [J] (each in grid.B, for S_c)
-          S_i:
-            type: array
-            minItems: 1
-            uniqueItems: true
-            items:
-              type: number
-              exclusiveMinimum: 0
-              maximum: 100
-            description: initial loop spacings [d] (strings)
-          rigid_S_i:
-            type: array
-            uniqueItems: true
-            items:
-              type: number
-              exclusiveMinimum: 0
-              maximum: 100
-            description: spacings [d] at which rigid rings are loaded too (same mu, seeds and
-              pours as the strings)
-          seeds:
-            type: array
-            minItems: 1
-            uniqueItems: true
-            items:
-              type: integer
-              minimum: 0
-            description: packing seeds
-          scene:
-            type: object
-            default: {}
-            description: physical overrides for this scene only (keys of scene:) [SI]
-          numerics:
-            type: object
-            default: {}
-            description: numerics overrides for this scene only (keys of numerics:); the
-              strings need their true stretching stiffness (bond_stiffness_scale, checked
-              against stress_max before any run)
-          preset:
-            type: string
-            enum: *id001
-            description: 'numerics preset for this study only (default: the top-level preset)'
-      beta_he_sweep:
-        type: object
-        additionalProperties: false
-        required:
-        - mu
-        - B
-        - S_i
-        - seeds
-        description: 'the main study''s columns at other loop stiffness B and grain density
-          (its scene:), refined by refine: like the main study; with it, S_c over (alpha,
-          beta_he)'
-        properties:
-          mu:
-            type: array
-            minItems: 1
-            uniqueItems: true
-            items:
-              type: number
-              minimum: 0
-              maximum: 2
-            description: sliding friction coefficients [1]
-          B:
-            type: array
-            minItems: 1
-            uniqueItems: true
-            items:
-              type: number
-              exclusiveMinimum: 0
-              maximum: 100
-            description: loop bending coefficients [J]
-          S_i:
-            type: array
-            minItems: 1
-            uniqueItems: true
-            items:
-              type: number
-              exclusiveMinimum: 0
-              maximum: 100
-            description: 'initial loop spacings [d] (the start grid when refine is on)'
-          seeds:
-            type: array
-            minItems: 1
-            uniqueItems: true
-            items:
-              type: integer
-              minimum: 0
-            description: packing seeds
-          more_seeds: {$ref: '#/$defs/more_seeds'}
-          scene:
-            type: object
-            default: {}
-            description: 'physical overrides for this study only (keys of scene:) [SI], e.g. rho_g'
-          numerics:
-            type: object
-            default: {}
-            description: numerics overrides for this study only (keys of numerics:)
-          preset:
-            type: string
-            enum: *id001
-            description: 'numerics preset for this study only (default: the top-level preset)'
-      pile:
-        type: object
-        additionalProperties: false
-        required:
-        - mu
-        - seeds
-        description: 'no loops: the grains collapse into a heap; angle of repose vs mu'
-        properties:
-          mu:
-            type: array
-            minItems: 1
-            uniqueItems: true
-            items:
-              type: number
-              minimum: 0
-              maximum: 2
-            description: sliding friction coefficients [1] (mu_r = mu_r_ratio mu)
-          seeds:
-            type: array
-            minItems: 1
-            uniqueItems: true
-            items:
-              type: integer
-              minimum: 0
-            description: packing seeds
-          more_seeds:
-            $ref: '#/$defs/more_seeds'
-            description: 'seeds for some mu lines only (the lines the S_c comparison reads),
-              fixed from a pilot''s spread'
-          scene:
-            type: object
-            default: {}
-            description: physical overrides for this scene only (keys of scene:) [SI]
-          numerics:
-            type: object
-            default: {}
-            description: numerics overrides for this scene only (keys of numerics:)
-          preset:
-            type: string
-            enum: *id001
-            description: 'numerics preset for this study only (default: the top-level preset)'
-      ring_compression:
-        type: object
-        additionalProperties: false
-        required:
-        - B
-        description: one loop pinched by two opposite point forces (Appendix B)
-        properties:
-          B:
-            type: number
-            exclusiveMinimum: 0
-            maximum: 100
-            description: loop bending coefficient [J]
-          scene:
-            type: object
-            default: {}
-            description: physical overrides for this scene only (keys of scene:) [SI]
-          numerics:
-            type: object
-            default: {}
-            description: numerics overrides for this scene only (keys of numerics:)
-          preset:
-            type: string
-            enum: *id001
-            description: 'numerics preset for this study only (default: the top-level preset)'
+    description: side studies; each is its own target (snakemake --cores 2 <name>); one set to null in
+      a --configfile is switched off
+    properties: {}
   snapshots:
     type: object
     additionalProperties: false
@@ -860,332 +561,5 @@ properties:
         - matplotlib
         default: auto
         description: 'auto: OVITO if installed, else matplotlib'
-  loop_bending:
-    type: object
-    additionalProperties: false
-    required:
-    - mu
-    - B
-    - S_i
-    - seeds
-    - base
-    - vary
-    description: loop bending amplitude vs H, R, d, h (one varied at a time from base)
-    properties:
-      mu:
-        type: number
-        minimum: 0
-        maximum: 2
-        description: sliding friction [1]
-      B:
-        type: number
-        minimum: 0
-        maximum: 100
-        description: bending coefficient [J]
-      S_i:
-        type: number
-        exclusiveMinimum: 0
-        maximum: 100
-        description: loop spacing [d]
-      seeds: *id002
-      base:
-        type: object
-        additionalProperties: false
-        properties:
-          H_i:
-            type: number
-            exclusiveMinimum: 0
-          R_mold:
-            type: number
-            exclusiveMinimum: 0
-          d:
-            type: number
-            exclusiveMinimum: 0
-          h:
-            type: number
-            exclusiveMinimum: 0
-        required:
-        - H_i
-        - R_mold
-        - d
-        - h
-        description: base geometry [m]
-      vary:
-        type: object
-        additionalProperties: false
-        minProperties: 1
-        description: values each variable takes, the others at base [m]
-        properties:
-          H_i:
-            type: array
-            minItems: 0
-            items:
-              type: number
-              exclusiveMinimum: 0
-          R_mold:
-            type: array
-            minItems: 0
-            items:
-              type: number
-              exclusiveMinimum: 0
-          d:
-            type: array
-            minItems: 0
-            items:
-              type: number
-              exclusiveMinimum: 0
-          h:
-            type: array
-            minItems: 0
-            items:
-              type: number
-              exclusiveMinimum: 0
-      scene:
-        type: object
-        default: {}
-        description: physical overrides [SI]
-      numerics:
-        type: object
-        default: {}
-        description: numerics overrides
-      preset:
-        type: string
-        enum: *id001
-        description: 'numerics preset for this study only (default: the top-level preset)'
-  animation:
-    type: object
-    additionalProperties: false
-    required:
-    - mu
-    - B
-    - S_i
-    - seeds
-    description: a GIF of one mold lift (the first run of this grid), from a trajectory dump
-    properties:
-      mu:
-        type: array
-        minItems: 1
-        uniqueItems: true
-        items:
-          type: number
-          minimum: 0
-          maximum: 2
-        description: sliding friction coefficients [1]
-      B:
-        type: array
-        minItems: 1
-        uniqueItems: true
-        items:
-          type: number
-          minimum: 0
-          maximum: 100
-        description: loop bending coefficients [J]
-      S_i:
-        type: array
-        minItems: 1
-        uniqueItems: true
-        items:
-          type: number
-          exclusiveMinimum: 0
-          maximum: 100
-        description: initial loop spacings [d]
-      seeds:
-        type: array
-        minItems: 1
-        uniqueItems: true
-        items:
-          type: integer
-          minimum: 0
-        description: packing seeds
-      scene:
-        type: object
-        default: {}
-        description: physical overrides for this scene only (keys of scene:) [SI]
-      numerics:
-        type: object
-        default: {}
-        description: numerics overrides for this scene only (keys of numerics:)
-      preset:
-        type: string
-        enum: *id001
-        description: 'numerics preset for this study only (default: the top-level preset)'
-  accuracy_cost:
-    type: object
-    additionalProperties: false
-    required:
-    - lines
-    - seeds
-    - refine
-    - base
-    - reference
-    - protocol_reference
-    description: 'what S_c''s accuracy costs: every variant''s S_c on (mu, B) lines, paired on shared
-      pours, against a numerics and a protocol reference'
-    properties:
-      lines:
-        type: array
-        minItems: 1
-        description: the (mu, B) lines and the base's start grid S_i [d]
-        items:
-          type: object
-          additionalProperties: false
-          required:
-          - mu
-          - B
-          - S_i
-          properties:
-            mu:
-              type: number
-              minimum: 0
-              maximum: 2
-              description: sliding friction [1]
-            B:
-              type: number
-              minimum: 0
-              maximum: 100
-              description: bending coefficient [J]
-            S_i:
-              type: array
-              minItems: 2
-              items:
-                type: number
-                exclusiveMinimum: 0
-                maximum: 100
-              description: start grid [d]
-      seeds:
-        type: array
-        minItems: 1
-        items: &id003
-          type: integer
-          minimum: 0
-        description: packing seeds of every variant [1]
-      refine:
-        type: object
-        additionalProperties: false
-        required:
-        - tolerance
-        - max_rounds
-        properties:
-          tolerance:
-            type: number
-            minimum: 0.01
-            maximum: 10
-            description: bracket width at which a chain ends [d]
-          max_rounds:
-            type: integer
-            minimum: 0
-            maximum: 10
-            description: rounds per chain after its first runs
-          max_rounds_started:
-            type: integer
-            minimum: 0
-            maximum: 10
-            description: rounds of a chain started from another variant's bracket
-      min_S_i:
-        type: number
-        exclusiveMinimum: 0
-        description: a chain stepping down stops at this spacing [d]
-      base:
-        type: string
-        enum:
-        - reference
-        - standard
-        - fast
-        description: the preset under test
-      reference:
-        type: object
-        additionalProperties: false
-        required:
-        - preset
-        properties:
-          preset:
-            type: string
-            enum:
-            - reference
-            - standard
-            - fast
-          numerics:
-            type: object
-            description: numerics keys moved (keys of numerics:)
-          seeds: &id004
-            type: array
-            minItems: 1
-            items: *id003
-          name:
-            type: string
-            pattern: ^[A-Za-z0-9_.+-]+$
-            description: 'its variant id (default: preset+moved keys)'
-          lines:
-            type: array
-            minItems: 1
-            items:
-              type: integer
-              minimum: 0
-            description: 'the lines it runs on (indices into lines; default: all)'
-        description: the numerics reference (part a)
-      protocol_reference:
-        type: object
-        description: 'the base with these protocol keys moved: the protocol reference (part b);
-          optional lines (indices into lines) and seeds restrict where it runs'
-      presets:
-        type: array
-        items:
-          type: string
-          enum:
-          - reference
-          - standard
-          - fast
-        description: other presets (part a)
-      knobs:
-        type:
-        - object
-        - 'null'
-        description: numerics key -> values; each value is one variant ([] = none; configs merge key by
-          key)
-        additionalProperties:
-          type: array
-          minItems: 0
-          items:
-            type:
-            - number
-            - boolean
-      full_reference:
-        type:
-        - object
-        - 'null'
-        additionalProperties: false
-        required:
-        - preset
-        - mu
-        - B
-        - seeds
-        description: paper numerics and protocol at the numerics reference's brackets (null = none)
-        properties:
-          preset:
-            type: string
-            enum:
-            - reference
-            - standard
-            - fast
-          mu:
-            type: number
-            minimum: 0
-            maximum: 2
-          B:
-            type: number
-            minimum: 0
-            maximum: 100
-          seeds: *id004
-          max_rounds:
-            type: integer
-            minimum: 0
-            maximum: 10
-      scene:
-        type: object
-        description: physical overrides for this study only [SI]
-      timeout_s:
-        type: number
-        exclusiveMinimum: 0
-        description: wall-time limit per run [s]
 required:
 - grid

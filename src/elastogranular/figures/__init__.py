@@ -1,13 +1,14 @@
-"""Figures: one module each, sharing style.py. Each reads netCDF and writes PNG + PDF."""
+"""Figures: one module each, sharing style.py. Each reads netCDF (or run records) and writes
+PNG + PDF (an animation: GIF). Every module here but style is a figure; the study kinds
+(kinds/) say which study draws it, from which files, with which caption."""
 
 from __future__ import annotations
 
 import importlib
+import pkgutil
 
-FIGURES = ("heights_vs_spacings", "critical_vs_alpha", "sim_vs_theory", "ring_compression",
-           "repose_angle", "pedestal_spacings", "rigid_vs_strings", "column_snapshots",
-           "loop_bending", "lift_animation", "accuracy_cost", "s_c_map", "s_c_map_theory",
-           "compression_curves", "compression_peak")
+FIGURES = tuple(sorted(m.name for m in pkgutil.iter_modules(__path__)
+                       if m.name not in ("style",) and not m.name.startswith("_")))
 
 
 def render(name: str, out: str, style: dict, **inputs: str | None) -> None:
