@@ -40,6 +40,10 @@ DESIGNS = (
                    (-0.25, 0.25), 0.5, 4, around_pilot=True, expand=True),
     designs.Design("staircase from the pilot, 0.25 d steps (doubling)",
                    (0.0,), 0.25, 6, around_pilot=True, expand=True),
+    # its steps at the spread of a narrow line's switches (0.11 d at mu 0.3): brackets of
+    # 0.25 d there leave the switch points' spread unresolved and the interval short
+    designs.Design("staircase from the pilot, 0.125 d steps (doubling)",
+                   (0.0,), 0.125, 8, around_pilot=True, expand=True),
     designs.Design("coarse grid 0.5-2.5 d, no bisection", (0.5, 1.0, 1.5, 2.0, 2.5), 0.5, 0),
 )
 # committed lines to replay: (critical_spacing.nc, heights.nc, mu, B index)
@@ -54,27 +58,12 @@ LINES = (
 )
 
 
-def two_stage(xs, design):
-    """A design placed around a pilot, as refine.design staircase runs it: the first
-    PILOT seeds on today's design, their censored-MLE S_c (or bound) as the pilot, the
-    others placed around it; every seed's bracket and every column counted."""
-    first = designs.study(xs[:PILOT], DESIGNS[0])
-    r = switch_mle.fit(first["lo"], first["hi"], 0.9, first["S_range"])
-    pilot = r["S_c"] if np.isfinite(r["S_c"]) else r["bound_value"]
-    if not np.isfinite(pilot):
-        pilot = float(np.nanmean(np.r_[first["lo"], first["hi"]]))
-    rest = designs.study(xs[PILOT:], design, pilot)
-    return {"lo": np.r_[first["lo"], rest["lo"]], "hi": np.r_[first["hi"], rest["hi"]],
-            "n_runs": first["n_runs"] + rest["n_runs"],
-            "S_range": (min(first["S_range"][0], rest["S_range"][0]),
-                        max(first["S_range"][1], rest["S_range"][1]))}
-
-
 def replay(m, s, design, n, studies, rng):
     half, hit, cols = [], 0, []
     for _ in range(studies):
         xs = rng.normal(m, s, n)
-        st = two_stage(xs, design) if design.around_pilot else designs.study(xs, design)
+        st = (designs.two_stage(xs, design, DESIGNS[0], PILOT) if design.around_pilot
+              else designs.study(xs, design))
         r = switch_mle.fit(st["lo"], st["hi"], 0.9, st["S_range"])
         cols.append(st["n_runs"] / n)
         ok = np.isfinite(r["lo"])

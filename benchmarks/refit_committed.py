@@ -36,7 +36,7 @@ STUDIES = {
     "results/paper/rigid_rings/heights.nc": (("config/config.yaml", "config/paper.yaml"),
                                              "results/paper/repose.nc"),
     "results/paper/beta_he_sweep/heights.nc": (("config/config.yaml", "config/paper.yaml"),
-                                               None),
+                                               "results/paper/beta_he_sweep/repose.nc"),
     "results/paper/loose_rest/heights.nc": (("config/config.yaml", "config/paper.yaml"),
                                             "results/paper/repose.nc"),
 }

@@ -86,9 +86,10 @@ fit:
                            # lines near the +-0.1 d target; 4000 cuts that ~3x (a merge
                            # takes about 1 min a study longer)
   level: 0.9               # confidence level [1]
-  measured_alpha: false    # the pile in this regime is not run yet: at 70 kg/m3 a pile
+  measured_alpha: [beta_he_sweep]   # the sweep's fit joins its pile (scenes.beta_he_pile);
+                           # the authors' regime's pile is not run yet: at 70 kg/m3 a pile
                            # took 564 s of wall time for 2.75 s of its 10.7 s lift (about
-                           # 35 min a pile, 7 h for the 12), so the fit compares at arctan mu
+                           # 35 min a pile, 7 h for the 12), so its fit compares at arctan mu
 
 snapshots:                 # final columns across S_i (the paper's Fig. 1a), from the grid's runs
   mu: 0.25                 # which runs: this mu [1], B [J] and seed, every S_i
@@ -203,6 +204,19 @@ scenes:                    # the paper's other scenes in the same regime
       R_mold: 0.06         # [m] a wider mold, as the default study's
     numerics:
       lift_speed: 0.02     # [m/s] quasi-static lift
+  beta_he_pile:            # the sweep's grains in a heap: the sweep's measured angle of
+                           # repose (fit.measured_alpha below); mu 0.05 is left out (at
+                           # mu 0.1 the default study's heaps already have no flank to fit)
+    mu: [0.15, 0.25, 0.35, 0.45, 0.55]   # [1] the sweep's
+    seeds: [1, 2]          # [1] the pilot (python benchmarks/pile_seeds.py: for +-1 deg)
+    more_seeds: []
+    scene:
+      rho_g: 2500.0        # [kg/m3] the sweep's glass, every other value the authors'
+      R_mold: 0.06         # [m] a wider mold, as the default study's pile
+    numerics:
+      lift_speed: 0.02     # [m/s] quasi-static lift
+      max_overlap: 0.0     # the sweep's numerics: glass is not softened
+      ke_rest: 1.0e-6      # [J] the sweep's
   ring_compression:        # Appendix B, the authors' loop
     B: 0.0838456           # [J]
     scene: {}

@@ -46,11 +46,11 @@ def test_the_check_sees_a_missing_file():
 
 
 def test_every_generated_block_of_the_docs_is_what_its_files_give():
-    """docs/ holds, between each block's markers, what findings.blocks writes from the
+    """docs/ holds, between each block's markers, what docs_blocks.blocks writes from the
     committed files (rewrite them with `elastogranular docs`)."""
-    from elastogranular import findings
+    from elastogranular import docs_blocks
 
-    for page, text in findings.render(ROOT).items():
+    for page, text in docs_blocks.render(ROOT).items():
         assert (ROOT / "docs" / page).read_text() == text, f"docs/{page} is stale"
 
 

@@ -137,3 +137,20 @@ def test_a_new_side_study_is_one_kind_module_one_figure_module_and_its_block(tmp
                                        "--configfile", "study.yaml"],
                           capture_output=True, text=True, cwd=tree, env=env)
     assert proc.returncode != 0 and "colour" in proc.stdout + proc.stderr
+
+
+def test_measured_alpha_is_every_study_with_a_pile_or_a_list_of_them():
+    assert study_kinds.REPOSE_FROM == {"main": "pile", "rigid_rings": "pile",
+                                       "beta_he_sweep": "beta_he_pile"}
+    every = {"fit": {"measured_alpha": True}}
+    assert [s for s in KINDS if study_kinds.measured_alpha(every, s)] == [
+        "main", "rigid_rings", "beta_he_sweep"]
+    some = {"fit": {"measured_alpha": ["beta_he_sweep"]}}
+    assert [s for s in KINDS if study_kinds.measured_alpha(some, s)] == ["beta_he_sweep"]
+    assert not any(study_kinds.measured_alpha({"fit": {}}, s) for s in KINDS)
+    full = study_kinds.workflow_schema(BASE)
+    enum = full["properties"]["fit"]["properties"]["measured_alpha"]["items"]["enum"]
+    assert enum == list(study_kinds.REPOSE_FROM)
+    with pytest.raises(jsonschema.ValidationError, match="pedestal"):
+        jsonschema.validate({"fit": {"measured_alpha": ["pedestal"]}},
+                            {"type": "object", "properties": {"fit": full["properties"]["fit"]}})

@@ -90,3 +90,31 @@ def test_bounds_hold_where_many_seeds_are_censored():
     r = designs.coverage(2.4, 0.3, 10, paper, 400, level=0.9, rng_seed=7)
     assert r["n_bound"] > 100
     assert r["coverage"] >= 0.86, r
+
+
+STAIRCASE = designs.Design("staircase, 0.125 d steps", (0.0,), 0.125, 8, around_pilot=True,
+                           expand=True)
+
+
+@pytest.mark.parametrize("n_seeds", [5, 20])
+@pytest.mark.parametrize("mean, sd", [(1.64, 0.11), (1.72, 0.29)])
+def test_the_staircase_in_two_stages_covers_87_to_93_percent(mean, sd, n_seeds):
+    """2000 two-stage studies, as refine.design staircase runs them: 3 pilot seeds on the
+    default design, the others stepping by 0.125 d from the pilot's MLE; switch points at
+    the default study's narrow (mu 0.3) and wide (mu 0.55) spread."""
+    r = designs.coverage(mean, sd, n_seeds, STAIRCASE, 2000, level=0.9, rng_seed=n_seeds,
+                         pilot_design=DEFAULT)
+    assert r["n_none"] <= 20
+    assert 0.87 <= r["coverage"] <= 0.93, r
+
+
+def test_two_stages_place_the_others_at_the_pilots_estimate():
+    """A pilot of 3 seeds bisected on the default grid; the others start at its MLE: with
+    every switch at 1.6 d they bracket 1.6 d within one 0.125 d step from there."""
+    xs = np.full(6, 1.6)
+    st = designs.two_stage(xs, STAIRCASE, DEFAULT, 3)
+    assert len(st["lo"]) == 6
+    assert np.all(st["lo"] < 1.6) and np.all(st["hi"] > 1.6)
+    assert np.all(st["hi"][3:] - st["lo"][3:] <= 0.125 + 1e-9)
+    assert designs.two_stage(xs[:3], STAIRCASE, DEFAULT, 3)["n_runs"] == designs.study(
+        xs[:3], DEFAULT)["n_runs"]

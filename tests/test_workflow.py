@@ -334,7 +334,10 @@ def test_paper_config_plans(tmp_path):
     # its more_seeds add 93, 45 and 31 seed lines (B x 0.1, 1, 10) of 5 start columns, on
     # 3, 11, 27, 36 and 19 new glass pours at mu = 0.15-0.55
     more = (93 + 45 + 31) * 5 + (3 + 11 + 27 + 36 + 19)
-    assert jobs["simulate"] == light + 3 * (6 * 5 * 3) + 6 * 3 + more
+    # and its fit joins the sweep's pile (fit.measured_alpha): 5 mu, 2 seeds, no pours
+    pile = 5 * 2
+    assert jobs["simulate"] == light + 3 * (6 * 5 * 3) + 6 * 3 + more + pile
+    assert jobs["collect_beta_he_pile"] == 1
     assert jobs["refine"] == 2 and jobs["s_c_map_table"] == 1 and jobs["figure_s_c_map"] == 1
 
 
@@ -349,6 +352,12 @@ def test_paper_passes_merge_into_the_committed_study_without_a_run(tmp_path):
     shutil.copytree(ROOT / "config", tmp_path / "config")
     shutil.copytree(ROOT / "results/paper/passes", tmp_path / "results/paper/passes")
     args = ("--configfile", "config/paper.yaml", "--config", "merge_shards=true")
+    # the sweep's fit joins its pile, which a merge reads as committed, and refuses without
+    proc = smk(tmp_path, "-n", "beta_he_sweep", *args, check=False)
+    assert proc.returncode != 0 and "beta_he_sweep/repose.nc" in proc.stdout + proc.stderr
+    (tmp_path / "results/paper/beta_he_sweep").mkdir(parents=True)
+    shutil.copy(ROOT / "results/paper/beta_he_sweep/repose.nc",
+                tmp_path / "results/paper/beta_he_sweep/repose.nc")
     jobs = job_counts(smk(tmp_path, "-n", *args))
     assert "simulate" not in jobs and "refine" not in jobs and jobs["gather"] == 1
     smk(tmp_path, "--cores", "1", *args)

@@ -82,22 +82,9 @@ def lines(cfg: dict) -> list[dict]:
     return out
 
 
-def variants(cfg: dict) -> list[dict]:
-    """Every variant: id, preset, numerics (moved from the preset), part, seeds, start
-    (the variant whose final brackets its chains start from; None for the base), lines
-    (indices into ``lines``) and max_rounds.
-
-    Raises ParameterError naming the key for an unknown preset or knob, a value out of
-    range, or a variant listed twice."""
-    base = cfg["base"]
-    seeds = _seeds("accuracy_cost.seeds", cfg["seeds"])
-    n_lines = len(lines(cfg))
-    rounds = int(cfg["refine"]["max_rounds"])
-    # chains started from another variant's bracket may first have to step out to it
-    rounds_started = int(cfg["refine"].get("max_rounds_started", rounds))
-    for p in [base, *cfg.get("presets", []), cfg["reference"]["preset"]]:
-        presets.numerics(p)  # unknown preset -> ParameterError
-    ref = cfg["reference"]
+def _references(cfg: dict, seeds: list, n_lines: int) -> list[dict]:
+    """The base, the numerics reference and the protocol reference."""
+    base, ref = cfg["base"], cfg["reference"]
     ref_num = _check_numerics("accuracy_cost.reference.numerics", ref.get("numerics", {}))
     ref_id = ref.get("name") or variant_id(ref["preset"], ref_num)
     # both references may run on fewer lines and seeds than the base: each costs several
@@ -121,9 +108,14 @@ def variants(cfg: dict) -> list[dict]:
     out.append({"id": variant_id(base, proto), "preset": base, "numerics": proto,
                 "part": "protocol_reference", "seeds": pr_seeds, "start": base,
                 "lines": pr_lines})
-    for p in cfg.get("presets", []):
-        out.append({"id": p, "preset": p, "numerics": {}, "part": "numerics", "seeds": seeds,
-                    "start": base})
+    return out
+
+
+def _moved(cfg: dict, seeds: list) -> list[dict]:
+    """The presets and the knobs moved alone from the base."""
+    base = cfg["base"]
+    out = [{"id": p, "preset": p, "numerics": {}, "part": "numerics", "seeds": seeds,
+            "start": base} for p in cfg.get("presets", [])]
     base_num = presets.numerics(base)
     for knob, values in (cfg.get("knobs") or {}).items():
         for v in values:
@@ -133,18 +125,37 @@ def variants(cfg: dict) -> list[dict]:
             out.append({"id": variant_id(base, moved), "preset": base, "numerics": moved,
                         "part": "protocol" if knob in PROTOCOL_KNOBS else "numerics",
                         "seeds": seeds, "start": base})
+    return out
+
+
+def variants(cfg: dict) -> list[dict]:
+    """Every variant: id, preset, numerics (moved from the preset), part, seeds, start
+    (the variant whose final brackets its chains start from; None for the base), lines
+    (indices into ``lines``) and max_rounds.
+
+    Raises ParameterError naming the key for an unknown preset or knob, a value out of
+    range, or a variant listed twice."""
+    seeds = _seeds("accuracy_cost.seeds", cfg["seeds"])
+    n_lines = len(lines(cfg))
+    rounds = int(cfg["refine"]["max_rounds"])
+    # chains started from another variant's bracket may first have to step out to it
+    rounds_started = int(cfg["refine"].get("max_rounds_started", rounds))
+    for p in [cfg["base"], *cfg.get("presets", []), cfg["reference"]["preset"]]:
+        presets.numerics(p)  # unknown preset -> ParameterError
+    out = _references(cfg, seeds, n_lines) + _moved(cfg, seeds)
     for v in out:
         if v.get("lines") is None:
             v["lines"] = list(range(n_lines))
         v["max_rounds"] = rounds if v["start"] is None else rounds_started
     full = cfg.get("full_reference")
     if full:
-        out.append(_full_reference(cfg, full, out[1], ref_id, n_lines))
+        out.append(_full_reference(cfg, full, out[1], out[1]["id"], n_lines))
     ids = [v["id"] for v in out]
     dup = sorted({i for i in ids if ids.count(i) > 1})
     if dup:
         raise params.ParameterError(f"accuracy_cost: variants {dup} are listed twice (the "
                                     "base, the references, presets and knobs must differ)")
+    base_num = presets.numerics(cfg["base"])
     for v in out:  # paired: lifts the base's pours (the same grain numerics)
         num = presets.numerics(v["preset"], v["numerics"])
         v["paired"] = all(num[k] == base_num[k] for k in GRAIN_KNOBS)

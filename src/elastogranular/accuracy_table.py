@@ -28,7 +28,28 @@ def _signed(value, lo, hi, bound, bound_value) -> str:
 def table_markdown(ds) -> str:
     """The tables of docs/numerics_and_cost.md: every variant's S_c and its difference
     from its reference per line; then the budget (seeds and core-hours to know S_c within
-    each target)."""
+    each target); then what the dataset says of itself (partial, references, cost)."""
+    return ("\n".join(_estimates_rows(ds) + [""] + _budget_rows(ds)) + "\n\n"
+            + "\n".join(_notes(ds)) + "\n")
+
+
+def _estimate_cells(y, v, ds, k: str) -> tuple[str, str, str, str]:
+    """One (variant, line)'s transition, Appendix A, and ΔS_c against its reference and
+    against the base."""
+    tr = _estimate(*(float(y[f"S_c_transition{s}"]) for s in ("_over_d", "_lo_over_d",
+                   "_hi_over_d")), str(y["S_c_transition_bound"].values),
+                   float(y["S_c_transition_bound_over_d"]))
+    ap = _estimate(*(float(y[f"S_c_appendix_A{s}"]) for s in ("_over_d", "_lo_over_d",
+                   "_hi_over_d")), str(y["S_c_appendix_A_bound"].values),
+                   float(y["S_c_appendix_A_bound_over_d"]))
+    dd, db = ("(itself)" if v == ds.attrs[against] else _signed(
+        *(float(y[f"dS_c_vs_{against}{s}"]) for s in ("_over_d", "_lo_over_d", "_hi_over_d")),
+        str(y[f"dS_c_vs_{against}_bound"].values),
+        float(y[f"dS_c_vs_{against}_bound_over_d"])) for against in (f"{k}_reference", "base"))
+    return tr, ap, dd, db
+
+
+def _estimates_rows(ds) -> list[str]:
     ref = ds.attrs["numerics_reference"]
     head = ("| variant | part | paired | line | S_c/d transition [90 %] | S_c/d Appendix A | "
             "ΔS_c/d vs its reference [90 %] | ΔS_c/d vs the base [90 %] | "
@@ -42,18 +63,7 @@ def table_markdown(ds) -> str:
             y = x.sel(line=ln)
             if int((y["n_runs"] > 0).sum()) == 0:
                 continue
-            tr = _estimate(*(float(y[f"S_c_transition{s}"]) for s in ("_over_d", "_lo_over_d",
-                           "_hi_over_d")), str(y["S_c_transition_bound"].values),
-                           float(y["S_c_transition_bound_over_d"]))
-            ap = _estimate(*(float(y[f"S_c_appendix_A{s}"]) for s in ("_over_d", "_lo_over_d",
-                           "_hi_over_d")), str(y["S_c_appendix_A_bound"].values),
-                           float(y["S_c_appendix_A_bound_over_d"]))
-            dd, db = ("(itself)" if v == ds.attrs[against] else _signed(
-                *(float(y[f"dS_c_vs_{against}{s}"]) for s in ("_over_d", "_lo_over_d",
-                                                             "_hi_over_d")),
-                str(y[f"dS_c_vs_{against}_bound"].values),
-                float(y[f"dS_c_vs_{against}_bound_over_d"])) for against in (
-                    f"{k}_reference", "base"))
+            tr, ap, dd, db = _estimate_cells(y, v, ds, k)
             c = float(y["core_seconds_per_chain"])
             cr = (float(ds.sel(variant=ref, line=ln)["core_seconds_per_chain"]) / c
                   if ref in ds["variant"].values else np.nan)
@@ -61,10 +71,14 @@ def table_markdown(ds) -> str:
                        f"μ = {float(y['mu']):g} | {tr} | {ap} | {dd} | {db} | "
                        f"{_num(c / 60, '.1f')} | "
                        f"{_num(cr, '.1f')}× |")
+    return out
+
+
+def _budget_rows(ds) -> list[str]:
     tg = ds["target"].values
-    out += ["", "| variant | line | total S_c error [90 %] (own part + the base's other) | "
-            "seed sd of S_c/d | " + " | ".join(f"±{t:g} d: seeds, core-h" for t in tg) + " |",
-            "|" + "---|" * (4 + len(tg))]
+    out = ["| variant | line | total S_c error [90 %] (own part + the base's other) | "
+           "seed sd of S_c/d | " + " | ".join(f"±{t:g} d: seeds, core-h" for t in tg) + " |",
+           "|" + "---|" * (4 + len(tg))]
     for v in ds["variant"].values:
         for ln in ds["line"].values:
             y = ds.sel(variant=v, line=ln)
@@ -80,6 +94,11 @@ def table_markdown(ds) -> str:
             out.append(f"| `{v}` | μ = {float(y['mu']):g} | "
                        + (f"[{lo:+.2f}, {hi:+.2f}]" if np.isfinite(lo) else "—")
                        + f" | {_num(float(y['seed_sd_over_d']))} | " + " | ".join(cells) + " |")
+    return out
+
+
+def _notes(ds) -> list[str]:
+    ref = ds.attrs["numerics_reference"]
     notes = []
     if ds.attrs.get("partial"):
         notes.append(f"**Partial: the study is still under way** ({ds.attrs['n_chains_open']} "
@@ -101,4 +120,4 @@ def table_markdown(ds) -> str:
                      f"{100 * ds.attrs['early_stop_step_saving_mean']:.0f} % (min–mean) of "
                      f"the steps saved, H_f changed by at most "
                      f"{100 * ds.attrs['early_stop_max_rel_dH_f']:.2f} %.")
-    return "\n".join(out) + "\n\n" + "\n".join(notes) + "\n"
+    return notes

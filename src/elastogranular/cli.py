@@ -235,7 +235,7 @@ def _study_commands(sub) -> None:
     sp.add_argument("--mark", default="accuracy-cost-table")
     sp.set_defaults(func=cli_analyse.cmd_splice)
     dc = sub.add_parser("docs", help="rewrite every generated block of docs/ from the "
-                        "committed files (findings.blocks), or check that they are current")
+                        "committed files (docs_blocks.blocks), or check that they are current")
     dc.add_argument("--root", default=".", help="the repository's top folder")
     dc.add_argument("--check", action="store_true",
                     help="write nothing; exit 1 naming each page whose blocks are stale")

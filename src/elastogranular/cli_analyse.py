@@ -261,11 +261,11 @@ def cmd_accuracy(a) -> int:
 
 
 def cmd_docs(a) -> int:
-    """Every generated block of docs/ from the files it is made of (findings.blocks)."""
-    from . import findings
+    """Every generated block of docs/ from the files it is made of (docs_blocks.blocks)."""
+    from . import docs_blocks
 
     stale = []
-    for page, text in findings.render(a.root).items():
+    for page, text in docs_blocks.render(a.root).items():
         path = Path(a.root, "docs", page)
         if path.read_text() != text:
             stale.append(page)

@@ -64,16 +64,40 @@ def study(xs, design: Design, pilot: float = np.nan) -> dict:
             "S_range": (min(c["S_min"] for c in chains), max(c["S_max"] for c in chains))}
 
 
+def two_stage(xs, design: Design, pilot_design: Design, pilot_seeds: int = 3,
+              level: float = 0.9) -> dict:
+    """A design placed around a pilot, as refine.design staircase runs it: the first
+    ``pilot_seeds`` seeds on ``pilot_design``, their censored-MLE S_c (or bound) as the
+    pilot, the others placed around it; every seed's bracket and every column counted."""
+    first = study(xs[:pilot_seeds], pilot_design)
+    r = switch_mle.fit(first["lo"], first["hi"], level, first["S_range"])
+    pilot = r["S_c"] if np.isfinite(r["S_c"]) else r["bound_value"]
+    if not np.isfinite(pilot):
+        pilot = float(np.nanmean(np.r_[first["lo"], first["hi"]]))
+    if len(xs) <= pilot_seeds:
+        return first
+    rest = study(xs[pilot_seeds:], design, pilot)
+    return {"lo": np.r_[first["lo"], rest["lo"]], "hi": np.r_[first["hi"], rest["hi"]],
+            "n_runs": first["n_runs"] + rest["n_runs"],
+            "S_range": (min(first["S_range"][0], rest["S_range"][0]),
+                        max(first["S_range"][1], rest["S_range"][1]))}
+
+
 def coverage(mean: float, sd: float, n_seeds: int, design: Design, n_studies: int,
-             level: float = 0.9, rng_seed: int = 0) -> dict:
+             level: float = 0.9, rng_seed: int = 0, pilot_design: Design | None = None,
+             pilot_seeds: int = 3) -> dict:
     """Synthetic studies with switch points N(mean, sd): how often switch_mle's interval
     covers ``mean``, and what they cost. A study reported as a bound counts as covering
-    when the truth lies on the bound's side. Returns coverage, n_bound (studies reported
-    as bounds), n_none (neither), the median half-width [d] and the mean columns a study."""
+    when the truth lies on the bound's side. A design around a pilot is placed at the
+    truth, or, with ``pilot_design``, run in two stages (two_stage) as the workflow runs
+    it. Returns coverage, n_bound (studies reported as bounds), n_none (neither), the
+    median half-width [d] and the mean columns a study."""
     rng = np.random.default_rng(rng_seed)
     hit, n_bound, n_none, half, runs = 0, 0, 0, [], []
     for _ in range(n_studies):
-        st = study(rng.normal(mean, sd, n_seeds), design, pilot=mean)
+        xs = rng.normal(mean, sd, n_seeds)
+        st = (two_stage(xs, design, pilot_design, pilot_seeds, level) if pilot_design
+              else study(xs, design, pilot=mean))
         r = switch_mle.fit(st["lo"], st["hi"], level, st["S_range"])
         runs.append(st["n_runs"])
         if r["bound"]:

@@ -1,24 +1,17 @@
-"""The docs' generated blocks: each (page, mark) of docs/ and the function that writes it
-from committed files. ``elastogranular docs`` rewrites them all; a test checks that the
-committed pages hold what the files give, so a quoted number cannot drift from its file.
-
-Pure functions of datasets and text, except ``blocks``, which reads the committed files.
+"""The docs' findings, written from result datasets: each (mu, B) line read every way, the
+shard sheet as run, and the paper study's tables (its cost, the rest-criterion checks,
+what B and grain density change, loop bending, the ring). Pure functions of datasets,
+dicts and text; docs_blocks.py says which block of which page each one writes.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from pathlib import Path
-
 import numpy as np
 import xarray as xr
 
-from . import markers, shards
+from . import shards
+from .findings_side import _g, _range
 from .reading_report import _cell, _gamma, _old
-
-
-def _g(x: float) -> str:
-    return f"{x:.3g}"
 
 
 def _brackets(c, p: str) -> str:
@@ -114,49 +107,109 @@ def shard_table(rows: list[dict], heights: dict[str, xr.Dataset]) -> str:
     return "\n".join(out) + "\n"
 
 
-def _file(root: Path, name: str) -> Callable[[], str]:
-    return lambda: (root / name).read_text()
-
-
-def _critical(root: Path, name: str) -> Callable[[], str]:
-    return lambda: line_findings(xr.load_dataset(root / name))
-
-
-def _shards(root: Path) -> str:
-    rows = shards.read((root / "config/paper_shards.tsv").read_text())
-    heights = {}
+def cost_table(rows: list[dict]) -> str:
+    """benchmarks/paper_cost.py's measured cost per regime line and its extrapolation."""
+    out = ["| study | ρ_g (kg/m³) | B (J) | columns measured | CPU-s a column, mean (min–max) "
+           "| dt (s) | dt at the paper's K_r (s) | E_g scale | start columns planned | "
+           "core-hours, the whole line (estimate) |", "|" + "---|" * 10]
     for r in rows:
-        f = root / shards.heights_file(f"results/paper/passes/{r['shard']}", r["study"])
-        if f.exists():
-            heights[r["shard"]] = xr.load_dataset(f)
-    return shard_table(rows, heights)
+        if "study" not in r:
+            continue
+        out.append(f"| {r['study']} | {r['rho_g']:g} | {r['B']:.3g} | {r['n_measured']} | "
+                   f"{r['cpu_s_mean']:.0f} ({r['cpu_s_min']:.0f}–{r['cpu_s_max']:.0f}) | "
+                   f"{r['dt']:.3g} | {r['dt_with_paper_k_r']:.3g} | {r['E_g_scale']:.3g} | "
+                   f"{r['n_start_runs']} | {r['est_core_hours']:.1f} |")
+    pours = [r for r in rows if "pours_rho_g" in r]
+    for r in pours:
+        cells = ", ".join(f"{k.removeprefix('pour_').removeprefix('pours_')} {v:.3g}"
+                          for k, v in r.items() if k != "pours_rho_g")
+        out.append(f"| pours | {r['pours_rho_g']:g} | | {cells} | | | | | | |")
+    return "\n".join(out) + "\n"
 
 
-def blocks(root: str | Path) -> dict[tuple[str, str], Callable[[], str]]:
-    """(page below docs/, mark) -> what writes its block, from the files below ``root``."""
-    root = Path(root)
-    return {
-        ("critical_spacing.md", "critical-spacing-table"):
-            _file(root, "results/critical_spacing_table.md"),
-        ("critical_spacing.md", "critical-spacing-lines"):
-            _critical(root, "results/critical_spacing.nc"),
-        ("paper_study.md", "paper-study-table"):
-            _file(root, "results/paper/critical_spacing_table.md"),
-        ("paper_study.md", "paper-study-lines"):
-            _critical(root, "results/paper/critical_spacing.nc"),
-        ("paper_study.md", "paper-shards-table"): lambda: _shards(root),
-        ("paper_study.md", "s-c-map-table"): _file(root, "results/paper/s_c_map_table.md"),
-        ("compression.md", "compression-table"): _file(root, "results/compression_table.md"),
-        ("numerics_and_cost.md", "accuracy-cost-table"):
-            _file(root, "results/accuracy_cost_table.md"),
-    }
+def rest_check_table(checks: dict[str, xr.Dataset], loose: xr.Dataset) -> str:
+    """Each check column's H_f/H_i (and grains kept) against the loose-rest pass's on the
+    same (mu, S_i, seed): the same pour, the same lift, only the settle differs."""
+    out = ["| check | μ | S_i/d | seed | H_f/H_i, loose rest | H_f/H_i, the check | "
+           "grains kept, the check |", "|" + "---|" * 7]
+    for name, h in checks.items():
+        for mu in h["mu"].values:
+            for S in h["S_i"].values:
+                for sd in h["seed"].values:
+                    x = h.sel(mu=mu, S_i=S, seed=sd).isel(B=0)
+                    lo = loose.sel(mu=mu, S_i=S, seed=sd, method="nearest").isel(B=0)
+                    same = np.isclose(float(lo["mu"]), mu) and np.isclose(float(lo["S_i"]), S)
+                    ref = f"{float(lo['H_f_over_H_i']):.3f}" if same else "–"
+                    kept = float(x["n_remaining"]) / float(x["n_grains"])
+                    out.append(f"| {name} | {mu:g} | {S:g} | {int(sd)} | {ref} | "
+                               f"{float(x['H_f_over_H_i']):.3f} | {kept:.3f} |")
+    return "\n".join(out) + "\n"
 
 
-def render(root: str | Path) -> dict[str, str]:
-    """Every docs page with its generated blocks rewritten: page -> its new text."""
-    root = Path(root)
-    pages: dict[str, str] = {}
-    for (page, mark), write in blocks(root).items():
-        text = pages.get(page) or (root / "docs" / page).read_text()
-        pages[page] = markers.splice(text, write(), mark)
-    return pages
+def b_pairs_table(sweep: xr.Dataset) -> str:
+    """What B changes on the same pours: each sweep line minus the next stiffer one at the
+    same mu, every reading, paired seed by seed (reading_report.paired)."""
+    from .reading_report import READ, paired
+
+    out = ["| μ | stiffer B (J) | minus B (J) | " + " | ".join(READ.values())
+           + " | the theory's change |", "|" + "---|" * (4 + len(READ))]
+    Bs = sorted(float(b) for b in sweep["B"].values)
+    for mu in sweep["mu"].values:
+        for lo, hi in zip(Bs, Bs[1:], strict=False):
+            a, b = sweep.sel(mu=mu, B=hi), sweep.sel(mu=mu, B=lo)
+            if int(a["n_seeds"]) == 0 or int(b["n_seeds"]) == 0:
+                continue
+            th = float(a["theory_S_c_over_d"]) - float(b["theory_S_c_over_d"])
+            out.append(f"| {mu:g} | {hi:.3g} | {lo:.3g} | "
+                       + " | ".join(paired(a, b, p) for p in READ) + f" | {th:+.2f} |")
+    return "\n".join(out) + "\n"
+
+
+def density_table(light: xr.Dataset, glass: xr.Dataset) -> str:
+    """What grain density changes at one B: the glass line minus the light one at each mu
+    (other pours: seed ensembles, reading_report.difference), with the theory's change."""
+    from .reading_report import READ, difference
+
+    out = ["| μ | B (J) | " + " | ".join(READ.values()) + " | the theory's change |",
+           "|" + "---|" * (3 + len(READ))]
+    for B in light["B"].values:
+        if not np.isclose(glass["B"].values, B).any():
+            continue
+        g = glass.sel(B=B, method="nearest")
+        for mu in light["mu"].values:
+            if mu not in g["mu"].values:
+                continue
+            a, b = g.sel(mu=mu), light.sel(mu=mu, B=B)
+            if int(a["n_seeds"]) == 0 or int(b["n_seeds"]) == 0:
+                continue
+            th = float(a["theory_S_c_over_d"]) - float(b["theory_S_c_over_d"])
+            out.append(f"| {mu:g} | {B:.3g} | "
+                       + " | ".join(difference(a, b, p) for p in READ) + f" | {th:+.2f} |")
+    return "\n".join(out) + "\n"
+
+
+def loop_bending_table(lb: xr.Dataset) -> str:
+    """The log-log slopes of y~ against each geometry variable, with the model's."""
+    out = ["| variable | slope of y~ ± se | of its maximum | without the saddle (m ≤ 2) | "
+           "model | (slope − model) / se |", "|" + "---|" * 6]
+    for v in lb["variable"].values:
+        x = lb.sel(variable=v)
+        s, e, m = float(x["slope"]), float(x["slope_sigma"]), float(x["model_slope"])
+        out.append(f"| {v} | {s:.2f} ± {e:.2f} | {float(x['slope_of_max']):.2f} ± "
+                   f"{float(x['slope_of_max_sigma']):.2f} | {float(x['slope_of_local']):.2f} ± "
+                   f"{float(x['slope_of_local_sigma']):.2f} | {m:g} | {(s - m) / e:+.1f} |")
+    n, ok = lb.sizes["run"], int(lb["standing"].sum())
+    ratio = lb["H_f_over_H_i"].values
+    out.append(f"\n{n} columns, {ok} standing (H_f/H_i {np.nanmin(ratio):.2f}–"
+               f"{np.nanmax(ratio):.2f}); y~ {np.nanmin(lb['y_tilde'].values):.2g}–"
+               f"{np.nanmax(lb['y_tilde'].values):.2g} m; the dominant out-of-plane mode "
+               f"m = {_range(lb['mode'].values, '.0f')} (2: a saddle).")
+    return "\n".join(out) + "\n"
+
+
+def ring_line(ring: xr.Dataset) -> str:
+    f = ring["F_l2_over_EI"].values
+    return (f"The loop follows the elastica within "
+            f"{100 * ring.attrs['max_abs_relative_error']:.1f} % from F l²/EI = {f.min():.3g} "
+            f"to {f.max():.3g} (Δ/l up to {float(ring['Delta_over_l'].max()):.2f}; "
+            f"attribute `max_abs_relative_error`).\n")

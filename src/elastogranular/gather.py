@@ -134,22 +134,16 @@ _MERGE_FILL = {"status": "not run", "run_id": "", "chain_end": "", "round": -1}
 _MERGE_SAME = ("refine_tolerance_d", "refine_max_rounds", "refined")
 
 
-def merge(passes: list[xr.Dataset], sources: list[str]) -> xr.Dataset:
-    """Several passes' heights.nc (one study split into runs of its grid, e.g. a few mu
-    lines per session) -> one dataset, as if gathered at once.
+def _geometry(ds: xr.Dataset) -> dict:
+    """A heights.nc's geometry values (their units attributes came later)."""
+    return {k: v for k, v in ds.attrs.items()
+            if k.startswith("geometry_") and not k.endswith("_units")}
 
-    The passes must be one physical study: the same geometry attributes and refinement
-    settings; a grid point run in two passes is an error (one would hide the other). Each
-    pass's provenance is kept in the ``passes`` attribute (JSON, with ``sources``)."""
-    if not passes or len(passes) != len(sources):
-        raise ValueError("merge: give one source name per pass, and at least one pass")
-    def values(ds):  # the geometry's values (their units attributes came later)
-        return {k: v for k, v in ds.attrs.items()
-                if k.startswith("geometry_") and not k.endswith("_units")}
 
-    geo = values(passes[0])
+def _check_one_study(passes: list[xr.Dataset], sources: list[str]) -> None:
+    geo = _geometry(passes[0])
     for ds, src in zip(passes[1:], sources[1:], strict=True):
-        other = values(ds)
+        other = _geometry(ds)
         if other != geo:
             diff = sorted(k for k in geo.keys() | other.keys() if geo.get(k) != other.get(k))
             raise ValueError(f"merge: {src} is another study than {sources[0]}: "
@@ -158,6 +152,10 @@ def merge(passes: list[xr.Dataset], sources: list[str]) -> xr.Dataset:
             if ds.attrs.get(k) != passes[0].attrs.get(k):
                 raise ValueError(f"merge: {src} has {k} = {ds.attrs.get(k)}, "
                                  f"{sources[0]} {passes[0].attrs.get(k)}")
+
+
+def _combine(passes: list[xr.Dataset]) -> tuple[xr.Dataset, dict]:
+    """The passes on their joint grid, each grid point from the one pass that ran it."""
     dims = ("mu", "B", "S_i", "seed")
     coords = {k: np.unique(np.concatenate([ds[k].values for ds in passes])) for k in dims}
     full = [ds.reindex(coords, fill_value={**_MERGE_FILL, **{v: np.nan for v in ds.data_vars
@@ -178,29 +176,49 @@ def merge(passes: list[xr.Dataset], sources: list[str]) -> xr.Dataset:
             vals[take] = ds[v].values[take]
         out[v] = (out[v].dims, vals.astype(str) if vals.dtype == object else vals,
                   out[v].attrs)
-    if "geometry_d" in geo:
-        out = out.assign_coords(S_i_m=("S_i", coords["S_i"] * geo["geometry_d"],
-                                       passes[0]["S_i_m"].attrs))
-    out.attrs = dict(passes[0].attrs)
-    out.attrs["n_runs"] = int((out["run_id"].values != "").sum())
-    out.attrs["n_runs_ok"] = int((out["status"].values == "ok").sum())
-    if "refine_rounds_run" in out.attrs:
-        out.attrs["refine_rounds_run"] = int(max(ds.attrs["refine_rounds_run"]
-                                                 for ds in passes))
+    return out, coords
+
+
+def _merged_attrs(out: xr.Dataset, passes: list[xr.Dataset], sources: list[str]) -> dict:
+    """The merge's attributes: the first pass's, its counts, and each pass's provenance."""
+    attrs = dict(passes[0].attrs)
+    attrs["n_runs"] = int((out["run_id"].values != "").sum())
+    attrs["n_runs_ok"] = int((out["status"].values == "ok").sum())
+    if "refine_rounds_run" in attrs:
+        attrs["refine_rounds_run"] = int(max(ds.attrs["refine_rounds_run"] for ds in passes))
     # the runs' LAMMPS; the merging code's own version and commit (each pass's are in
     # ``passes``)
-    out.attrs["lammps_version"] = ",".join(sorted(
+    attrs["lammps_version"] = ",".join(sorted(
         {v for ds in passes for v in str(ds.attrs.get("lammps_version", "")).split(",") if v}))
-    out.attrs["package_version"] = __version__
-    out.attrs["config_hash"] = config_hash([ds.attrs.get("config_hash", "") for ds in passes])
-    out.attrs["passes"] = json.dumps([
+    attrs["package_version"] = __version__
+    attrs["config_hash"] = config_hash([ds.attrs.get("config_hash", "") for ds in passes])
+    attrs["passes"] = json.dumps([
         {"source": src, **{k: ds.attrs.get(k, "") for k in (
             "config_hash", "git_commit", "package_version", "lammps_version", "n_runs")},
          "mu": ds["mu"].values.tolist(), "B": ds["B"].values.tolist()}
         for ds, src in zip(passes, sources, strict=True)], default=int)
-    out.attrs["config"] = json.dumps([json.loads(ds.attrs.get("config", "{}"))
-                                      for ds in passes], sort_keys=True)
-    out.attrs.update({k: v for k, v in provenance.attrs().items() if k != "lammps_version"})
+    attrs["config"] = json.dumps([json.loads(ds.attrs.get("config", "{}"))
+                                  for ds in passes], sort_keys=True)
+    attrs.update({k: v for k, v in provenance.attrs().items() if k != "lammps_version"})
+    return attrs
+
+
+def merge(passes: list[xr.Dataset], sources: list[str]) -> xr.Dataset:
+    """Several passes' heights.nc (one study split into runs of its grid, e.g. a few mu
+    lines per session) -> one dataset, as if gathered at once.
+
+    The passes must be one physical study: the same geometry attributes and refinement
+    settings; a grid point run in two passes is an error (one would hide the other). Each
+    pass's provenance is kept in the ``passes`` attribute (JSON, with ``sources``)."""
+    if not passes or len(passes) != len(sources):
+        raise ValueError("merge: give one source name per pass, and at least one pass")
+    _check_one_study(passes, sources)
+    out, coords = _combine(passes)
+    geo = _geometry(passes[0])
+    if "geometry_d" in geo:
+        out = out.assign_coords(S_i_m=("S_i", coords["S_i"] * geo["geometry_d"],
+                                       passes[0]["S_i_m"].attrs))
+    out.attrs = _merged_attrs(out, passes, sources)
     return out
 
 

@@ -95,74 +95,96 @@ def read_line(S, ratio, kept, seed, gamma: float = 0.9, rule: str = "plateau",
             "disagree": {w: int(np.sum(why == w)) for w in WHY}}
 
 
-def variables(lines: dict, mus, Bs, level: float, keep: float, seeds=()) -> dict:
-    """critical_spacing.nc variables from ``lines`` {(i, j): read_line(...)} over (mu, B);
-    each reading's per-seed brackets over ``seeds`` too (for paired comparisons)."""
-    shape, dims = (len(mus), len(Bs)), ("mu", "B")
-    seeds = list(seeds)
-    lev = f"{100 * level:g} %"
+class _Grid:
+    """Variables over (mu, B) from ``lines`` {(i, j): read_line(...)}."""
 
-    def grid(get, dtype=float, fill=np.nan):
-        a = np.full(shape, fill, dtype=dtype)
-        for (i, j), r in lines.items():
+    dims = ("mu", "B")
+
+    def __init__(self, lines: dict, shape: tuple[int, int]):
+        self.lines, self.shape = lines, shape
+
+    def grid(self, get, dtype=float, fill=np.nan) -> np.ndarray:
+        a = np.full(self.shape, fill, dtype=dtype)
+        for (i, j), r in self.lines.items():
             a[i, j] = get(r)
         return a
 
-    def v(a, units, long):
-        return (dims, a.astype(str) if a.dtype == object else a,
+    def var(self, get, units: str, long: str, dtype=float, fill=np.nan) -> tuple:
+        a = self.grid(get, dtype, fill)
+        return (self.dims, a.astype(str) if a.dtype == object else a,
                 {"units": units, "long_name": long})
 
+
+def _seed_brackets(g: _Grid, p: str, seeds: list) -> dict:
     out = {}
-    for p, what in READINGS.items():
-        what = what.replace("`keep`", f"{keep:g}")
-        for end, k in (("lo", 0), ("hi", 1)):
-            a = np.full(shape + (len(seeds),), np.nan)
-            for (i, j), r in lines.items():
-                for sd, br in r[p]["seed_brackets"].items():
-                    a[i, j, seeds.index(sd)] = br[k]
-            out[f"{p}_seed_{end}_over_d"] = (dims + ("seed",), a, {
-                "units": "1", "long_name": f"each seed's bracket of its switch, {end} end / d "
-                f"({p}; NaN: censored there, or not run)"})
-        out |= {
-            f"{p}_over_d": v(grid(lambda r, p=p: r[p]["S_c"]), "1", what),
-            f"{p}_lo_over_d": v(grid(lambda r, p=p: r[p]["lo"]), "1",
-                                f"lower end of the {lev} t-calibrated profile-likelihood "
-                                f"interval of {p}"),
-            f"{p}_hi_over_d": v(grid(lambda r, p=p: r[p]["hi"]), "1",
+    for end, k in (("lo", 0), ("hi", 1)):
+        a = np.full(g.shape + (len(seeds),), np.nan)
+        for (i, j), r in g.lines.items():
+            for sd, br in r[p]["seed_brackets"].items():
+                a[i, j, seeds.index(sd)] = br[k]
+        out[f"{p}_seed_{end}_over_d"] = (g.dims + ("seed",), a, {
+            "units": "1", "long_name": f"each seed's bracket of its switch, {end} end / d "
+            f"({p}; NaN: censored there, or not run)"})
+    return out
+
+
+def _reading_vars(g: _Grid, p: str, what: str, level: float) -> dict:
+    lev = f"{100 * level:g} %"
+    return {
+        f"{p}_over_d": g.var(lambda r: r[p]["S_c"], "1", what),
+        f"{p}_lo_over_d": g.var(lambda r: r[p]["lo"], "1", f"lower end of the {lev} "
+                                f"t-calibrated profile-likelihood interval of {p}"),
+        f"{p}_hi_over_d": g.var(lambda r: r[p]["hi"], "1",
                                 f"upper end of the {lev} interval of {p}"),
-            f"{p}_bound": v(grid(lambda r, p=p: r[p]["bound"], object, ""), "",
-                            f"'<' or '>': {p} is only bounded (its value is NaN)"),
-            f"{p}_bound_over_d": v(grid(lambda r, p=p: r[p]["bound_value"]), "1",
+        f"{p}_bound": g.var(lambda r: r[p]["bound"], "",
+                            f"'<' or '>': {p} is only bounded (its value is NaN)", object, ""),
+        f"{p}_bound_over_d": g.var(lambda r: r[p]["bound_value"], "1",
                                    f"the bound on {p} / d (a one-sided "
                                    f"{100 * (1 + level) / 2:g} % bound)"),
-            f"{p}_sigma_over_d": v(grid(lambda r, p=p: r[p]["sigma"]), "1",
+        f"{p}_sigma_over_d": g.var(lambda r: r[p]["sigma"], "1",
                                    "fitted spread (sd) of the seeds' switch points / d"),
-            f"{p}_n_censored": v(grid(lambda r, p=p: r[p]["n_censored"], int, 0), "1",
+        f"{p}_n_censored": g.var(lambda r: r[p]["n_censored"], "1",
                                  "seeds that stand at every or collapse at the smallest "
-                                 "sampled spacing (censored, kept in the likelihood)"),
-            f"{p}_reason": v(grid(lambda r, p=p: r[p]["reason"], object, ""), "",
-                             f"why {p} is NaN or has no interval"),
-        }
-    out |= {
-        "gamma_line": v(grid(lambda r: r["gamma"]["value"]), "1",
-                        "gamma the line is read at: the quantile of H_f/H_i on its plateau "
-                        "(S_i << S_c), the paper's rule; the fixed gamma where it has none"),
-        "gamma_line_lo": v(grid(lambda r: r["gamma"]["lo"]), "1",
-                           f"lower end of the {lev} order-statistic interval of gamma_line"),
-        "gamma_line_hi": v(grid(lambda r: r["gamma"]["hi"]), "1",
-                           f"upper end of the {lev} order-statistic interval of gamma_line"),
-        "gamma_line_source": v(grid(lambda r: r["gamma"]["source"], object, ""), "",
-                               "plateau | fixed"),
-        "gamma_n_plateau": v(grid(lambda r: r["gamma"]["n_plateau"], int, 0), "1",
-                             "columns on the plateau gamma_line is read from"),
-        "gamma_plateau_max_S_over_d": v(grid(lambda r: r["gamma"]["S_plateau_max"]), "1",
-                                        "largest spacing on the plateau / d"),
+                                 "sampled spacing (censored, kept in the likelihood)", int, 0),
+        f"{p}_reason": g.var(lambda r: r[p]["reason"], "",
+                             f"why {p} is NaN or has no interval", object, ""),
     }
+
+
+def _gamma_vars(g: _Grid, level: float) -> dict:
+    lev = f"{100 * level:g} %"
+    return {
+        "gamma_line": g.var(lambda r: r["gamma"]["value"], "1",
+                            "gamma the line is read at: the quantile of H_f/H_i on its "
+                            "plateau (S_i << S_c), the paper's rule; the fixed gamma where it "
+                            "has none"),
+        "gamma_line_lo": g.var(lambda r: r["gamma"]["lo"], "1",
+                               f"lower end of the {lev} order-statistic interval of gamma_line"),
+        "gamma_line_hi": g.var(lambda r: r["gamma"]["hi"], "1",
+                               f"upper end of the {lev} order-statistic interval of gamma_line"),
+        "gamma_line_source": g.var(lambda r: r["gamma"]["source"], "", "plateau | fixed",
+                                   object, ""),
+        "gamma_n_plateau": g.var(lambda r: r["gamma"]["n_plateau"], "1",
+                                 "columns on the plateau gamma_line is read from", int, 0),
+        "gamma_plateau_max_S_over_d": g.var(lambda r: r["gamma"]["S_plateau_max"], "1",
+                                            "largest spacing on the plateau / d"),
+    }
+
+
+def variables(lines: dict, mus, Bs, level: float, keep: float, seeds=()) -> dict:
+    """critical_spacing.nc variables from ``lines`` {(i, j): read_line(...)} over (mu, B);
+    each reading's per-seed brackets over ``seeds`` too (for paired comparisons)."""
+    g = _Grid(lines, (len(mus), len(Bs)))
+    out = {}
+    for p, what in READINGS.items():
+        out |= _seed_brackets(g, p, list(seeds))
+        out |= _reading_vars(g, p, what.replace("`keep`", f"{keep:g}"), level)
+    out |= _gamma_vars(g, level)
     for w in WHY:
-        key = "n_disagree_" + w.replace(" ", "_")
-        out[key] = v(grid(lambda r, w=w: r["disagree"][w], int, 0), "1",
-                     f"columns the height criterion scores collapsed and the escape "
-                     f"criterion standing, or the reverse: '{w}' (criteria.disagreement)")
+        out["n_disagree_" + w.replace(" ", "_")] = g.var(
+            lambda r, w=w: r["disagree"][w], "1", "columns the height criterion scores "
+            f"collapsed and the escape criterion standing, or the reverse: '{w}' "
+            "(criteria.disagreement)", int, 0)
     return out
 
 

@@ -85,6 +85,21 @@ def packing_hash(positions: np.ndarray) -> str:
     return hashlib.sha256(np.ascontiguousarray(positions, dtype="<f8").tobytes()).hexdigest()
 
 
+def _lammps(work: Path, out: Path, ranks: int, threads: int, t_total: float,
+            timeout: float | None, label: str, progress: Callable[[str], None]):
+    """Run LAMMPS on ``work/in.lmp`` (its log to ``out/lammps.log``): (return code, error
+    text, wall s, CPU s, each phase's start time)."""
+    cmd, env = lammps_process.lammps_command(ranks)
+    cmd = cmd + ["-in", "in.lmp", "-log", "none", "-nocite"]
+    env["OMP_NUM_THREADS"] = str(threads)
+    if threads > 1:
+        cmd += ["-sf", "omp", "-pk", "omp", str(threads)]
+    starts: dict[str, float] = {}
+    rc, err, wall, cpu = lammps_process.execute(cmd, env, work, out / "lammps.log", progress,
+                                                t_total, timeout, label, starts)
+    return rc, err, wall, cpu, starts
+
+
 def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "column",
               ranks: int = 1, threads: int = 1, timeout: float | None = None,
               progress: Callable[[str], None] | None = None, keep_files: bool = True,
@@ -129,15 +144,8 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
              f"{len(sc.grains)} grains, {len(sc.loops.positions)} loop beads, "
              f"{len(sc.loops.heights)} loops, ranks {ranks}, threads {threads}; effects: "
              f"{' '.join(effect_names)}")
-    cmd, env = lammps_process.lammps_command(ranks)
-    cmd = cmd + ["-in", "in.lmp", "-log", "none", "-nocite"]
-    env["OMP_NUM_THREADS"] = str(threads)
-    if threads > 1:
-        cmd += ["-sf", "omp", "-pk", "omp", str(threads)]
-    starts: dict[str, float] = {}
-    rc, err, wall, cpu = lammps_process.execute(cmd, env, work, out / "lammps.log", progress,
-                                                t_total, timeout, f"{scene_kind} {label}",
-                                                starts)
+    rc, err, wall, cpu, starts = _lammps(work, out, ranks, threads, t_total, timeout,
+                                         f"{scene_kind} {label}", progress)
     log_text = (out / "lammps.log").read_text()
     steps = out_.log_steps(log_text)
     series = out_.read_series(work / "timeseries.txt")

@@ -211,7 +211,7 @@ def _side_refined(cfg: dict, name: str) -> bool:
 
 
 # refine: keys of the staircase design, with their defaults and allowed ranges
-STAIRCASE = {"pilot_seeds": (3, 1, 1000), "step": (0.25, 0.01, 5.0),
+STAIRCASE = {"pilot_seeds": (3, 1, 1000), "step": (0.125, 0.01, 5.0),
              "max_steps": (8, 1, 20), "floor": (0.25, 0.0, 10.0)}
 
 

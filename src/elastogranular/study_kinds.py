@@ -28,8 +28,16 @@ OPT_IN_REFINED = tuple(n for n, k in KINDS.items() if k.refined == "opt_in")
 # Blocks whose lines can take seeds of their own (more_seeds): the refined, gathered ones.
 MORE_SEEDS = tuple(n for n, k in KINDS.items() if k.more_seeds)
 
-# Studies whose grains are the pile's: their fit joins the measured angle of repose.
-MEASURED_ALPHA = tuple(n for n, k in KINDS.items() if k.measured_alpha)
+# Studies whose fit can join a pile's measured angle of repose -> that pile's kind (the
+# pile pours their grains).
+REPOSE_FROM: dict[str, str] = {n: k.repose_from for n, k in KINDS.items() if k.repose_from}
+
+
+def measured_alpha(cfg: dict, study: str) -> bool:
+    """Does ``study``'s fit join its pile's angle of repose? fit.measured_alpha: true (every
+    study that has a pile) or a list of the studies that do."""
+    on = (cfg.get("fit") or {}).get("measured_alpha", False)
+    return study in REPOSE_FROM and (on is True or (isinstance(on, list) and study in on))
 
 # Figure -> input files (keyword of the figure module's render -> file below results/).
 # column_snapshots and lift_animation take run records instead (Figure.records).
@@ -70,6 +78,7 @@ def workflow_schema(base: dict) -> dict:
     scenes:, the others at the top level."""
     out = copy.deepcopy(base)
     props = out["properties"]
+    props["fit"]["properties"]["measured_alpha"]["items"]["enum"] = list(REPOSE_FROM)
     for name, k in KINDS.items():
         if k.schema is None:
             continue

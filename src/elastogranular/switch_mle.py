@@ -74,6 +74,27 @@ def threshold(n: int, level: float) -> float:
     return float(n * np.log1p(t * t / (n - 1)))
 
 
+def _mle_interval(lo, hi, s_min: float, s_max: float, c: float):
+    """(the MLE of the mean switch point, the fitted spread, the interval's ends: NaN where
+    the likelihood ratio does not reach ``c`` within a span past the sampled spacings)."""
+    span = max(s_max - s_min, 0.5)
+    grid = np.linspace(s_min - span, s_max + span, 49)
+    prof, _ = _profile(lo, hi, grid)
+    k = int(np.argmax(prof))
+    a, b = grid[max(k - 1, 0)], grid[min(k + 1, len(grid) - 1)]
+    res = optimize.minimize_scalar(lambda m: -_profile(lo, hi, m)[0][0], bounds=(a, b),
+                                   method="bounded", options={"xatol": 1e-5})
+    m_hat = float(res.x) if -res.fun >= prof[k] else float(grid[k])
+    l_max, s_hat = (float(x[0]) for x in _profile(lo, hi, m_hat))
+
+    def excess(m):
+        return 2 * (l_max - _profile(lo, hi, m)[0][0]) - c
+
+    L, U = (float(optimize.brentq(excess, edge, m_hat, xtol=1e-5)) if excess(edge) > 0
+            else np.nan for edge in (grid[0], grid[-1]))
+    return m_hat, s_hat, L, U
+
+
 def fit(lo, hi, level: float = 0.9, S_range: tuple[float, float] | None = None) -> dict:
     """Maximum-likelihood S_c of one line from its seeds' brackets (see the module docstring).
 
@@ -102,25 +123,7 @@ def fit(lo, hi, level: float = 0.9, S_range: tuple[float, float] | None = None) 
         side = "<" if np.isfinite(hi[0]) else ">"
         return {**out, "bound": side, "bound_value": float(hi[0] if side == "<" else lo[0]),
                 "reason": "one seed, censored: a bound"}
-    span = max(s_max - s_min, 0.5)
-    grid = np.linspace(s_min - span, s_max + span, 49)
-    prof, _ = _profile(lo, hi, grid)
-    k = int(np.argmax(prof))
-    a, b = grid[max(k - 1, 0)], grid[min(k + 1, len(grid) - 1)]
-    res = optimize.minimize_scalar(lambda m: -_profile(lo, hi, m)[0][0], bounds=(a, b),
-                                   method="bounded", options={"xatol": 1e-5})
-    m_hat = float(res.x) if -res.fun >= prof[k] else float(grid[k])
-    l_max, s_hat = (float(x[0]) for x in _profile(lo, hi, m_hat))
-    c = threshold(n, level)
-
-    def excess(m):
-        return 2 * (l_max - _profile(lo, hi, m)[0][0]) - c
-
-    ends_ci = []
-    for edge in (grid[0], grid[-1]):
-        ends_ci.append(float(optimize.brentq(excess, edge, m_hat, xtol=1e-5))
-                       if excess(edge) > 0 else np.nan)
-    L, U = ends_ci
+    m_hat, s_hat, L, U = _mle_interval(lo, hi, s_min, s_max, threshold(n, level))
     out["sigma"] = s_hat
     inside_lo = np.isfinite(L) and L >= s_min - 1e-9
     inside_hi = np.isfinite(U) and U <= s_max + 1e-9

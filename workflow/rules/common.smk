@@ -78,11 +78,24 @@ try:
     PASSES = eg_study.passes(config, PLAN)
 except eg_params.ParameterError as exc:
     raise WorkflowError(str(exc)) from None
-if config["fit"].get("measured_alpha") and "pile" not in PLAN:
-    raise WorkflowError(
-        "fit.measured_alpha: true compares at the pile's measured angle of repose, "
-        "but scenes.pile is switched off: switch it on, or set fit.measured_alpha: false"
-    )
+for _study in PLAN:
+    _pile = eg_kinds.REPOSE_FROM.get(_study)
+    if eg_kinds.measured_alpha(config, _study) and _pile not in PLAN:
+        raise WorkflowError(
+            f"fit.measured_alpha compares {_study} at its pile's measured angle of repose, "
+            f"but scenes.{_pile} is switched off: switch it on, or leave {_study} out of "
+            "fit.measured_alpha"
+        )
+# A merge runs nothing: the pile a merged study's fit joins is read as it was committed.
+for _study in [s for s in PASSES if eg_kinds.measured_alpha(config, s)]:
+    _pile = eg_kinds.REPOSE_FROM[_study]
+    _repose = result_files(eg_kinds.STUDIES[_pile].outputs)[0]
+    if not Path(_repose).exists():
+        raise WorkflowError(
+            f"merge_shards: {_study}'s fit joins {_repose}, which is not there: run its "
+            f"pile first (snakemake --cores 2 {_pile} --configfile <this config>)"
+        )
+    PLAN.pop(_pile, None)
 RUNS = eg_study.runs_table(PLAN)  # run folder (below RESULTS) -> run
 STUDIES = list(PLAN)
 FIGURES = eg_study.study_figures(config, PLAN)
@@ -231,13 +244,9 @@ def study_target(name):
 
 
 def repose_input(study):
-    """The pile study's repose.nc for a fit that compares at the measured alpha, or none."""
-    if (
-        config["fit"].get("measured_alpha")
-        and study in eg_kinds.MEASURED_ALPHA
-        and "pile" in PLAN
-    ):
-        return result_files(eg_kinds.STUDIES["pile"].outputs)[0]
+    """The repose.nc of a study's pile for a fit that compares at the measured alpha, or none."""
+    if eg_kinds.measured_alpha(config, study):
+        return result_files(eg_kinds.STUDIES[eg_kinds.REPOSE_FROM[study]].outputs)[0]
     return []
 
 

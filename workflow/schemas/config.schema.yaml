@@ -443,10 +443,17 @@ properties:
         description: 'escape criterion: a column stands while this fraction of its grains stays on its
           footprint [1]'
       measured_alpha:
-        type: boolean
+        type:
+        - boolean
+        - array
+        items:
+          type: string
         default: false
-        description: join the pile study's measured angle of repose (repose.nc) into critical_spacing.nc
-          and compare the theory at it (runs the pile scene first)
+        description: 'join each study''s pile''s measured angle of repose (its repose.nc) into its
+          critical_spacing.nc and compare the theory at it (runs the pile first): true for every
+          study with a pile (main and rigid_rings: scenes.pile; beta_he_sweep: scenes.beta_he_pile),
+          or a list of the studies that do (the kinds with a repose_from)'
+
   refine:
     description: 'adaptive refinement of S_i per (mu, B, seed): the grid''s S_i are the start spacings;
       each round bisects every seed''s bracket (largest standing spacing below its first collapsed one,
@@ -491,8 +498,10 @@ properties:
           type: number
           minimum: 0.01
           maximum: 5
-          default: 0.25
-          description: 'staircase: the step and final bracket width of the other seeds [d]'
+          default: 0.125
+          description: 'staircase: the step and final bracket width of the other seeds [d]; at
+            0.25 d the interval covers less than 87 % on a line whose switches spread by 0.11 d
+            (docs/s_c_reading.md, the staircase in two stages)'
         max_steps:
           type: integer
           minimum: 1

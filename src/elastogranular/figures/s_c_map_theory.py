@@ -1,7 +1,9 @@
 """Simulated S_c/d against the theory's over (B, rho_g): the main study and the beta_he
 sweep, coloured by 1/beta_he, filled where the friction branch controls, open where bending
 does. The paper's Fig. 4f plots experiments in this form; this figure plots simulations:
-the transition estimate with its interval, bounds as arrows."""
+the transition estimate with its interval, bounds as arrows. The theory is taken at a
+line's measured angle of repose where its dataset has one (the paper's x axis), else at
+arctan mu."""
 
 from __future__ import annotations
 
@@ -21,9 +23,14 @@ def render(out, style, critical, sweep):
     cmap = st.colormap(s)
     top = 0.0
     labelled = set()
+    measured = False
     for c in data:
         e_all = st.estimate(c, "transition")
         x_all = c["theory_S_c_over_d"].values
+        if "theory_S_c_at_alpha_measured_over_d" in c:
+            xm = c["theory_S_c_at_alpha_measured_over_d"].values
+            measured |= bool(np.isfinite(xm).any())
+            x_all = np.where(np.isfinite(xm), xm, x_all)
         br_all = c["theory_branch"].values.astype(str)
         beta = np.broadcast_to(c["beta_he"].values, x_all.shape)
         for idx in np.ndindex(x_all.shape):
@@ -40,7 +47,9 @@ def render(out, style, critical, sweep):
     ax.plot([0, top], [0, top], "k--", lw=0.8, label="$y=x$")
     ax.set_xlim(0, top)
     ax.set_ylim(0, top)
-    ax.set_xlabel(r"theory $S_c/d=\max(3\sin\alpha, (2\sin\alpha+1)/(1+2\beta_{he}))$")
+    ax.set_xlabel(r"theory $S_c/d=\max(3\sin\alpha, (2\sin\alpha+1)/(1+2\beta_{he}))$"
+                  + ("\n" + r"at the measured $\alpha$ where measured, else $\arctan\mu$"
+                     if measured else ""))
     ax.set_ylabel("simulated $S_c/d$ (transition)")
     sm = st.plt.cm.ScalarMappable(norm=norm, cmap=cmap)
     fig.colorbar(sm, ax=ax, label=r"$1/\beta_{he}$")

@@ -44,7 +44,7 @@ class Kind:
     titles: dict[str, str] = field(default_factory=dict)  # output file -> netCDF title
     refined: str = ""  # "" | "always" (by the config's refine:) | "opt_in" (its refine: true)
     more_seeds: bool = False  # its lines can take seeds of their own (more_seeds)
-    measured_alpha: bool = False  # its fit joins the pile's angle of repose
+    repose_from: str = ""  # the pile kind whose angle of repose its fit can join (its grains)
     on_grid_lines: bool = False  # its mu and B must be the main study's (normalised by S_c)
     fit_in_provenance: bool = False  # its dataset reads fit: (gamma), so it travels along
     plan: Callable | None = None  # (cfg, name, block) -> runs, else the side-study plan

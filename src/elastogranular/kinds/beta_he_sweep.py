@@ -45,5 +45,5 @@ KIND = Kind(
              "s_c_map_table.md"),
     figures={"s_c_map": Figure(_MAP, CAPTION_S_C_MAP),
              "s_c_map_theory": Figure(_MAP, CAPTION_S_C_MAP_THEORY)},
-    schema=SCHEMA, refined="always", more_seeds=True,
+    schema=SCHEMA, refined="always", more_seeds=True, repose_from="beta_he_pile",
 )

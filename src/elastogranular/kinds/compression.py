@@ -21,10 +21,41 @@ COMPRESSION_VARS = (
 )
 
 
+def _peaks(recs: list, ok: np.ndarray, data: dict) -> np.ndarray:
+    """Each run's peak (into ``data``) and failure mode from its record's curve (analysis,
+    not simulation: a change to their criteria re-collects, it reruns nothing)."""
+    from ..measure import FAILURE_MODES, failure_mode, peak_state
+
+    mode = np.full(len(recs), -1)
+    for i, ds in enumerate(recs):
+        if not (ok[i] and "plate_stress" in ds):
+            continue
+        e, sig = ds["plate_strain"].values, ds["plate_stress"].values
+        k, held = peak_state(e, sig)
+        data["peak_stress"][1][i], data["strain_at_peak"][1][i] = sig[k], e[k]
+        data["peak_is_bound"][1][i] = int(held)
+        mode[i] = FAILURE_MODES.index(failure_mode(
+            held, float(ds["max_loop_slip_over_d"]), int(ds["grains_escaped"]),
+            float(ds["plate_n_footprint"].values[0])))
+    return mode
+
+
+def _curves(recs: list, ok: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Every run's stress-strain curve, run x sample, NaN past its end."""
+    ns = max((ds.sizes.get("plate_time", 0) for ds in recs), default=0)
+    stress, strain = np.full((len(recs), ns), np.nan), np.full((len(recs), ns), np.nan)
+    for i, ds in enumerate(recs):
+        if ok[i] and "plate_stress" in ds:
+            m = ds.sizes["plate_time"]
+            stress[i, :m] = ds["plate_stress"].values
+            strain[i, :m] = ds["plate_strain"].values
+    return stress, strain
+
+
 def compression(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
     """Per run: the standing column, its peak (or bound), failure mode, loop tensions, and
     its stress-strain curve (run x sample, NaN past its end). Rigid rings have B = inf."""
-    from .measure import FAILURE_MODES, failure_mode, peak_state
+    from ..measure import FAILURE_MODES
 
     recs = [record.read(p) for p in paths]
     rows = record_rows(recs)
@@ -40,26 +71,8 @@ def compression(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
             if ok[i] and k in ds:
                 v[i] = float(ds[k])
         data[k] = ("run", v, {"units": units, "long_name": long.removeprefix("compression: ")})
-    # the peak and the failure mode from each record's curve (analysis, not simulation:
-    # a change to their criteria re-collects, it reruns nothing)
-    mode = np.full(n, -1)
-    for i, ds in enumerate(recs):
-        if not (ok[i] and "plate_stress" in ds):
-            continue
-        e, sig = ds["plate_strain"].values, ds["plate_stress"].values
-        k, held = peak_state(e, sig)
-        data["peak_stress"][1][i], data["strain_at_peak"][1][i] = sig[k], e[k]
-        data["peak_is_bound"][1][i] = int(held)
-        mode[i] = FAILURE_MODES.index(failure_mode(
-            held, float(ds["max_loop_slip_over_d"]), int(ds["grains_escaped"]),
-            float(ds["plate_n_footprint"].values[0])))
-    ns = max((ds.sizes.get("plate_time", 0) for ds in recs), default=0)
-    stress, strain = np.full((n, ns), np.nan), np.full((n, ns), np.nan)
-    for i, ds in enumerate(recs):
-        if ok[i] and "plate_stress" in ds:
-            m = ds.sizes["plate_time"]
-            stress[i, :m] = ds["plate_stress"].values
-            strain[i, :m] = ds["plate_strain"].values
+    mode = _peaks(recs, ok, data)
+    stress, strain = _curves(recs, ok)
     out = xr.Dataset(
         {"mu": ("run", [r["mu"] for r in rows], {"units": "1", "long_name": "mu_s"}),
          "B": ("run", np.where(rigid, np.inf, [r["B"] for r in rows]),

@@ -79,7 +79,7 @@ def loop_bending(paths: list[str | Path], cfg: dict | None = None,
 def _bending_per_run(recs: list, rows: list[dict]) -> tuple:
     """Per run: y~ (mean over the loops off the floor), its maximum, y_local, the median
     mode and wavelength, H_f/H_i, and the most bent loop's profile (run x bead, NaN-padded)."""
-    from . import measure
+    from .. import measure
 
     n = len(rows)
     yt, ym, yl, mode, lam, ratio = (np.full(n, np.nan) for _ in range(6))
@@ -115,7 +115,7 @@ def _bending_per_run(recs: list, rows: list[dict]) -> tuple:
 def _with_slopes(out: xr.Dataset, varied: np.ndarray, standing: np.ndarray) -> xr.Dataset:
     """The log-log slope of y~ (its mean, maximum and local part) against each varied
     variable, over the standing base runs and the runs varying it."""
-    from . import measure
+    from .. import measure
 
     base = (varied == "base") & standing
     slopes, sig, slopes_m, sig_m, slopes_l, sig_l = [], [], [], [], [], []

@@ -54,5 +54,5 @@ KIND = Kind(
     titles={"heights.nc": "elastogranular column heights per (mu, B, S_i, seed)",
             "critical_spacing.nc": "elastogranular critical loop spacing S_c per (mu, B), "
                                    "read every way, with the reduced-order theory"},
-    refined="always", more_seeds=True, measured_alpha=True,
+    refined="always", more_seeds=True, repose_from="pile",
 )

@@ -27,5 +27,5 @@ KIND = Kind(
     figures={"rigid_vs_strings": Figure({"critical": "critical_spacing.nc",
                                          "rigid": "rigid_rings/critical_spacing.nc"},
                                         CAPTION_RIGID_VS_STRINGS)},
-    schema=SCHEMA, refined="opt_in", more_seeds=True, measured_alpha=True,
+    schema=SCHEMA, refined="opt_in", more_seeds=True, repose_from="pile",
 )

@@ -1,0 +1,132 @@
+"""The docs' generated blocks: each (page, mark) of docs/ and the function that writes it
+from committed files. ``elastogranular docs`` rewrites them all; a test checks that the
+committed pages hold what the files give, so a quoted number cannot drift from its file.
+The functions that write them are pure (findings.py, findings_side.py); this module reads
+the files.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable
+from pathlib import Path
+
+import xarray as xr
+
+from . import markers, reading_report, shards
+from .findings import (
+    b_pairs_table,
+    cost_table,
+    density_table,
+    line_findings,
+    loop_bending_table,
+    rest_check_table,
+    ring_line,
+    shard_table,
+)
+from .findings_side import (
+    accuracy_brackets,
+    compression_summary,
+    effects_cost_table,
+    light_grains_table,
+    rate_check_table,
+    repose_table,
+    shared_pour_table,
+    study_cost_line,
+)
+
+
+def _nc(root: Path, name: str) -> xr.Dataset:
+    return xr.load_dataset(root / name)
+
+
+def _file(root: Path, name: str) -> Callable[[], str]:
+    return lambda: (root / name).read_text()
+
+
+def _critical(root: Path, name: str) -> Callable[[], str]:
+    return lambda: line_findings(xr.load_dataset(root / name))
+
+
+def _shards(root: Path) -> str:
+    rows = shards.read((root / "config/paper_shards.tsv").read_text())
+    heights = {}
+    for r in rows:
+        f = root / shards.heights_file(f"results/paper/passes/{r['shard']}", r["study"])
+        if f.exists():
+            heights[r["shard"]] = xr.load_dataset(f)
+    return shard_table(rows, heights)
+
+
+def blocks(root: str | Path) -> dict[tuple[str, str], Callable[[], str]]:
+    """(page below docs/, mark) -> what writes its block, from the files below ``root``."""
+    root = Path(root)
+    return {
+        ("method.md", "effects-cost-table"): lambda: effects_cost_table(
+            json.loads((root / "results/benchmarks/effects_cost.json").read_text())),
+        ("method.md", "repose-table"): lambda: repose_table(_nc(root, "results/repose.nc")),
+        ("method.md", "default-loop-bending-table"): lambda: loop_bending_table(
+            _nc(root, "results/loop_bending.nc")),
+        ("critical_spacing.md", "critical-spacing-table"):
+            _file(root, "results/critical_spacing_table.md"),
+        ("critical_spacing.md", "critical-spacing-lines"):
+            _critical(root, "results/critical_spacing.nc"),
+        ("critical_spacing.md", "default-cost-line"): lambda: study_cost_line(
+            _nc(root, "results/heights.nc")),
+        ("critical_spacing.md", "shared-pour-table"): lambda: shared_pour_table(
+            json.loads((root / "results/benchmarks/shared_pour.json").read_text())[0]),
+        ("paper_study.md", "paper-study-table"):
+            _file(root, "results/paper/critical_spacing_table.md"),
+        ("paper_study.md", "paper-study-lines"):
+            _critical(root, "results/paper/critical_spacing.nc"),
+        ("paper_study.md", "paper-shards-table"): lambda: _shards(root),
+        ("paper_study.md", "s-c-map-table"): _file(root, "results/paper/s_c_map_table.md"),
+        ("paper_study.md", "sweep-repose-table"): lambda: repose_table(
+            _nc(root, "results/paper/beta_he_sweep/repose.nc")),
+        ("paper_study.md", "s-c-map-lines"):
+            _critical(root, "results/paper/beta_he_sweep/critical_spacing.nc"),
+        ("paper_study.md", "paper-cost-table"): lambda: cost_table(
+            json.loads((root / "results/benchmarks/paper_cost.json").read_text())),
+        ("paper_study.md", "rest-check-table"): lambda: rest_check_table(
+            {name: _nc(root, f"results/paper/{name}/heights.nc")
+             for name in ("settle_check", "instant_removal")},
+            _nc(root, "results/paper/loose_rest/heights.nc")),
+        ("paper_study.md", "b-pairs-table"): lambda: b_pairs_table(
+            _nc(root, "results/paper/beta_he_sweep/critical_spacing.nc")),
+        ("paper_study.md", "density-table"): lambda: density_table(
+            _nc(root, "results/paper/critical_spacing.nc"),
+            _nc(root, "results/paper/beta_he_sweep/critical_spacing.nc")),
+        ("paper_study.md", "loop-bending-table"): lambda: loop_bending_table(
+            _nc(root, "results/paper/loop_bending.nc")),
+        ("paper_study.md", "ring-line"): lambda: ring_line(
+            _nc(root, "results/paper/ring_compression.nc")),
+        ("compression.md", "compression-table"): _file(root, "results/compression_table.md"),
+        ("compression.md", "compression-summary"): lambda: compression_summary(
+            _nc(root, "results/compression.nc")),
+        ("compression.md", "compression-rate-table"): lambda: rate_check_table(
+            _nc(root, "results/compression_rate_check/compression.nc"),
+            _nc(root, "results/compression.nc")),
+        ("numerics_and_cost.md", "light-grains-table"): lambda: light_grains_table(
+            json.loads((root / "results/benchmarks/light_grains.json").read_text())),
+        ("numerics_and_cost.md", "accuracy-brackets"): lambda: accuracy_brackets(
+            _nc(root, "results/accuracy_cost.nc")),
+        ("numerics_and_cost.md", "accuracy-cost-table"):
+            _file(root, "results/accuracy_cost_table.md"),
+    }
+
+
+# Pages generated whole: page -> what writes it from the files below the root.
+WHOLE_PAGES: dict[str, Callable[[Path], str]] = {"s_c_reading.md": reading_report.from_files}
+
+
+def render(root: str | Path) -> dict[str, str]:
+    """Every docs page with its generated blocks rewritten, and the pages generated whole:
+    page -> its new text."""
+    root = Path(root)
+    pages: dict[str, str] = {}
+    for (page, mark), write in blocks(root).items():
+        text = pages.get(page) or (root / "docs" / page).read_text()
+        pages[page] = markers.splice(text, write(), mark)
+    for page, write in WHOLE_PAGES.items():
+        pages[page] = write(root)
+    return pages

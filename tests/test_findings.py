@@ -1,0 +1,71 @@
+"""The docs' findings blocks, on small datasets whose answer is known."""
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from elastogranular import findings, findings_side
+
+
+def _repose(angles):
+    mus = np.array([0.1, 0.3])
+    a = np.array(angles, float)
+    return xr.Dataset({"repose_angle": (("mu", "seed"), a),
+                       "status": (("mu", "seed"), np.where(np.isfinite(a), "ok", "ok")),
+                       "arctan_mu": ("mu", np.degrees(np.arctan(mus)))},
+                      coords={"mu": mus, "seed": [1, 2, 3]})
+
+
+def test_the_repose_table_gives_the_t_interval_over_piles():
+    ds = _repose([[np.nan, np.nan, np.nan], [29.0, 30.0, 31.0]])
+    rows = findings_side.repose_table(ds).splitlines()
+    assert "no flank to fit" in rows[2]
+    # mean 30, sd 1, n 3: t(0.95, 2) = 2.920, half-width 2.920 / sqrt(3) = 1.686
+    assert "30.0 [28.3, 31.7]" in rows[3] and "16.7" in rows[3]
+
+
+def test_seed_brackets_say_where_a_seed_is_censored():
+    c = xr.Dataset({"S_c_escape_seed_lo_over_d": ("seed", [1.5, np.nan, 2.0, np.nan]),
+                    "S_c_escape_seed_hi_over_d": ("seed", [1.75, 0.5, np.nan, np.nan])},
+                   coords={"seed": [1, 2, 3, 4]})
+    assert findings._brackets(c, "S_c_escape") == "1.5–1.75, < 0.5, > 2"
+
+
+def test_the_shard_table_sums_what_each_shards_files_record():
+    h = xr.Dataset({"cpu_seconds": (("mu", "S_i"), [[100.0, np.nan], [50.0, 30.0]]),
+                    "pour_cpu_seconds": (("mu", "S_i"), [[10.0, 10.0], [20.0, 20.0]])})
+    rows = [{"shard": "a", "study": "main", "mu": [0.3], "B": [], "seeds": [1, 2, 3],
+             "more_seeds": [], "status": "merged", "planned_cpu_s": 7200.0},
+            {"shard": "b", "study": "main", "mu": [0.5], "B": [], "seeds": [], "more_seeds": [],
+             "status": "planned", "planned_cpu_s": None}]
+    text = findings.shard_table(rows, {"a": h})
+    # 3 columns, 180 CPU-s of columns and 30 of pours (each pour once): 210 s
+    assert "| `a` | main | μ 0.3 | 1–3 | merged | 3 | 0.06 | 2.00 |" in text
+    assert "| `b` | main | μ 0.5 | the block's | planned | – | – | – |" in text
+    assert text.rstrip().endswith("| all | | | | | 3 | 0.06 | |")
+
+
+def _compression(speed, peaks):
+    n = len(peaks)
+    return xr.Dataset({"mu": ("run", [0.3] * n), "S_i": ("run", [0.8, 1.5][:n]),
+                       "seed": ("run", [1] * n), "rigid": ("run", [0] * n),
+                       "plate_speed": ("run", [speed] * n), "H_f_over_H_i": ("run", [0.97] * n),
+                       "peak_is_bound": ("run", [1, 0][:n]),
+                       "peak_stress": ("run", peaks), "strain_at_peak": ("run", [0.15] * n),
+                       "grains_escaped": ("run", [20, 33][:n])},
+                      coords={"run": [f"r{k}" for k in range(n)]})
+
+
+def test_the_rate_check_sets_each_column_beside_its_twin():
+    text = findings_side.rate_check_table(_compression(0.005, [1.33e5]),
+                                          _compression(0.01, [1.49e5, 3.6e3]))
+    rows = [r for r in text.splitlines() if r.startswith("| 0.3")]
+    assert rows == ["| 0.3 | 0.8 | 1 | 0.005 | 0.970 | ≥ 133 | 0.150 | 20 |",
+                    "| 0.3 | 0.8 | 1 | 0.01 | 0.970 | ≥ 149 | 0.150 | 20 |"]
+
+
+@pytest.mark.parametrize("lo, hi, kind, cell", [
+    (1.5, 1.75, "bracket", "1.5–1.75"), (np.nan, 0.5, "all_fall", "< 0.5"),
+    (4.0, np.nan, "all_stand", "> 4"), (np.nan, np.nan, "not run", "–")])
+def test_an_accuracy_bracket_reads_as_its_kind(lo, hi, kind, cell):
+    assert findings_side._bracket(lo, hi, kind) == cell
