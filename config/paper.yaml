@@ -208,7 +208,9 @@ scenes:                    # the paper's other scenes in the same regime
                            # repose (fit.measured_alpha below); mu 0.05 is left out (at
                            # mu 0.1 the default study's heaps already have no flank to fit)
     mu: [0.15, 0.25, 0.35, 0.45, 0.55]   # [1] the sweep's
-    seeds: [1, 2]          # [1] the pilot (python benchmarks/pile_seeds.py: for +-1 deg)
+    seeds: [1, 2]          # [1] the pilot: pooled seed-to-seed sd 1.50 deg, so +-1 deg
+                           # takes 9 piles a line (python benchmarks/pile_seeds.py --repose
+                           # results/paper/beta_he_sweep/repose.nc), 35 more (not run yet)
     more_seeds: []
     scene:
       rho_g: 2500.0        # [kg/m3] the sweep's glass, every other value the authors'

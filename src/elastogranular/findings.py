@@ -119,11 +119,10 @@ def cost_table(rows: list[dict]) -> str:
                    f"{r['cpu_s_mean']:.0f} ({r['cpu_s_min']:.0f}–{r['cpu_s_max']:.0f}) | "
                    f"{r['dt']:.3g} | {r['dt_with_paper_k_r']:.3g} | {r['E_g_scale']:.3g} | "
                    f"{r['n_start_runs']} | {r['est_core_hours']:.1f} |")
-    pours = [r for r in rows if "pours_rho_g" in r]
-    for r in pours:
-        cells = ", ".join(f"{k.removeprefix('pour_').removeprefix('pours_')} {v:.3g}"
-                          for k, v in r.items() if k != "pours_rho_g")
-        out.append(f"| pours | {r['pours_rho_g']:g} | | {cells} | | | | | | |")
+    for r in (r for r in rows if "pours_rho_g" in r):
+        out.append(f"| pours | {r['pours_rho_g']:g} | | {r['n_measured']} of "
+                   f"{r['n_pours']} pours | {r['cpu_s_mean']:.0f} ({r['cpu_s_min']:.0f}–"
+                   f"{r['cpu_s_max']:.0f}) | | | | {r['n_pours']} pours | |")
     return "\n".join(out) + "\n"
 
 

@@ -89,7 +89,7 @@ for _study in PLAN:
 # A merge runs nothing: the pile a merged study's fit joins is read as it was committed.
 for _study in [s for s in PASSES if eg_kinds.measured_alpha(config, s)]:
     _pile = eg_kinds.REPOSE_FROM[_study]
-    _repose = result_files(eg_kinds.STUDIES[_pile].outputs)[0]
+    _repose = f"{RESULTS}/{eg_kinds.STUDIES[_pile].outputs[0]}"
     if not Path(_repose).exists():
         raise WorkflowError(
             f"merge_shards: {_study}'s fit joins {_repose}, which is not there: run its "
