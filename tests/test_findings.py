@@ -69,3 +69,13 @@ def test_the_rate_check_sets_each_column_beside_its_twin():
     (4.0, np.nan, "all_stand", "> 4"), (np.nan, np.nan, "not run", "–")])
 def test_an_accuracy_bracket_reads_as_its_kind(lo, hi, kind, cell):
     assert findings_side._bracket(lo, hi, kind) == cell
+
+
+def test_the_gap_to_the_theory_at_the_measured_alpha_is_conservative():
+    c = xr.Dataset({"S_c_escape_over_d": 1.5, "S_c_escape_lo_over_d": 1.4,
+                    "S_c_escape_hi_over_d": 1.6, "theory_S_c_at_alpha_measured_lo_over_d": 1.7,
+                    "theory_S_c_at_alpha_measured_hi_over_d": 2.1})
+    # S_c - theory: 1.5 - 1.9; ends 1.4 - 2.1 and 1.6 - 1.7
+    assert findings._gap(c, 1.9) == "; S_c by escape minus it: -0.40 [-0.70, -0.10] d"
+    c["S_c_escape_lo_over_d"] = np.nan  # no interval: no gap quoted
+    assert findings._gap(c, 1.9) == ""

@@ -33,8 +33,23 @@ def _theory(c) -> str:
         tm = float(c["theory_S_c_at_alpha_measured_over_d"])
         if np.isfinite(tm):
             out += (f", {tm:.2f} d at the measured α = {float(c['alpha_measured']):.1f}° "
-                    f"({int(c['alpha_measured_n_piles'])} piles)")
+                    f"({int(c['alpha_measured_n_piles'])} piles){_gap(c, tm)}")
     return out
+
+
+def _upper_first(text: str) -> str:
+    return text[:1].upper() + text[1:]
+
+
+def _gap(c, tm: float) -> str:
+    """S_c by escape minus the theory at the measured alpha, its interval conservative: the
+    ends of S_c's interval against the theory at the ends of alpha's."""
+    s, lo, hi = (float(c[f"S_c_escape{k}_over_d"]) for k in ("", "_lo", "_hi"))
+    t_lo = float(c["theory_S_c_at_alpha_measured_lo_over_d"])
+    t_hi = float(c["theory_S_c_at_alpha_measured_hi_over_d"])
+    if not (np.isfinite(s) and np.isfinite(lo) and np.isfinite(t_lo) and np.isfinite(t_hi)):
+        return ""
+    return f"; S_c by escape minus it: {s - tm:+.2f} [{lo - t_hi:+.2f}, {hi - t_lo:+.2f}] d"
 
 
 def line_findings(crit: xr.Dataset) -> str:
@@ -55,7 +70,7 @@ def line_findings(crit: xr.Dataset) -> str:
                 f"{_cell(c, 'S_c_mle')} d; at the fixed γ: "
                 f"{_cell(c, 'S_c_mle_fixed_gamma')} d. Earlier estimates: the transition "
                 f"{_old(c)} d (percentile bootstrap), Appendix A "
-                f"{_appendix(c)} d. {_theory(c).capitalize()}.")
+                f"{_appendix(c)} d. {_upper_first(_theory(c))}.")
     return "\n".join(rows) + "\n"
 
 
