@@ -80,6 +80,27 @@ def numbers(desc: str, lo: float = 0.0, hi: float = 100.0, exclusive: bool = Fal
     return out
 
 
+def number(desc: str | None, lo: float = 0.0, hi: float | None = 100.0,
+           exclusive: bool = False) -> dict:
+    """One number in [lo, hi] (lo exclusive with ``exclusive``; no upper end with hi None)."""
+    out = {"type": "number", ("exclusiveMinimum" if exclusive else "minimum"): lo}
+    if hi is not None:
+        out["maximum"] = hi
+    if desc is not None:
+        out["description"] = desc
+    return out
+
+
+def integer(desc: str | None, lo: int = 0, hi: int = 10) -> dict:
+    out = {"type": "integer", "minimum": lo, "maximum": hi}
+    if desc is not None:
+        out["description"] = desc
+    return out
+
+
+PRESET = {"type": "string", "enum": list(PRESET_NAMES)}
+
+
 def mu_list(desc: str = "sliding friction coefficients [1]") -> dict:
     return numbers(desc, 0, 2)
 
@@ -105,9 +126,8 @@ def overrides(what: str = "scene", numerics_note: str = "") -> dict:
         "numerics": {"type": "object", "default": {},
                      "description": f"numerics overrides for this {what} only (keys of "
                      f"numerics:){numerics_note}"},
-        "preset": {"type": "string", "enum": list(PRESET_NAMES),
-                   "description": "numerics preset for this study only (default: the "
-                   "top-level preset)"},
+        "preset": {**PRESET, "description": "numerics preset for this study only (default: "
+                   "the top-level preset)"},
     }
 
 

@@ -1,9 +1,7 @@
 """What S_c's accuracy costs: paired variants of the numerics and the protocol on the same
 pours, refined like the main study (accuracy.py plans, scores and tabulates them)."""
 
-import yaml
-
-from . import Figure, Kind
+from . import PRESET, Figure, Kind, block_schema, integer, number
 
 
 def plan(cfg: dict, name: str, block: dict) -> list[dict]:
@@ -25,185 +23,64 @@ numerics and protocol; seeds do not shrink it); dotted: the sampling error
 Variants whose bias is only bounded, or not yet measured, are left out.
 """
 
-SCHEMA = yaml.safe_load("""\
-type: object
-additionalProperties: false
-required:
-- lines
-- seeds
-- refine
-- base
-- reference
-- protocol_reference
-description: 'what S_c''s accuracy costs: every variant''s S_c on (mu, B) lines, paired on shared
-  pours, against a numerics and a protocol reference'
-properties:
-  lines:
-    type: array
-    minItems: 1
-    description: the (mu, B) lines and the base's start grid S_i [d]
-    items:
-      type: object
-      additionalProperties: false
-      required:
-      - mu
-      - B
-      - S_i
-      properties:
-        mu:
-          type: number
-          minimum: 0
-          maximum: 2
-          description: sliding friction [1]
-        B:
-          type: number
-          minimum: 0
-          maximum: 100
-          description: bending coefficient [J]
-        S_i:
-          type: array
-          minItems: 2
-          items:
-            type: number
-            exclusiveMinimum: 0
-            maximum: 100
-          description: start grid [d]
-  seeds:
-    type: array
-    minItems: 1
-    items: &id001
-      type: integer
-      minimum: 0
-    description: packing seeds of every variant [1]
-  refine:
-    type: object
-    additionalProperties: false
-    required:
-    - tolerance
-    - max_rounds
-    properties:
-      tolerance:
-        type: number
-        minimum: 0.01
-        maximum: 10
-        description: bracket width at which a chain ends [d]
-      max_rounds:
-        type: integer
-        minimum: 0
-        maximum: 10
-        description: rounds per chain after its first runs
-      max_rounds_started:
-        type: integer
-        minimum: 0
-        maximum: 10
-        description: rounds of a chain started from another variant's bracket
-  min_S_i:
-    type: number
-    exclusiveMinimum: 0
-    description: a chain stepping down stops at this spacing [d]
-  base:
-    type: string
-    enum:
-    - reference
-    - standard
-    - fast
-    description: the preset under test
-  reference:
-    type: object
-    additionalProperties: false
-    required:
-    - preset
-    properties:
-      preset:
-        type: string
-        enum:
-        - reference
-        - standard
-        - fast
-      numerics:
-        type: object
-        description: numerics keys moved (keys of numerics:)
-      seeds: &id002
-        type: array
-        minItems: 1
-        items: *id001
-      name:
-        type: string
-        pattern: ^[A-Za-z0-9_.+-]+$
-        description: 'its variant id (default: preset+moved keys)'
-      lines:
-        type: array
-        minItems: 1
-        items:
-          type: integer
-          minimum: 0
-        description: 'the lines it runs on (indices into lines; default: all)'
-    description: the numerics reference (part a)
-  protocol_reference:
-    type: object
-    description: 'the base with these protocol keys moved: the protocol reference (part b); optional
-      lines (indices into lines) and seeds restrict where it runs'
-  presets:
-    type: array
-    items:
-      type: string
-      enum:
-      - reference
-      - standard
-      - fast
-    description: other presets (part a)
-  knobs:
-    type:
-    - object
-    - 'null'
-    description: numerics key -> values; each value is one variant ([] = none; configs merge key
-      by key)
-    additionalProperties:
-      type: array
-      minItems: 0
-      items:
-        type:
-        - number
-        - boolean
-  full_reference:
-    type:
-    - object
-    - 'null'
-    additionalProperties: false
-    required:
-    - preset
-    - mu
-    - B
-    - seeds
-    description: paper numerics and protocol at the numerics reference's brackets (null = none)
-    properties:
-      preset:
-        type: string
-        enum:
-        - reference
-        - standard
-        - fast
-      mu:
-        type: number
-        minimum: 0
-        maximum: 2
-      B:
-        type: number
-        minimum: 0
-        maximum: 100
-      seeds: *id002
-      max_rounds:
-        type: integer
-        minimum: 0
-        maximum: 10
-  scene:
-    type: object
-    description: physical overrides for this study only [SI]
-  timeout_s:
-    type: number
-    exclusiveMinimum: 0
-    description: wall-time limit per run [s]
-""")
+_SEEDS = {"type": "array", "minItems": 1, "items": {"type": "integer", "minimum": 0}}
+_INDICES = {"type": "array", "minItems": 1, "items": {"type": "integer", "minimum": 0}}
+
+SCHEMA = block_schema(
+    "what S_c's accuracy costs: every variant's S_c on (mu, B) lines, paired on shared "
+    "pours, against a numerics and a protocol reference",
+    ["lines", "seeds", "refine", "base", "reference", "protocol_reference"],
+    {"lines": {"type": "array", "minItems": 1,
+               "description": "the (mu, B) lines and the base's start grid S_i [d]",
+               "items": {"type": "object", "additionalProperties": False,
+                         "required": ["mu", "B", "S_i"],
+                         "properties": {"mu": number("sliding friction [1]", 0, 2),
+                                        "B": number("bending coefficient [J]"),
+                                        "S_i": {"type": "array", "minItems": 2,
+                                                "items": number(None, exclusive=True),
+                                                "description": "start grid [d]"}}}},
+     "seeds": {**_SEEDS, "description": "packing seeds of every variant [1]"},
+     "refine": {"type": "object", "additionalProperties": False,
+                "required": ["tolerance", "max_rounds"],
+                "properties": {
+                    "tolerance": number("bracket width at which a chain ends [d]", 0.01, 10),
+                    "max_rounds": integer("rounds per chain after its first runs"),
+                    "max_rounds_started": integer("rounds of a chain started from another "
+                                                  "variant's bracket")}},
+     "min_S_i": number("a chain stepping down stops at this spacing [d]", hi=None,
+                       exclusive=True),
+     "base": {**PRESET, "description": "the preset under test"},
+     "reference": {
+         "type": "object", "additionalProperties": False, "required": ["preset"],
+         "properties": {
+             "preset": PRESET,
+             "numerics": {"type": "object",
+                          "description": "numerics keys moved (keys of numerics:)"},
+             "seeds": _SEEDS,
+             "name": {"type": "string", "pattern": "^[A-Za-z0-9_.+-]+$",
+                      "description": "its variant id (default: preset+moved keys)"},
+             "lines": {**_INDICES, "description": "the lines it runs on (indices into lines; "
+                       "default: all)"}},
+         "description": "the numerics reference (part a)"},
+     "protocol_reference": {"type": "object", "description": "the base with these protocol "
+                            "keys moved: the protocol reference (part b); optional lines "
+                            "(indices into lines) and seeds restrict where it runs"},
+     "presets": {"type": "array", "items": PRESET, "description": "other presets (part a)"},
+     "knobs": {"type": ["object", "null"],
+               "description": "numerics key -> values; each value is one variant ([] = none; "
+               "configs merge key by key)",
+               "additionalProperties": {"type": "array", "minItems": 0,
+                                        "items": {"type": ["number", "boolean"]}}},
+     "full_reference": {
+         "type": ["object", "null"], "additionalProperties": False,
+         "required": ["preset", "mu", "B", "seeds"],
+         "description": "paper numerics and protocol at the numerics reference's brackets "
+         "(null = none)",
+         "properties": {"preset": PRESET, "mu": number(None, 0, 2), "B": number(None),
+                        "seeds": _SEEDS, "max_rounds": integer(None)}},
+     "scene": {"type": "object", "description": "physical overrides for this study only [SI]"},
+     "timeout_s": number("wall-time limit per run [s]", hi=None, exclusive=True)})
+
 
 KIND = Kind(
     name="accuracy_cost", scene="column", collect="accuracy", prefix="accuracy_cost/",

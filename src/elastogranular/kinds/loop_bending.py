@@ -7,12 +7,11 @@ from pathlib import Path
 
 import numpy as np
 import xarray as xr
-import yaml
 
 from .. import record
 from ..collect import GEOMETRY, dataset_provenance, record_rows
 from ..scene import BEAD
-from . import Figure, Kind
+from . import Figure, Kind, block_schema, number, overrides, seeds
 
 # The model's y~ ~ P L^3 / EI with the load per loop P ~ rho g H R S and L ~ R, at fixed B
 # (EI = B h). The study holds S_i in units of d, so S grows with d: slope 1 in d (the
@@ -197,109 +196,23 @@ S_i = {{ snakemake.config["loop_bending"]["S_i"] }} d,
 seeds {{ snakemake.config["loop_bending"]["seeds"] }}; only standing columns are fitted.
 """
 
-SCHEMA = yaml.safe_load("""\
-type: object
-additionalProperties: false
-required:
-- mu
-- B
-- S_i
-- seeds
-- base
-- vary
-description: loop bending amplitude vs H, R, d, h (one varied at a time from base)
-properties:
-  mu:
-    type: number
-    minimum: 0
-    maximum: 2
-    description: sliding friction [1]
-  B:
-    type: number
-    minimum: 0
-    maximum: 100
-    description: bending coefficient [J]
-  S_i:
-    type: number
-    exclusiveMinimum: 0
-    maximum: 100
-    description: loop spacing [d]
-  seeds:
-    type: array
-    minItems: 1
-    uniqueItems: true
-    items:
-      type: integer
-      minimum: 0
-    description: packing seeds
-  base:
-    type: object
-    additionalProperties: false
-    properties:
-      H_i:
-        type: number
-        exclusiveMinimum: 0
-      R_mold:
-        type: number
-        exclusiveMinimum: 0
-      d:
-        type: number
-        exclusiveMinimum: 0
-      h:
-        type: number
-        exclusiveMinimum: 0
-    required:
-    - H_i
-    - R_mold
-    - d
-    - h
-    description: base geometry [m]
-  vary:
-    type: object
-    additionalProperties: false
-    minProperties: 1
-    description: values each variable takes, the others at base [m]
-    properties:
-      H_i:
-        type: array
-        minItems: 0
-        items:
-          type: number
-          exclusiveMinimum: 0
-      R_mold:
-        type: array
-        minItems: 0
-        items:
-          type: number
-          exclusiveMinimum: 0
-      d:
-        type: array
-        minItems: 0
-        items:
-          type: number
-          exclusiveMinimum: 0
-      h:
-        type: array
-        minItems: 0
-        items:
-          type: number
-          exclusiveMinimum: 0
-  scene:
-    type: object
-    default: {}
-    description: physical overrides [SI]
-  numerics:
-    type: object
-    default: {}
-    description: numerics overrides
-  preset:
-    type: string
-    enum:
-    - reference
-    - standard
-    - fast
-    description: 'numerics preset for this study only (default: the top-level preset)'
-""")
+SCHEMA = block_schema(
+    "loop bending amplitude vs H, R, d, h (one varied at a time from base)",
+    ["mu", "B", "S_i", "seeds", "base", "vary"],
+    {"mu": number("sliding friction [1]", 0, 2), "B": number("bending coefficient [J]"),
+     "S_i": number("loop spacing [d]", exclusive=True), "seeds": seeds(),
+     "base": {"type": "object", "additionalProperties": False,
+              "properties": {k: number(None, hi=None, exclusive=True) for k in GEOMETRY},
+              "required": list(GEOMETRY), "description": "base geometry [m]"},
+     "vary": {"type": "object", "additionalProperties": False, "minProperties": 1,
+              "description": "values each variable takes, the others at base [m]",
+              "properties": {k: {"type": "array", "minItems": 0,
+                                 "items": number(None, hi=None, exclusive=True)}
+                             for k in GEOMETRY}},
+     **overrides(),
+     "scene": {"type": "object", "default": {}, "description": "physical overrides [SI]"},
+     "numerics": {"type": "object", "default": {}, "description": "numerics overrides"}})
+
 
 KIND = Kind(
     name="loop_bending", scene="column", collect="loop_bending", prefix="loop_bending/",
