@@ -11,7 +11,7 @@ import xarray as xr
 
 from . import shards
 from .findings_side import _g, _range
-from .reading_report import _cell, _gamma, _old
+from .reading_report import _cell, _gamma, _old, lines_run
 
 
 def _brackets(c, p: str) -> str:
@@ -57,20 +57,15 @@ def line_findings(crit: xr.Dataset) -> str:
     the line's gamma and at the fixed gamma, the earlier estimates, each seed's bracket
     and the theory."""
     rows = []
-    for mu in crit["mu"].values:
-        for B in crit["B"].values:
-            c = crit.sel(mu=mu, B=B)
-            n = int(c["n_seeds"])
-            if n == 0:
-                continue
-            rows.append(
-                f"- **μ = {mu:g}, B = {B:.3g} J** ({n} seeds): by escape "
-                f"{_cell(c, 'S_c_escape')} d (seeds switch at "
-                f"{_brackets(c, 'S_c_escape')} d); by height at the line's γ = {_gamma(c)}: "
-                f"{_cell(c, 'S_c_mle')} d; at the fixed γ: "
-                f"{_cell(c, 'S_c_mle_fixed_gamma')} d. Earlier estimates: the transition "
-                f"{_old(c)} d (percentile bootstrap), Appendix A "
-                f"{_appendix(c)} d. {_upper_first(_theory(c))}.")
+    for mu, B, c, n in lines_run(crit):
+        rows.append(
+            f"- **μ = {mu:g}, B = {B:.3g} J** ({n} seeds): by escape "
+            f"{_cell(c, 'S_c_escape')} d (seeds switch at "
+            f"{_brackets(c, 'S_c_escape')} d); by height at the line's γ = {_gamma(c)}: "
+            f"{_cell(c, 'S_c_mle')} d; at the fixed γ: "
+            f"{_cell(c, 'S_c_mle_fixed_gamma')} d. Earlier estimates: the transition "
+            f"{_old(c)} d (percentile bootstrap), Appendix A "
+            f"{_appendix(c)} d. {_upper_first(_theory(c))}.")
     return "\n".join(rows) + "\n"
 
 

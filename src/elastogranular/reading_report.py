@@ -96,6 +96,16 @@ def _alpha(c) -> str:
     return f"{a:.1f} [{lo:.1f}, {hi:.1f}]" if np.isfinite(lo) else f"{a:.1f}"
 
 
+def lines_run(crit: xr.Dataset):
+    """(mu, B, its slice, seeds) of every line of a critical_spacing.nc that ran."""
+    for mu in crit["mu"].values:
+        for B in crit["B"].values:
+            c = crit.sel(mu=mu, B=B)
+            n = int(c["n_seeds"])
+            if n:
+                yield mu, B, c, n
+
+
 def line_table(crit: xr.Dataset, heights: xr.Dataset) -> str:
     """Every (mu, B) line of one study, read every way."""
     rows = ["| μ | B (J) | arctan μ (°) | measured α (°) | γ [90 %] (plateau) | S_c/d by "
@@ -103,27 +113,22 @@ def line_table(crit: xr.Dataset, heights: xr.Dataset) -> str:
             "arctan μ | theory at measured α [at its interval] "
             "| disagree: settled / lost cap / bulged | seeds "
             "(censored, height) |", "|" + "---|" * 13]
-    for mu in crit["mu"].values:
-        for B in crit["B"].values:
-            c = crit.sel(mu=mu, B=B)
-            n = int(c["n_seeds"])
-            if n == 0:
-                continue
-            th_m = (float(c["theory_S_c_at_alpha_measured_over_d"])
-                    if "theory_S_c_at_alpha_measured_over_d" in c else np.nan)
-            th_lo, th_hi = (float(c[f"theory_S_c_at_alpha_measured_{e}_over_d"])
-                            if f"theory_S_c_at_alpha_measured_{e}_over_d" in c else np.nan
-                            for e in ("lo", "hi"))
-            th_cell = (f"{th_m:.2f} [{th_lo:.2f}, {th_hi:.2f}]" if np.isfinite(th_lo)
-                       else f"{th_m:.2f}" if np.isfinite(th_m) else "–")
-            rows.append(
-                f"| {mu:g} | {B:.3g} | {float(c['alpha']):.1f} | {_alpha(c)} | {_gamma(c)} | "
-                f"{_cell(c, 'S_c_mle')} | {_cell(c, 'S_c_escape')} | "
-                f"{_cell(c, 'S_c_mle_fixed_gamma')} | {_old(c)} | "
-                f"{float(c['theory_S_c_over_d']):.2f} | "
-                f"{th_cell} | "
-                f"{int(c['n_disagree_settled'])} / {int(c['n_disagree_lost_cap'])} / "
-                f"{int(c['n_disagree_bulged'])} | {n} ({int(c['S_c_mle_n_censored'])}) |")
+    for mu, B, c, n in lines_run(crit):
+        th_m = (float(c["theory_S_c_at_alpha_measured_over_d"])
+                if "theory_S_c_at_alpha_measured_over_d" in c else np.nan)
+        th_lo, th_hi = (float(c[f"theory_S_c_at_alpha_measured_{e}_over_d"])
+                        if f"theory_S_c_at_alpha_measured_{e}_over_d" in c else np.nan
+                        for e in ("lo", "hi"))
+        th_cell = (f"{th_m:.2f} [{th_lo:.2f}, {th_hi:.2f}]" if np.isfinite(th_lo)
+                   else f"{th_m:.2f}" if np.isfinite(th_m) else "–")
+        rows.append(
+            f"| {mu:g} | {B:.3g} | {float(c['alpha']):.1f} | {_alpha(c)} | {_gamma(c)} | "
+            f"{_cell(c, 'S_c_mle')} | {_cell(c, 'S_c_escape')} | "
+            f"{_cell(c, 'S_c_mle_fixed_gamma')} | {_old(c)} | "
+            f"{float(c['theory_S_c_over_d']):.2f} | "
+            f"{th_cell} | "
+            f"{int(c['n_disagree_settled'])} / {int(c['n_disagree_lost_cap'])} / "
+            f"{int(c['n_disagree_bulged'])} | {n} ({int(c['S_c_mle_n_censored'])}) |")
     return "\n".join(rows) + "\n"
 
 
