@@ -54,7 +54,9 @@ def main():
     # Reference numerics: a full paper-faithful column costs about an hour, so its cost is
     # projected: its step count for the whole protocol (dt from the reference preset) times
     # its particle count, at the particle-steps/s measured above for the standard column.
-    ref_p = config.resolve({"preset": "reference"}, {"mu": 0.4, "B": 0.166, "S_i": 1.0, "seed": 1})
+    # ... lifted at the paper's 20 mm/s
+    ref_p = config.resolve({"preset": "reference", "protocol": {"lift_speed": 0.02}},
+                           {"mu": 0.4, "B": 0.166, "S_i": 1.0, "seed": 1})
     ref_dt = timestep.choose(scene.build_column(ref_p))["dt"]
     std1 = rows[0]
     n_ref = std1["particles"] - len(scene.build_column(

@@ -19,13 +19,13 @@ import _output  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
 from elastogranular import config, record, runner
 
 BIG = {"R_mold": 0.08, "H_i": 0.40}
-SHORT = {"t_pour_max": 0.3, "t_relax": 0.02, "lift_speed": 0.5, "t_settle_max": 0.1,
-         "ke_rest": 0.0}
+SHORT = {"t_pour_max": 0.3, "t_relax": 0.02, "t_settle_max": 0.1, "ke_rest": 0.0}
+FAST_LIFT = {"lift_speed": 0.5}
 
 
 def main():
-    p = config.resolve({"scene": BIG, "numerics": SHORT}, {"mu": 0.4, "B": 0.166, "S_i": 1.0,
-                                                        "seed": 1})
+    p = config.resolve({"scene": BIG, "numerics": SHORT, "protocol": FAST_LIFT},
+                       {"mu": 0.4, "B": 0.166, "S_i": 1.0, "seed": 1})
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for ranks, threads in ((1, 1), (2, 1), (1, 2)):

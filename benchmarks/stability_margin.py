@@ -24,7 +24,8 @@ from hard_cases import CASES  # noqa: E402
 
 from elastogranular import config, record, runner, scene, timestep  # noqa: E402
 
-SHORT = {"t_pour_max": 0.25, "t_relax": 0.02, "lift_speed": 0.5, "t_settle_max": 0.25}
+SHORT = {"t_pour_max": 0.25, "t_relax": 0.02, "t_settle_max": 0.25}
+FAST_LIFT = {"lift_speed": 0.5}
 
 
 def healthy(vals: dict, dt: float, work: Path) -> bool:
@@ -40,7 +41,7 @@ def main():
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for name, case in CASES.items():
-            vals = config.resolve({"numerics": SHORT}, {**case})
+            vals = config.resolve({"numerics": SHORT, "protocol": FAST_LIFT}, {**case})
             auto = timestep.choose(scene.build_column(vals))
             dt0 = auto["dt_auto"]
             lo, hi = 0.0, math.log(32.0)  # log(dt/dt0): lo known healthy, hi assumed not

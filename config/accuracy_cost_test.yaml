@@ -17,13 +17,13 @@ accuracy_cost:
   reference:                         # standard's loops at true bead mass (the same pours)
     name: true_mass_loops
     preset: standard
-    numerics: {bead_mass_scale: 1.0, lift_speed: 0.2, ke_rest: 1.0e-6,
+    numerics: {bead_mass_scale: 1.0, ke_rest: 1.0e-6,
                rolling_stiffness_scale: 0.1, t_settle_max: 1.5}
     seeds: [1, 2]
     lines: [0]                       # its one line
   protocol_reference: {lift_speed: 0.5, lines: [0], seeds: [1, 2]}   # [m/s], line, seeds
   presets: []
-  knobs:                             # units as in params.NUMERICS
+  knobs:                             # units as in params.NUMERICS, params.PROTOCOL
     bead_mass_scale: []
     bead_spacing: []
     bond_stiffness_scale: []

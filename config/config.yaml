@@ -21,7 +21,11 @@ refine:                    # per (mu, B, seed): bisect the bracket where the col
 
 scene: {}                  # physical overrides of the paper defaults [SI], e.g. H_i: 0.16 (m)
 
-numerics: {}               # overrides of the preset, e.g. lift_speed: 0.1 (m/s);
+protocol: {}               # how the mold leaves the column (protocols.py): name: lift (the
+                           # default: a continuous lift at lift_speed 0.2 m/s) | staged |
+                           # instant, and overrides of its keys, e.g. lift_speed: 0.1 (m/s)
+
+numerics: {}               # overrides of the preset, e.g. ke_rest: 1.0e-7 (J);
                            # shared_pour: false pours around the loops in every run
 
 run:
@@ -83,7 +87,7 @@ scenes:                    # side studies; each is its own target: snakemake --c
     - {mu: [0.3, 0.55], seeds: [3, 4, 5]}
     scene:
       R_mold: 0.06         # [m] a wider mold: 2.25x the grains, a heap with a longer flank
-    numerics:
+    protocol:
       lift_speed: 0.02     # [m/s] the paper's quasi-static lift: a heaped pile, not a slump
   ring_compression:        # one loop pinched by two point forces (Appendix B): 1 run
     B: 0.166               # loop bending coefficient [J]
@@ -139,8 +143,7 @@ accuracy_cost:             # what S_c's accuracy costs (target: accuracy_cost): 
   reference:               # (a) numerics: every numerics variant is scored against this:
     name: reference_loops  # its variant id
     preset: reference      # the paper-faithful loops (beads at h, true mass, full EA) ...
-    numerics:              # ... on the base's grains, so that it lifts the same pours:
-      lift_speed: 0.2      # the base's lift [m/s]
+    numerics:              # ... on the base's grains and lift, so that it lifts the same
       ke_rest: 1.0e-6      # the base's at-rest threshold (it also ends the pour) [J]
       rolling_stiffness_scale: 0.1   # the base's rolling spring (a pour key) [1]
       t_settle_max: 1.5    # the base's settle (the preset's 3 s is protocol, part b) [s]
@@ -153,7 +156,8 @@ accuracy_cost:             # what S_c's accuracy costs (target: accuracy_cost): 
     lines: [1]             # about 4x the base (line indices into lines; default: all)
     seeds: [1, 2]          # (default: seeds)
   presets: [fast]          # other presets, scored in (a)
-  knobs:                   # the base with one numerics key moved (units in params.NUMERICS);
+  knobs:                   # the base with one numerics or protocol key moved (units in
+                           # params.NUMERICS, params.PROTOCOL);
                            # lift/settle keys are part (b), the others part (a)
     bead_mass_scale: [1.0, 50.0]        # loop bead inertia (their weight stays true) [1]
                            # (bead_spacing [1.0], bond_stiffness_scale [1.0] and

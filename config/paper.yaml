@@ -202,7 +202,7 @@ scenes:                    # the paper's other scenes in the same regime
     more_seeds: []         # (config.yaml's name the default study's lines)
     scene:
       R_mold: 0.06         # [m] a wider mold, as the default study's
-    numerics:
+    protocol:
       lift_speed: 0.02     # [m/s] quasi-static lift
   beta_he_pile:            # the sweep's grains in a heap: the sweep's measured angle of
                            # repose (fit.measured_alpha below); mu 0.05 is left out (at
@@ -215,8 +215,9 @@ scenes:                    # the paper's other scenes in the same regime
     scene:
       rho_g: 2500.0        # [kg/m3] the sweep's glass, every other value the authors'
       R_mold: 0.06         # [m] a wider mold, as the default study's pile
-    numerics:
+    protocol:
       lift_speed: 0.02     # [m/s] quasi-static lift
+    numerics:
       max_overlap: 0.0     # the sweep's numerics: glass is not softened
       ke_rest: 1.0e-6      # [J] the sweep's
   ring_compression:        # Appendix B, the authors' loop

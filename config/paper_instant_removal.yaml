@@ -13,9 +13,11 @@ grid:
 numerics:
   ke_rest: 1.0e-6          # [J] the loose-rest pass's criterion: its pours, so these columns
                            # pair with its runs (results/paper/loose_rest/heights.nc)
-  lift_speed: 0.0          # [m/s] the mold removed at once
   settle_early_stop: false # settle the full t_settle_max (1.5 s): a column at rest when
                            # the mold vanishes is not at rest when it starts to fall
+
+protocol:
+  name: instant            # the mold removed at once (lift_speed 0)
 
 refine: null               # one spacing: nothing to refine
 snapshots: null

@@ -68,7 +68,7 @@ scenes:                    # tiny side studies (each its own target)
     seeds: [1]             # [1]
     more_seeds: []         # (config.yaml's name its own lines)
     scene: {R_mold: 0.025} # [m]
-    numerics: {lift_speed: 0.2}   # [m/s]
+    protocol: {lift_speed: 0.2}   # [m/s]
   ring_compression:
     B: 0.166               # [J]
     scene: {ring_load_levels: 6}   # load levels [1]

@@ -84,7 +84,8 @@ def test_references_on_fewer_lines_and_seeds_plan_only_those_chains():
 
 
 @pytest.mark.parametrize("edit, needle", [
-    (lambda b: b["knobs"].update(warp=[1]), "accuracy_cost.knobs.warp is not a numerics key"),
+    (lambda b: b["knobs"].update(warp=[1]),
+     "accuracy_cost.knobs.warp is not a numerics or protocol key"),
     (lambda b: b["knobs"].update(lift_speed=[50.0]), "lift_speed = 50.0 is out of range"),
     (lambda b: b.update(protocol_reference={"bead_spacing": 1.0}), "protocol_reference moves"),
     (lambda b: b["protocol_reference"].update(lines=[2]), "protocol_reference.lines"),

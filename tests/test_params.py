@@ -1,4 +1,5 @@
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -6,7 +7,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from elastogranular import cli_run, config, params, presets, sources, timestep
+from elastogranular import cli_run, config, identity, params, presets, protocols, sources, timestep
 from elastogranular.scene import build_column
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -44,7 +45,6 @@ def test_run_id_rounds_and_distinguishes():
 
 
 def test_run_folders_match_workflow_wildcard():
-    import re
 
     from elastogranular import accuracy, study
 
@@ -65,6 +65,7 @@ def test_workflow_schema_matches_parameter_table():
     gen = json.loads(subprocess.run([sys.executable, "-m", "elastogranular.cli", "schema"],
                                     capture_output=True, text=True, check=True).stdout)
     assert schema["properties"]["scene"]["properties"] == gen["scene"]
+    assert schema["properties"]["protocol"]["properties"] == gen["protocol"]
     assert schema["properties"]["numerics"]["properties"] == gen["numerics"]
 
 
@@ -72,9 +73,30 @@ def test_presets_only_touch_numerics_and_validate():
     for name in presets.PRESETS:
         p = config.resolve({"preset": name}, {"mu": 0.3, "B": 0.1, "S_i": 1.0, "seed": 1})
         assert set(presets.PRESETS[name]) <= set(params.NUMERICS)
-        assert p["lift_speed"] == presets.numerics(name)["lift_speed"]
+        assert p["ke_rest"] == presets.numerics(name)["ke_rest"]
+        assert p["lift_speed"] == 0.2  # the protocol's, whatever the preset
     with pytest.raises(params.ParameterError, match="preset"):
         presets.numerics("turbo")
+
+
+def test_the_protocol_is_its_own_block_and_part_of_the_identity():
+    sweep = {"mu": 0.3, "B": 0.1, "S_i": 1.0, "seed": 1}
+    staged = config.resolve({"protocol": {"name": "staged", "t_hold_max": 0.2}}, sweep)
+    assert staged["lift_stage"] == protocols.PROTOCOLS["staged"]["lift_stage"] > 0
+    assert staged["t_hold_max"] == 0.2 and staged["lift_speed"] == 0.2
+    assert config.resolve({"protocol": {"name": "instant"}}, sweep)["lift_speed"] == 0.0
+    assert set(params.PROTOCOL).isdisjoint(params.NUMERICS)
+    assert set(params.PROTOCOL).isdisjoint(params.PHYSICS)
+    base = config.resolve({}, sweep)
+    assert identity.run_id("column", staged) != identity.run_id("column", base)
+    # a protocol key anywhere else is refused, naming where it belongs
+    for blocks, where in (({"numerics": {"lift_speed": 0.1}}, "protocol: block"),
+                          ({"scene": {"lift_stage": 1.0}}, "lift_stage to protocol:"),
+                          ({"scene": {"ke_rest": 1e-7}}, "ke_rest to numerics:"),
+                          ({"protocol": {"name": "slow"}}, "protocol.name = 'slow'"),
+                          ({"protocol": {"ke_rest": 1e-7}}, "unknown protocol key")):
+        with pytest.raises(params.ParameterError, match=re.escape(where)):
+            config.resolve(blocks, sweep)
 
 
 def test_explicit_dt_above_stable_bound_is_refused():

@@ -183,9 +183,9 @@ def test_a_large_grid_plans_quickly_and_uniquely():
 
 def test_a_run_takes_only_its_blocks_from_a_workflow_config():
     blocks = config.load_run_config(str(ROOT / "config/config.yaml"))
-    assert set(blocks) == {"preset", "scene", "numerics"}
+    assert set(blocks) == {"preset", "scene", "protocol", "numerics"}
     p = config.resolve(blocks, {"mu": 0.4, "B": 0.166, "S_i": 1.2, "seed": 1})
-    assert p["H_i"] == 0.16 and p["lift_speed"] == 0.2
+    assert p["H_i"] == 0.16 and p["lift_speed"] == 0.2 and p["lift_stage"] == 0.0
 
 
 def test_an_unknown_top_level_key_is_refused(tmp_path):
@@ -196,9 +196,10 @@ def test_an_unknown_top_level_key_is_refused(tmp_path):
 
 
 def test_spacings_and_loop_knobs_share_a_pour_grain_knobs_do_not():
-    def pour(numerics=None, scene=None, **sweep):
+    def pour(numerics=None, scene=None, protocol=None, **sweep):
         s = {"mu": 0.3, "B": 0.166, "S_i": 1.5, "seed": 1, **sweep}
-        p = config.resolve({"numerics": numerics or {}, "scene": scene or {}}, s)
+        p = config.resolve({"numerics": numerics or {}, "scene": scene or {},
+                            "protocol": protocol or {}}, s)
         return identity.pour_id(p)
 
     base = pour()
@@ -206,7 +207,8 @@ def test_spacings_and_loop_knobs_share_a_pour_grain_knobs_do_not():
     # Loops, lift and settle do not touch the grains' pour.
     for same in (pour(S_i=3.0), pour(B=1.66), pour({"bead_mass_scale": 1.0}),
                  pour({"bead_spacing": 1.0, "bond_stiffness_scale": 1.0}),
-                 pour({"lift_speed": 0.02, "t_settle_max": 3.0}), pour(scene={"E_l": 5e8}),
+                 pour({"t_settle_max": 3.0}, protocol={"lift_speed": 0.02}),
+                 pour(protocol={"name": "staged"}), pour(scene={"E_l": 5e8}),
                  pour(scene={"rho_l": 500.0})):
         assert same == base
     # Friction, seed, geometry and grain numerics make another pour.

@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import params, presets, refine, study
+from . import params, presets, protocols, refine, study
 
 PROTOCOL_KNOBS = ("lift_speed", "ke_rest", "t_settle_max", "settle_early_stop", "t_relax")
 # Numerics knobs that change the pour: variants moving them are compared as ensembles.
@@ -40,11 +40,13 @@ def variant_id(base: str, moved: dict | None = None) -> str:
 
 
 def _check_numerics(where: str, moved: dict) -> dict:
+    """Keys a variant moves from the base: numerics keys, or protocol keys (the lift)."""
     out = {}
     for k, v in moved.items():
-        if k not in params.NUMERICS:
-            raise params.ParameterError(f"{where}.{k} is not a numerics key; allowed: "
-                                        f"{sorted(params.NUMERICS)}")
+        if k not in params.NUMERICS and k not in params.PROTOCOL:
+            allowed = sorted({**params.NUMERICS, **params.PROTOCOL})
+            raise params.ParameterError(f"{where}.{k} is not a numerics or protocol key; "
+                                        f"allowed: {allowed}")
         try:
             out[k] = params.validate({k: v})[k]
         except params.ParameterError as exc:
@@ -116,7 +118,9 @@ def _moved(cfg: dict, seeds: list) -> list[dict]:
     base = cfg["base"]
     out = [{"id": p, "preset": p, "numerics": {}, "part": "numerics", "seeds": seeds,
             "start": base} for p in cfg.get("presets", [])]
-    base_num = presets.numerics(base)
+    # the base's values of every knob: its preset's numerics, the default protocol's keys
+    base_num = {**{k: q.default for k, q in params.PROTOCOL.items()}, **protocols.values({}),
+                **presets.numerics(base)}
     for knob, values in (cfg.get("knobs") or {}).items():
         for v in values:
             moved = _check_numerics("accuracy_cost.knobs", {knob: v})
@@ -157,7 +161,7 @@ def variants(cfg: dict) -> list[dict]:
                                     "base, the references, presets and knobs must differ)")
     base_num = presets.numerics(cfg["base"])
     for v in out:  # paired: lifts the base's pours (the same grain numerics)
-        num = presets.numerics(v["preset"], v["numerics"])
+        num = presets.numerics(v["preset"], split_moved(v["numerics"])[0])
         v["paired"] = all(num[k] == base_num[k] for k in GRAIN_KNOBS)
     return out
 
@@ -255,11 +259,19 @@ def step(cfg: dict, rows: list[dict], gamma: float, round_k: int
 # --- scoring: every variant's S_c, its difference from the references, the budget -------
 
 
+def split_moved(moved: dict) -> tuple[dict, dict]:
+    """A variant's moved keys as (numerics, protocol) overrides."""
+    return ({k: v for k, v in moved.items() if k in params.NUMERICS},
+            {k: v for k, v in moved.items() if k in params.PROTOCOL})
+
+
 def _accuracy_run(cfg: dict, block: dict, pt: dict, round_k: int) -> dict:
-    """One planned accuracy-cost run at ``pt`` (variant, mu, B, seed, S_i)."""
+    """One planned accuracy-cost run at ``pt`` (variant, mu, B, seed, S_i): the variant's
+    preset with its moved keys, on the config's protocol (with its moved protocol keys)."""
     v = next(x for x in variants(block) if x["id"] == pt["variant"])
+    num, proto = split_moved(v["numerics"])
     blocks = {"preset": v["preset"], "scene": {**cfg.get("scene", {}), **block.get("scene", {})},
-              "numerics": dict(v["numerics"])}
+              "protocol": {**cfg.get("protocol", {}), **proto}, "numerics": num}
     run_cfg = {**cfg, "run": {"ranks": 1, "timeout_s": block.get("timeout_s",
                                                                  cfg["run"]["timeout_s"])}}
     sweep = {k: pt[k] for k in params.SWEEP_KEYS}

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from . import config, params, sources
+from . import config, params, protocols, sources
 
 
 def _run_state_point(a):
@@ -92,6 +92,7 @@ def cmd_schema(a) -> int:
         print(yaml.safe_dump(workflow_schema(), sort_keys=False), end="")
         return 0
     out = {"scene": params.json_schema_properties(params.PHYSICS),
+           "protocol": protocols.json_schema()["properties"],
            "numerics": params.json_schema_properties(params.NUMERICS)}
     for k in params.SWEEP_KEYS:
         out["scene"].pop(k)
@@ -115,13 +116,16 @@ def parameter_table() -> str:
     it current)."""
     rows = ["| key | default | allowed | units | meaning | default's source |",
             "|---|---|---|---|---|---|"]
-    for block, table in (("physics", params.PHYSICS), ("numerics", params.NUMERICS)):
+    for block, table in (("physics", params.PHYSICS), ("protocol", params.PROTOCOL),
+                         ("numerics", params.NUMERICS)):
         rows.append(f"| **{block}** | | | | | |")
         for k, p in table.items():
             lo = "" if p.lo is None else f"{'>' if p.lo_open else '≥'} {p.lo:g}"
             hi = "" if p.hi is None else f"≤ {p.hi:g}"
             allowed = ", ".join(x for x in (lo, hi) if x) or "true/false"
-            src = sources.SOURCE.get(k, "numerics: the standard preset (presets.py)")
+            src = sources.SOURCE.get(k, "protocol: the lift protocol (protocols.py)" if k in
+                                     params.PROTOCOL else
+                                     "numerics: the standard preset (presets.py)")
             rows.append(f"| `{k}` | {p.default} | {allowed} | {p.units} | {p.doc} | {src} |")
     return "\n".join(rows)
 

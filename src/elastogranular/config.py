@@ -1,7 +1,8 @@
 """Run configuration: the blocks a run is made from, resolved into one checked parameter set.
 
-A run is made from ``preset:`` (numerics preset), ``scene:`` (physical overrides) and
-``numerics:`` (numerics overrides) plus its sweep values (mu, B, S_i, seed). ``resolve``
+A run is made from ``preset:`` (numerics preset), ``scene:`` (physical overrides),
+``protocol:`` (how the mold leaves the column: protocols.py) and ``numerics:`` (numerics
+overrides) plus its sweep values (mu, B, S_i, seed). ``resolve``
 turns them into a complete parameter dict validated against params.py; the workflow, the
 CLI and the benchmarks all go through it.
 """
@@ -12,7 +13,7 @@ from pathlib import Path
 
 import yaml
 
-from . import params, presets
+from . import params, presets, protocols
 
 # The sweep keys each scene depends on (the others are fixed at their defaults).
 SCENE_KEYS = {
@@ -26,14 +27,14 @@ SCENE_KEYS = {
     "compression_rigid": ("mu", "S_i", "seed"),
 }
 
-RUN_BLOCKS = ("preset", "scene", "numerics")
+RUN_BLOCKS = ("preset", "scene", "protocol", "numerics")
 # The workflow config's other blocks: a run takes only RUN_BLOCKS from such a file.
 WORKFLOW_BLOCKS = ("results_dir", "grid", "run", "fit", "snapshots", "figures", "scenes",
                    "loop_bending", "animation", "accuracy_cost", "study", "refine")
 
 
 def load_run_config(path: str | None) -> dict:
-    """The blocks preset:, scene: and numerics: of a YAML file (a workflow config, e.g.
+    """The blocks preset:, scene:, protocol: and numerics: of a YAML file (a workflow config, e.g.
     config/config.yaml, or a file of just those blocks); its other blocks are ignored."""
     if not path:
         return {}
@@ -47,9 +48,16 @@ def load_run_config(path: str | None) -> dict:
 
 def resolve(cfg: dict, sweep: dict, sets: list[str] | None = None, scene: str = "column"
             ) -> dict:
-    """Parameter dict for one run: preset numerics + numerics and scene overrides + sweep."""
+    """Parameter dict for one run: preset numerics + numerics overrides + the protocol +
+    scene overrides + sweep."""
     num = presets.numerics(cfg.get("preset", "standard"), cfg.get("numerics") or {})
-    vals = {**num, **(cfg.get("scene") or {})}
+    scene_block = cfg.get("scene") or {}
+    misplaced = sorted(set(scene_block) - set(params.PHYSICS))
+    if misplaced and set(misplaced) <= set(params.ALL):
+        moves = ", ".join(f"{k} to {'protocol' if k in params.PROTOCOL else 'numerics'}:"
+                          for k in misplaced)
+        raise params.ParameterError(f"scene: holds physical keys only: move {moves}")
+    vals = {**num, **protocols.values(cfg.get("protocol")), **scene_block}
     for s in sets or []:
         if "=" not in s:
             raise params.ParameterError(f"--set expects key=value, got {s!r}")

@@ -6,8 +6,9 @@ JSON schema for the ``scene`` and ``numerics`` config blocks is generated from i
 starts, so a bad value fails with the key and its allowed range named.
 
 SI units throughout, except ``S_i`` which is given in units of the grain
-diameter ``d`` (the paper quotes spacings as S/d). Physical parameters define a
-run's identity; numerics define how faithfully it is simulated (its preset).
+diameter ``d`` (the paper quotes spacings as S/d). Physical parameters and the
+protocol (how the mold is removed) define a run's identity; numerics define how
+faithfully it is simulated (its preset).
 """
 
 from __future__ import annotations
@@ -69,6 +70,25 @@ PHYSICS: dict[str, Param] = {
 }
 
 
+# The protocol: how the mold leaves the column (the experiment, not its numerics). Part of
+# a run's identity, set by the config's protocol: block (protocols.py), never by a preset.
+PROTOCOL: dict[str, Param] = {
+    "lift_speed": _p(0.2, 0.0, 10.0, "m s-1", "mold lift speed; 0 = instant removal"),
+    "lift_froude": _p(0.0, 0.0, 100.0, "1", "lift speed in physical terms: lift_speed = "
+                      "lift_froude * sqrt(g d); 0 = lift_speed as given"),
+    "lift_stage": _p(0.0, 0.0, 10.0, "d", "staged lift: the mold rises in steps of this many "
+                     "d at lift_speed, each followed by a hold with the mold still until the "
+                     "grains' mean kinetic energy is below ke_rest (at most t_hold_max): "
+                     "quasi-static, paying only for the settling each step needs; 0 = a "
+                     "continuous lift"),
+    "t_hold_max": _p(0.5, 0.0, 10.0, "s", "staged lift: the longest hold after a step",
+                     lo_open=True),
+    "ke_hold": _p(0.0, 0.0, 1.0, "J", "staged lift: a hold ends once the mean grain kinetic "
+                  "energy is below this; 0 = ke_rest (a looser bound lets the last grains of "
+                  "a flow finish during the next step)"),
+}
+
+
 # Numerics: how the physics above is simulated. Not part of a run's physical identity.
 NUMERICS: dict[str, Param] = {
     "dt_safety": _p(0.5, 0.0, 1.0, "1", "timestep as a fraction of the smallest critical "
@@ -96,9 +116,6 @@ NUMERICS: dict[str, Param] = {
     "rolling_stiffness_scale": _p(0.1, 1e-4, 1.0, "1", "rolling spring K_r relative to "
                                   "k_r_ratio*K_t (its Coulomb cap mu_r F_n is kept; only the "
                                   "elastic rolling before the cap grows)"),
-    "lift_speed": _p(0.2, 0.0, 10.0, "m s-1", "mold lift speed; 0 = instant removal"),
-    "lift_froude": _p(0.0, 0.0, 100.0, "1", "lift speed in physical terms: lift_speed = "
-                      "lift_froude * sqrt(g d); 0 = lift_speed as given"),
     "t_pour_max": _p(0.6, 0.01, 20.0, "s", "maximum time for the poured grains to settle"),
     "t_relax": _p(0.05, 0.0, 5.0, "s", "settling after trimming to H_i, loops released"),
     "t_settle_max": _p(1.5, 0.01, 60.0, "s", "maximum settling time after the mold is gone"),
@@ -128,7 +145,7 @@ NUMERICS: dict[str, Param] = {
                      lo_open=True),
 }
 
-ALL: dict[str, Param] = {**PHYSICS, **NUMERICS}
+ALL: dict[str, Param] = {**PHYSICS, **PROTOCOL, **NUMERICS}
 SCENES = ("column", "rigid_rings", "pedestal", "pile", "ring_compression", "pour", "compression",
           "compression_rigid")
 # The compression scenes: the column (strings) or the rigid-ring column, loaded by a plate.
@@ -288,6 +305,12 @@ def _check_cross(v: dict[str, Any], scene: str = "column") -> None:
             raise ParameterError(f"h = {h:g} m is too thick for a ring of radius R_mold = "
                                  f"{R:g} m: allowed h < R_mold/2")
         return
+    lifted = v["lift_speed"] > 0 or v["lift_froude"] > 0
+    if v["lift_stage"] > 0 and (not lifted or v["ke_rest"] <= 0):
+        raise ParameterError(
+            f"lift_stage = {v['lift_stage']:g} d needs a lift and a rest criterion: allowed "
+            f"lift_speed > 0 (got {v['lift_speed']:g}) and ke_rest > 0 (got {v['ke_rest']:g}), "
+            "or lift_stage = 0")
     if scene == "pile":
         if d >= R:
             raise ParameterError(f"d = {d:g} m does not fit in the mold: allowed d < R_mold")

@@ -141,6 +141,7 @@ SERIES = {
     "overlap_over_d": ("1", "largest grain-grain overlap / d"),
     "grains_removed": ("1", "grains removed so far after falling off the pedestal"),
     "D_loaded": ("m", "distance between the two loaded beads"),
+    "z_mold": ("m", "height of the lifted mold's rim above the floor"),
 }
 
 

@@ -13,7 +13,11 @@ Column protocol (phases ``pour``, ``relax``, ``lift``, ``settle``):
 2. trim    grains whose top lies above H_i are deleted (the experiment's levelled fill).
 3. relax   loops are released and everything settles briefly inside the mold (R_mold).
 4. lift    the mold (an open cylinder moving at lift_speed) rises until its rim clears
-           the column top; lift_speed = 0 removes it at once (no lift phase).
+           the column top; lift_speed = 0 removes it at once (no lift phase). A staged
+           lift (lift_stage > 0) rises in steps of lift_stage d (phases lift0, lift1,
+           ...), each followed by a hold (hold0, ...) with the mold still until the
+           grains' mean KE is below ke_rest (checked every 50 steps), at most t_hold_max:
+           the mold waits while grains move and goes on at once when none do.
 5. settle  the free column comes to rest (mean grain KE below ke_rest) or t_settle_max
            (all of it with settle_early_stop false).
 With drop_height > 0 the settled, filled column is raised and falls onto the floor inside
@@ -66,7 +70,8 @@ def _grain_blocks(sc: Scene, dt: float, everything: bool) -> list:
     kind = sc.kind
     lift = p["lift_speed"] > 0
     compressed = kind in COMPRESSION_SCENES
-    post = ("relax", "lift", "settle") + (("compress",) if compressed else ())  # loops move
+    post = ("relax", *walls.lift_phases(p), "settle") + (("compress",) if compressed
+                                                          else ())  # loops move
     poured = "packing" in sc.extras  # starts from a shared pour: no pour, no trim
     b = []
     if p["g"] > 0 or everything:
@@ -90,6 +95,8 @@ def _grain_blocks(sc: Scene, dt: float, everything: bool) -> list:
     b.append(walls.mold_static(sc, everything=everything))
     if lift:
         b.append(walls.mold_lift(sc, everything))
+        if p["lift_stage"] > 0:
+            b.append(walls.lift_holds(p["ke_hold"] or p["ke_rest"]))
     b.append(grains.grains(sc, _ke_bound(sc)))
     if (p["ke_rest"] > 0 or everything) and not poured:
         b.append(settle.pour_stop(p["ke_rest"]))
@@ -98,7 +105,7 @@ def _grain_blocks(sc: Scene, dt: float, everything: bool) -> list:
     if not poured:
         b.append(grains.trim(p["H_i"], p["d"]))
     if p["drop_height"] > 0:
-        b.append(grains.drop(p["drop_height"], "lift" if lift else "settle"))
+        b.append(grains.drop(p["drop_height"], walls.lift_phases(p)[0] if lift else "settle"))
     if sc.rigid_rings:
         b.append(loops.rigid_rings(post))
     elif sc.has_loops:
@@ -139,8 +146,7 @@ def _grain_phases(sc: Scene) -> list[Phase]:
         return [pour, Phase("trimmed", 0.0)]
     ph = [] if "packing" in sc.extras else [pour]
     ph.append(Phase("relax", p["t_relax"]))
-    if p["lift_speed"] > 0:
-        ph.append(Phase("lift", walls.lift_time(p)))
+    ph += walls.lift_phase_list(p, fx.HEALTH_EVERY)
     ph.append(Phase("settle", p["t_settle_max"], "rested" if rest else None))
     if sc.kind in COMPRESSION_SCENES:
         ph.append(Phase("compress", walls.compress_time(p)))  # the plate's cstop ends it

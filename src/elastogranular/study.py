@@ -87,6 +87,7 @@ def side_blocks(cfg: dict, block: dict, geometry: dict | None = None) -> dict:
     """A side study's run blocks: the config's, with the study's own overrides on top."""
     return {"preset": block.get("preset", cfg["preset"]),
             "scene": {**cfg.get("scene", {}), **block.get("scene", {}), **(geometry or {})},
+            "protocol": {**cfg.get("protocol", {}), **block.get("protocol", {})},
             "numerics": {**cfg.get("numerics", {}), **block.get("numerics", {})}}
 
 
@@ -241,7 +242,7 @@ def refine_settings(cfg: dict) -> dict | None:
 
 def main_blocks(cfg: dict) -> dict:
     return {"preset": cfg["preset"], "scene": cfg.get("scene", {}),
-            "numerics": cfg.get("numerics", {})}
+            "protocol": cfg.get("protocol", {}), "numerics": cfg.get("numerics", {})}
 
 
 def plan_round(cfg: dict, points: list[dict], round_k: int, name: str = "main"

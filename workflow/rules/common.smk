@@ -130,9 +130,9 @@ def run_of(path):
 def refine_config(study):
     """What a study's refine checkpoint plans from, as JSON (of fit: only gamma, which
     says what stands; the bootstrap settings are the fit's alone)."""
-    keys = ("grid", "preset", "scene", "numerics", "run", "refine")
+    keys = ("grid", "preset", "scene", "protocol", "numerics", "run", "refine")
     if study == "accuracy_cost":
-        keys = ("scene", "run", "accuracy_cost")
+        keys = ("scene", "protocol", "run", "accuracy_cost")
     cfg = {k: config[k] for k in keys if k in config}
     if study in eg_kinds.REFINED_SIDE:
         cfg["scenes"] = {study: config["scenes"][study]}
@@ -207,6 +207,7 @@ def provenance(study):
             "study": study,
             "preset": config["preset"],
             "scene": config["scene"],
+            "protocol": config.get("protocol", {}),
             "numerics": config["numerics"],
             "block": block,
             "run": config["run"],

@@ -1,6 +1,6 @@
 $schema: https://json-schema.org/draft/2020-12/schema
 description: 'elastogranular study configuration: the blocks every study shares. Units: SI, except S_i
-  in units of the grain diameter d. The scene and numerics properties are generated from src/elastogranular/params.py
+  in units of the grain diameter d. The scene, protocol and numerics properties are generated from src/elastogranular/params.py
   (elastogranular schema); each study kind adds its own block (src/elastogranular/kinds/<name>.py, under
   scenes: or at the top level): the schema the workflow validates against is this one with those blocks,
   printed by elastogranular schema --workflow. Tests check both agree.'
@@ -231,6 +231,50 @@ properties:
           (impact scene; 0 = none) [m] (default 0)
         minimum: 0.0
         maximum: 1.0
+  protocol:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: 'how the mold leaves the column (src/elastogranular/protocols.py): a named protocol and
+      overrides of its keys; part of a run''s identity'
+    properties:
+      name:
+        type: string
+        enum:
+        - instant
+        - lift
+        - staged
+        description: the named protocol (default lift)
+      lift_speed:
+        type: number
+        description: mold lift speed; 0 = instant removal [m s-1] (default 0.2)
+        minimum: 0.0
+        maximum: 10.0
+      lift_froude:
+        type: number
+        description: 'lift speed in physical terms: lift_speed = lift_froude * sqrt(g d); 0 = lift_speed
+          as given [1] (default 0)'
+        minimum: 0.0
+        maximum: 100.0
+      lift_stage:
+        type: number
+        description: 'staged lift: the mold rises in steps of this many d at lift_speed, each followed
+          by a hold with the mold still until the grains'' mean kinetic energy is below ke_rest (at most
+          t_hold_max): quasi-static, paying only for the settling each step needs; 0 = a continuous lift
+          [d] (default 0)'
+        minimum: 0.0
+        maximum: 10.0
+      t_hold_max:
+        type: number
+        description: 'staged lift: the longest hold after a step [s] (default 0.5)'
+        exclusiveMinimum: 0.0
+        maximum: 10.0
+      ke_hold:
+        type: number
+        description: 'staged lift: a hold ends once the mean grain kinetic energy is below this; 0 = ke_rest
+          (a looser bound lets the last grains of a flow finish during the next step) [J] (default 0)'
+        minimum: 0.0
+        maximum: 1.0
   numerics:
     type: object
     additionalProperties: false
@@ -294,17 +338,6 @@ properties:
           the elastic rolling before the cap grows) [1] (default 0.1)
         minimum: 0.0001
         maximum: 1.0
-      lift_speed:
-        type: number
-        description: mold lift speed; 0 = instant removal [m s-1] (default 0.2)
-        minimum: 0.0
-        maximum: 10.0
-      lift_froude:
-        type: number
-        description: 'lift speed in physical terms: lift_speed = lift_froude * sqrt(g d); 0 = lift_speed
-          as given [1] (default 0)'
-        minimum: 0.0
-        maximum: 100.0
       t_pour_max:
         type: number
         description: maximum time for the poured grains to settle [s] (default 0.6)
@@ -449,11 +482,10 @@ properties:
         items:
           type: string
         default: false
-        description: 'join each study''s pile''s measured angle of repose (its repose.nc) into its
-          critical_spacing.nc and compare the theory at it (runs the pile first): true for every
-          study with a pile (main and rigid_rings: scenes.pile; beta_he_sweep: scenes.beta_he_pile),
-          or a list of the studies that do (the kinds with a repose_from)'
-
+        description: 'join each study''s pile''s measured angle of repose (its repose.nc) into its critical_spacing.nc
+          and compare the theory at it (runs the pile first): true for every study with a pile (main and
+          rigid_rings: scenes.pile; beta_he_sweep: scenes.beta_he_pile), or a list of the studies that
+          do (the kinds with a repose_from)'
   refine:
     description: 'adaptive refinement of S_i per (mu, B, seed): the grid''s S_i are the start spacings;
       each round bisects every seed''s bracket (largest standing spacing below its first collapsed one,
@@ -499,9 +531,9 @@ properties:
           minimum: 0.01
           maximum: 5
           default: 0.125
-          description: 'staircase: the step and final bracket width of the other seeds [d]; at
-            0.25 d the interval covers less than 87 % on a line whose switches spread by 0.11 d
-            (docs/s_c_reading.md, the staircase in two stages)'
+          description: 'staircase: the step and final bracket width of the other seeds [d]; at 0.25 d
+            the interval covers less than 87 % on a line whose switches spread by 0.11 d (docs/s_c_reading.md,
+            the staircase in two stages)'
         max_steps:
           type: integer
           minimum: 1

@@ -44,6 +44,7 @@ class Phase:
     name: str
     t_max: float  # [s]
     stop: str | None = None  # variable name: the phase ends early once it exceeds 0.5
+    check: int | None = None  # steps between stop checks (None: the output interval)
 
 
 HEALTH_EVERY = 50  # steps between health checks
@@ -121,7 +122,8 @@ def compose(blocks, phases, dt: float, *, boundary: str, skin: float, every: int
         active = want
         out.append(f'print "PHASE {ph.name} {ph.t_max:.6g}"')
         if ph.stop:
-            out.append(f"fix stop all halt {every} v_{ph.stop} > 0.5 error continue")
+            out.append(f"fix stop all halt {ph.check or every} v_{ph.stop} > 0.5 "
+                       "error continue")
         out.append(f"run {steps(ph.t_max, dt) if ph.t_max > 0 else 0}")
         if ph.stop:
             out.append("unfix stop")

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 
-from . import HEALTH_EVERY, Block, Span
+from . import HEALTH_EVERY, Block, Phase, Span
 from .contact import wall_model
 
 
@@ -51,22 +51,70 @@ def mold_static(sc, phases=("relax",), everything: bool = False) -> Block:
 
 
 def mold_lift(sc, everything: bool = False) -> Block:
+    """The mold lifted at lift_speed: continuously, or (lift_stage > 0) in steps of
+    lift_stage d, each followed by a hold with the mold still (lift_holds)."""
     p = sc.params
     m = wall_model(sc, p["mu_mold"], everything)
-    cmds = ("variable t0 equal $(time)",
-            f"variable mdz equal {p['lift_speed']:.9g}*(time-v_t0)",
-            f"region mold cylinder z 0 0 {p['R_mold']:.9g} 0 {3 * p['H_i']:.9g} side in open 1 "
+    # The rim's height mdz is redefined at each phase boundary from its current value, so
+    # it is continuous across a step and its hold whatever a phase's step rounding.
+    moving = f"variable mdz equal v_mz0+{p['lift_speed']:.9g}*(time-v_t0)"
+    acts = []
+    for k, name in enumerate(lift_phases(p)):
+        start = "variable mz0 equal 0.0" if k == 0 else "variable mz0 equal $(v_mdz)"
+        if name.startswith("hold"):
+            acts += [(f"before:{name}", start), (f"before:{name}", "variable mdz equal v_mz0")]
+        else:
+            acts += [(f"before:{name}", c) for c in (start, "variable t0 equal $(time)", moving)]
+    if not everything:  # the rim's record stops where the mold left the column
+        acts += [("before:settle", "variable mz0 equal $(v_mdz)"),
+                 ("before:settle", "variable mdz equal v_mz0")]
+    cmds = (f"region mold cylinder z 0 0 {p['R_mold']:.9g} 0 {3 * p['H_i']:.9g} side in open 1 "
             "open 2 move NULL NULL v_mdz units box",
             f"fix mold all wall/gran/region granular {m} region mold")
     # All-on: the lifted mold stays a wall above the column while it settles (no contact,
     # but its cost is paid every step), as a generator that never removes a fix would.
-    phases = {"lift", "settle"} if everything else {"lift"}
-    return Block("mold_lift", spans=(Span(("mold",), cmds, frozenset(phases)),))
+    phases = set(lift_phases(p)) | ({"settle"} if everything else set())
+    return Block("mold_lift", parts=("staged",) if p["lift_stage"] > 0 else (),
+                 setup=("variable mdz equal 0.0",), series=(("z_mold", "v_mdz"),),
+                 spans=(Span(("mold",), cmds, frozenset(phases)),), actions=tuple(acts))
+
+
+def lift_holds(ke_still: float) -> Block:
+    """A staged lift's holds end once the mean grain KE is below ``ke_still`` (ke_hold, or
+    ke_rest): the mold waits while grains move, and goes on at once when none do."""
+    return Block("lift_holds", setup=(f"variable still equal v_kepg<{ke_still:.6g}",))
 
 
 def lift_time(p: dict) -> float:
     """Time for the mold rim to clear the column top (H_i + d) at lift_speed."""
     return (p["H_i"] + p["d"]) / p["lift_speed"] if p["lift_speed"] > 0 else 0.0
+
+
+def lift_stages(p: dict) -> int:
+    """Steps of lift_stage d a staged lift takes for its rim to clear H_i + d."""
+    return math.ceil((p["H_i"] + p["d"]) / (p["lift_stage"] * p["d"]) - 1e-9)
+
+
+def lift_phases(p: dict) -> tuple[str, ...]:
+    """The lift's phases: ``lift`` (continuous), or ``lift0, hold0, ..., lift<n-1>``
+    (staged: the last step clears the column, and the settle is its hold); none when the
+    mold is removed at once (lift_speed = 0)."""
+    if p["lift_speed"] <= 0:
+        return ()
+    if p["lift_stage"] <= 0:
+        return ("lift",)
+    return tuple(f"{w}{k}" for k in range(lift_stages(p)) for w in ("lift", "hold"))[:-1]
+
+
+def lift_phase_list(p: dict, check: int) -> list:
+    """The lift's Phases: a staged lift's steps take lift_stage d / lift_speed each; its
+    holds last until the grains are still (checked every ``check`` steps), at most
+    t_hold_max."""
+    if p["lift_stage"] <= 0:
+        return [Phase(n, lift_time(p)) for n in lift_phases(p)]
+    step = p["lift_stage"] * p["d"] / p["lift_speed"]
+    return [Phase(n, step) if n.startswith("lift") else
+            Phase(n, p["t_hold_max"], "still", check=check) for n in lift_phases(p)]
 
 
 PLATE_GAP = 0.02  # [d] the plate starts this far above the column top

@@ -27,6 +27,13 @@ def render(out, style, records, renderer="matplotlib"):
     t_relax_end = float(starts.get("lift", np.nan))
     # from the trimmed, filled mold (relax) to the end: the pour is not part of the lift
     frames = [f for f in snapshots.frames(rec) if f[0] >= starts.get("relax", 0.0)]
+    if "z_mold" in rec:  # the rim as recorded (a staged lift's steps and holds)
+        def rim_at(t):
+            return float(np.interp(t, rec["time"].values, rec["z_mold"].values))
+    else:  # records from before the rim was recorded: a continuous lift
+        def rim_at(t):
+            return ((t - t_relax_end) * float(p["lift_speed"])
+                    if np.isfinite(t_relax_end) and t >= t_relax_end else np.nan)
     fig, ax = plt.subplots(figsize=(s["width_in"], s["width_in"] * 0.75), constrained_layout=True)
     window = (2.5 * R, -0.02 * H, 1.1 * H)
 
@@ -36,8 +43,8 @@ def render(out, style, records, renderer="matplotlib"):
         snapshots.render_matplotlib(part, ax, window)
         ax.set_title(f"$\\mu$ = {float(p['mu']):g}, $S_i$ = {float(p['S_i']):g} d:  "
                      f"t = {t:.2f} s", fontsize=s["font_size"])
-        if np.isfinite(t_relax_end) and t >= t_relax_end:
-            rim = (t - t_relax_end) * float(p["lift_speed"])
+        rim = rim_at(t)
+        if np.isfinite(rim):
             if rim < 1.1 * H:
                 ax.plot([-R, -R], [rim, 1.1 * H], "k-", lw=1)
                 ax.plot([R, R], [rim, 1.1 * H], "k-", lw=1)

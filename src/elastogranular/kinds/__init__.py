@@ -118,11 +118,15 @@ MORE_SEEDS_REF = {"$ref": "#/$defs/more_seeds"}
 
 
 def overrides(what: str = "scene", numerics_note: str = "") -> dict:
-    """A block's own scene:, numerics: and preset: (its overrides of the top-level ones)."""
+    """A block's own scene:, protocol:, numerics: and preset: (its overrides of the
+    top-level ones)."""
     return {
         "scene": {"type": "object", "default": {},
                   "description": f"physical overrides for this {what} only (keys of scene:) [SI]"
                   + (", e.g. rho_g" if what == "study" else "")},
+        "protocol": {"type": "object", "default": {},
+                     "description": f"protocol overrides for this {what} only (keys of "
+                     "protocol:, merged over the top-level block's)"},
         "numerics": {"type": "object", "default": {},
                      "description": f"numerics overrides for this {what} only (keys of "
                      f"numerics:){numerics_note}"},

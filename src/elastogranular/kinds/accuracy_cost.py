@@ -55,7 +55,8 @@ SCHEMA = block_schema(
          "properties": {
              "preset": PRESET,
              "numerics": {"type": "object",
-                          "description": "numerics keys moved (keys of numerics:)"},
+                          "description": "numerics keys moved (keys of numerics:; "
+                          "protocol keys too, e.g. the base's lift)"},
              "seeds": _SEEDS,
              "name": {"type": "string", "pattern": "^[A-Za-z0-9_.+-]+$",
                       "description": "its variant id (default: preset+moved keys)"},
@@ -67,7 +68,8 @@ SCHEMA = block_schema(
                             "(indices into lines) and seeds restrict where it runs"},
      "presets": {"type": "array", "items": PRESET, "description": "other presets (part a)"},
      "knobs": {"type": ["object", "null"],
-               "description": "numerics key -> values; each value is one variant ([] = none; "
+               "description": "numerics or protocol key -> values; each value is one "
+               "variant ([] = none; "
                "configs merge key by key)",
                "additionalProperties": {"type": "array", "minItems": 0,
                                         "items": {"type": ["number", "boolean"]}}},

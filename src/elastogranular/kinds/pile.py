@@ -58,7 +58,7 @@ def summary(ds) -> list[str]:
 
 CAPTION_REPOSE_ANGLE = """\
 Angle of repose of the heap the grains form without loops (pile scene; mold lifted at
-{{ snakemake.config["scenes"]["pile"]["numerics"].get("lift_speed", "the preset's") }} m/s),
+{{ snakemake.config["scenes"]["pile"].get("protocol", {}).get("lift_speed", 0.2) }} m/s),
 measured from the surface slope, against alpha = arctan(mu), which the theory assumes.
 mu = {{ snakemake.config["scenes"]["pile"]["mu"] }} (mu_r = mu_s), seeds
 {{ snakemake.config["scenes"]["pile"]["seeds"] }}.

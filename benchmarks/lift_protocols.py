@@ -1,0 +1,203 @@
+"""Lift protocols on the same pours: does a cheap lift give the slow lift's columns?
+
+Every column (mu, B, S_i, seed) is lifted by each protocol from the same shared pour, so a
+difference between protocols is the lift's, not the packing's. Protocols (PROTOCOLS):
+continuous lifts at 0.2, 0.1, 0.05, 0.02 and 0.01 m/s, instant removal, and staged lifts
+(the mold rises lift_stage d at 0.2 m/s, then holds still while the grains move). Runs go
+through ``elastogranular run`` into ``--runs`` (resumable: a column with a record is not
+rerun; records are written whole or not at all). Prints, for each column, H_f/H_i and the
+fraction of grains kept on the footprint under each protocol, whether its outcome by
+height (H_f >= gamma H_i) and by escape (kept >= keep) matches the reference protocol's,
+and each protocol's CPU seconds a column (sum and median, and the ratio to the 0.2 m/s
+lift's on the same columns). Writes results/benchmarks/<--name>.json.
+
+    python benchmarks/lift_protocols.py --mu 0.3 --S-i 1.5 1.75 2.0 --seeds 1 2 \
+        --protocols lift0.2 lift0.02 staged1.0 staged0.5 --reference lift0.02
+"""
+
+from __future__ import annotations
+
+import argparse
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import _output  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
+import numpy as np
+
+from elastogranular import record
+
+PROTOCOLS: dict[str, dict] = {
+    **{f"lift{v:g}": {"lift_speed": v} for v in (0.2, 0.1, 0.05, 0.02, 0.01)},
+    "instant": {"lift_speed": 0.0},
+    **{f"staged{s:g}": {"lift_speed": 0.2, "lift_stage": s} for s in (0.25, 0.5, 1.0, 2.0)},
+    # looser holds: at most 0.1 s, or until the mean grain KE is below 1e-5 J
+    "staged1_hold0.1": {"lift_speed": 0.2, "lift_stage": 1.0, "t_hold_max": 0.1},
+    "staged1_ke1e-5": {"lift_speed": 0.2, "lift_stage": 1.0, "ke_hold": 1e-5},
+}
+FAST = "lift0.2"  # the cost reference: today's default lift
+
+
+def _run(cmd: list[str], log: Path) -> None:
+    with open(log, "w") as fh:
+        subprocess.run(cmd, stdout=fh, stderr=subprocess.STDOUT, check=False)
+
+
+def pour_cmd(runs: Path, mu: float, seed: int, sets: list[str]) -> tuple[list[str], Path]:
+    out = runs / f"pour_mu{mu:g}_s{seed}"
+    return (["elastogranular", "run", "--scene", "pour", "--mu", f"{mu:g}", "--seed",
+             str(seed), "--out", str(out), *sets], out)
+
+
+def column_dir(runs: Path, proto: str, mu: float, B: float, S: float, seed: int) -> Path:
+    return runs / f"{proto}_mu{mu:g}_B{B:g}_S{S:g}_s{seed}"
+
+
+def column_cmd(runs: Path, proto: str, mu: float, B: float, S: float, seed: int,
+               sets: list[str], timeout: float) -> tuple[list[str], Path]:
+    out = column_dir(runs, proto, mu, B, S, seed)
+    extra = [a for k, v in PROTOCOLS[proto].items() for a in ("--set", f"{k}={v}")]
+    return (["elastogranular", "run", "--mu", f"{mu:g}", "--B", f"{B:g}", "--S-i", f"{S:g}",
+             "--seed", str(seed), "--pour", str(runs / f"pour_mu{mu:g}_s{seed}" / "record.nc"),
+             "--timeout", str(timeout), "--out", str(out), *sets, *extra], out)
+
+
+def run_all(args, sets: list[str]) -> None:
+    runs = Path(args.runs)
+    runs.mkdir(parents=True, exist_ok=True)
+    pours = [pour_cmd(runs, mu, s, sets) for mu in args.mu for s in args.seeds]
+    cols = [column_cmd(runs, pr, mu, B, S, s, sets, args.timeout) for pr in args.protocols
+            for mu in args.mu for B in args.B for S in args.S_i for s in args.seeds]
+    with ThreadPoolExecutor(args.jobs) as pool:
+        for stage in (pours, cols):
+            todo = [(c, o) for c, o in stage if not (o / "record.nc").exists()]
+            list(pool.map(lambda co: _run(co[0], co[1].parent / f"{co[1].name}.log"), todo))
+
+
+def read(out: Path) -> dict | None:
+    path = out / "record.nc"
+    if not path.exists():
+        return None
+    ds = record.read(path)
+    if ds.attrs.get("status") != "ok":
+        return {"status": ds.attrs.get("status")}
+    return {"status": "ok", "H_f_over_H_i": float(ds["H_f_over_H_i"]),
+            "kept": float(ds["n_remaining"]) / float(ds["n_grains"]),
+            "cpu_s": float(ds["cpu_seconds"]), "simulated_s": float(ds["simulated_time"]),
+            "steps": int(ds["steps"])}
+
+
+def rows(args) -> list[dict]:
+    runs = Path(args.runs)
+    out = []
+    for mu in args.mu:
+        for B in args.B:
+            for S in args.S_i:
+                for s in args.seeds:
+                    row = {"mu": mu, "B": B, "S_i": S, "seed": s}
+                    for pr in args.protocols:
+                        row[pr] = read(column_dir(runs, pr, mu, B, S, s))
+                    out.append(row)
+    return out
+
+
+def outcomes(r: dict | None, gamma: float, keep: float) -> tuple[bool, bool] | None:
+    if not r or r["status"] != "ok":
+        return None
+    return r["H_f_over_H_i"] >= gamma, r["kept"] >= keep
+
+
+def summary(table: list[dict], protocols: list[str], ref: str, gamma: float, keep: float
+            ) -> list[dict]:
+    """Per protocol: columns, outcome matches with the reference (height, escape), the
+    mean paired difference in H_f/H_i and kept, and CPU (sum, median, ratio to FAST on
+    the columns both ran)."""
+    out = []
+    for pr in protocols:
+        both = [r for r in table if outcomes(r[pr], gamma, keep) and outcomes(r[ref], gamma,
+                                                                               keep)]
+        same_h = sum(outcomes(r[pr], gamma, keep)[0] == outcomes(r[ref], gamma, keep)[0]
+                     for r in both)
+        same_e = sum(outcomes(r[pr], gamma, keep)[1] == outcomes(r[ref], gamma, keep)[1]
+                     for r in both)
+        dh = [r[pr]["H_f_over_H_i"] - r[ref]["H_f_over_H_i"] for r in both]
+        dk = [r[pr]["kept"] - r[ref]["kept"] for r in both]
+        cpu = [r[pr]["cpu_s"] for r in table if r[pr] and r[pr]["status"] == "ok"]
+        fast = [(r[pr]["cpu_s"], r[FAST]["cpu_s"]) for r in table
+                if FAST in r and r[pr] and r[FAST] and r[pr]["status"] == r[FAST]["status"]
+                == "ok"]
+        out.append({
+            "protocol": pr, "settings": PROTOCOLS[pr], "columns": len(cpu),
+            "paired_with_reference": len(both), "same_outcome_by_height": same_h,
+            "same_outcome_by_escape": same_e,
+            "mean_dH_f_over_H_i": float(np.mean(dh)) if dh else None,
+            "mean_dkept": float(np.mean(dk)) if dk else None,
+            "cpu_s_sum": float(np.sum(cpu)), "cpu_s_median": float(np.median(cpu)) if cpu
+            else None,
+            "cpu_ratio_to_lift0.2": (float(sum(a for a, _ in fast) / sum(b for _, b in fast))
+                                     if fast else None)})
+    return out
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--mu", type=float, nargs="+", default=[0.3])
+    ap.add_argument("--B", type=float, nargs="+", default=[0.166])
+    ap.add_argument("--S-i", type=float, nargs="+", default=[1.5, 1.75, 2.0])
+    ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2])
+    ap.add_argument("--protocols", nargs="+", default=["lift0.2", "lift0.02", "staged1.0"],
+                    choices=sorted(PROTOCOLS))
+    ap.add_argument("--reference", default="lift0.02", choices=sorted(PROTOCOLS))
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="physical or numerics overrides of every run (e.g. rho_g=2500)")
+    ap.add_argument("--gamma", type=float, default=0.9)
+    ap.add_argument("--keep", type=float, default=0.9)
+    ap.add_argument("--runs", default="results/lift_protocols/runs")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--timeout", type=float, default=7200)
+    ap.add_argument("--no-run", action="store_true", help="report what has run")
+    ap.add_argument("--name", default="lift_protocols")
+    args = ap.parse_args()
+    protos = list(dict.fromkeys([*args.protocols, args.reference]))
+    args.protocols = protos
+    sets = [a for s in args.set for a in ("--set", s)]
+    if not args.no_run:
+        run_all(args, sets)
+    table = rows(args)
+    width = max(len(p) for p in protos)
+    print(f"H_f/H_i | kept, paired on each seed's pour (outcome by height at gamma = "
+          f"{args.gamma:g}, by escape at keep = {args.keep:g}; * = differs from "
+          f"{args.reference})")
+    for r in table:
+        print(f"mu {r['mu']:g} B {r['B']:g} S_i {r['S_i']:g} seed {r['seed']}")
+        ref = outcomes(r[args.reference], args.gamma, args.keep)
+        for pr in protos:
+            x = r[pr]
+            if not x or x["status"] != "ok":
+                print(f"  {pr:<{width}}  {x['status'] if x else 'not run'}")
+                continue
+            o = outcomes(x, args.gamma, args.keep)
+            flag = "".join("*" if ref and o[i] != ref[i] else " " for i in (0, 1))
+            print(f"  {pr:<{width}}  {x['H_f_over_H_i']:.3f} | {x['kept']:.3f} {flag}  "
+                  f"{x['cpu_s']:7.1f} CPU-s  {x['simulated_s']:.2f} s simulated")
+    summ = summary(table, protos, args.reference, args.gamma, args.keep)
+    print(f"\nagainst {args.reference}: same outcome by height, by escape; mean paired "
+          "difference in H_f/H_i and kept; CPU-s a column; CPU against lift0.2")
+    for s in summ:
+        def f(v, fmt):
+            return "-" if v is None else format(v, fmt)
+        print(f"  {s['protocol']:<{width}}  {s['same_outcome_by_height']}/"
+              f"{s['paired_with_reference']}, {s['same_outcome_by_escape']}/"
+              f"{s['paired_with_reference']};  {f(s['mean_dH_f_over_H_i'], '+.3f')}, "
+              f"{f(s['mean_dkept'], '+.3f')};  median {f(s['cpu_s_median'], '.0f')} "
+              f"(sum {s['cpu_s_sum']:.0f}); x{f(s['cpu_ratio_to_lift0.2'], '.2f')}")
+    path = _output.write(args.name, [{"columns": table, "summary": summ,
+                                      "reference": args.reference, "gamma": args.gamma,
+                                      "keep": args.keep, "sets": args.set}])
+    print(f"wrote {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

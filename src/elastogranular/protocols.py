@@ -1,0 +1,50 @@
+"""Named protocols: how the mold leaves the column. Physical, so part of a run's identity
+(the presets change numerics only).
+
+- ``lift`` (the default): the mold rises continuously at lift_speed (0.2 m/s, Froude
+  number ~0.6: the project's screening lift; the paper's experiments lift at 20 mm/s).
+- ``staged``: the mold rises in steps of lift_stage d at lift_speed and after each step
+  holds still until the grains' mean kinetic energy is below ke_hold (or ke_rest), at most
+  t_hold_max: quasi-static by construction, it pays only for the settling each step needs.
+- ``instant``: the mold is removed at once (lift_speed = 0), as the authors' public
+  simulation input removes its mold.
+
+A config's ``protocol:`` block names one (``name:``) and may set any protocol key
+(params.PROTOCOL) over it; ``values`` resolves the block.
+"""
+
+from __future__ import annotations
+
+from . import params
+
+PROTOCOLS: dict[str, dict] = {
+    "lift": {},
+    "staged": {"lift_stage": 1.0},
+    "instant": {"lift_speed": 0.0},
+}
+DEFAULT = "lift"
+
+
+def values(block: dict | None) -> dict:
+    """The protocol keys a ``protocol:`` block sets: its named protocol's, then its own."""
+    block = dict(block or {})
+    name = block.pop("name", DEFAULT)
+    if name not in PROTOCOLS:
+        raise params.ParameterError(f"protocol.name = {name!r} is unknown; allowed: "
+                                    f"{sorted(PROTOCOLS)}")
+    bad = sorted(set(block) - set(params.PROTOCOL))
+    if bad:
+        raise params.ParameterError(f"unknown protocol key(s) {bad}; allowed: name, "
+                                    f"{', '.join(sorted(params.PROTOCOL))}")
+    return {**PROTOCOLS[name], **block}
+
+
+def json_schema() -> dict:
+    """The ``protocol:`` block's JSON schema (its keys from params.PROTOCOL)."""
+    return {"type": "object", "additionalProperties": False, "default": {},
+            "description": "how the mold leaves the column (src/elastogranular/protocols.py): "
+                           "a named protocol and overrides of its keys; part of a run's "
+                           "identity",
+            "properties": {"name": {"type": "string", "enum": sorted(PROTOCOLS),
+                                    "description": f"the named protocol (default {DEFAULT})"},
+                           **params.json_schema_properties(params.PROTOCOL)}}

@@ -1,0 +1,104 @@
+"""The mold lift: continuous at lift_speed, or staged (steps of lift_stage d, each held
+until the grains are still)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from elastogranular import identity, lammps_input, params, record, runner, scene, timestep
+from elastogranular.effects import HEALTH_EVERY, walls
+
+SMALL = {"R_mold": 0.025, "H_i": 0.06}
+
+
+def script_of(**kw):
+    p = params.validate({**SMALL, "mu": 0.5, "S_i": 1.5, **kw})
+    sc = scene.build("column", p)
+    return p, lammps_input.build(sc, timestep.choose(sc)["dt"])[1]
+
+
+def test_a_staged_lift_steps_then_holds_until_the_grains_are_still():
+    p, script = script_of(lift_stage=1.0, lift_speed=0.1, t_hold_max=0.3)
+    n = math.ceil((p["H_i"] + p["d"]) / p["d"])  # steps of d until the rim clears H_i + d
+    assert walls.lift_stages(p) == n == 7
+    names = walls.lift_phases(p)
+    assert names[0] == "lift0" and names[-1] == f"lift{n - 1}" and len(names) == 2 * n - 1
+    phases = walls.lift_phase_list(p, HEALTH_EVERY)
+    steps_, holds = phases[0::2], phases[1::2]
+    assert all(ph.t_max == pytest.approx(p["d"] / 0.1) and ph.stop is None for ph in steps_)
+    assert all(ph.t_max == 0.3 and ph.stop == "still" and ph.check == HEALTH_EVERY
+               for ph in holds)
+    # the script: each hold freezes the rim where it is and ends once the grains are still
+    assert f"variable still equal v_kepg<{p['ke_rest']:.6g}" in script
+    assert script.count("fix stop all halt 50 v_still > 0.5") == n - 1
+    order = [ln.split()[2] for ln in script.splitlines() if ln.startswith('print "PHASE')]
+    assert order == ["pour", "relax", *names, "settle", "done"]  # an inline pour first
+    hold0 = script.split('print "PHASE hold0')[0].rsplit('print "PHASE lift0', 1)[1]
+    assert "variable mz0 equal $(v_mdz)" in hold0 and "variable mdz equal v_mz0" in hold0
+    lift1 = script.split('print "PHASE lift1')[0].rsplit('print "PHASE hold0', 1)[1]
+    assert "variable mdz equal v_mz0+0.1*(time-v_t0)" in lift1
+    assert script.count("region mold cylinder") == 1  # one mold, defined once
+    assert "unfix mold" in script.split('print "PHASE settle')[0].rsplit("PHASE lift", 1)[1]
+    # a looser hold bound, when given, replaces ke_rest
+    assert "variable still equal v_kepg<1e-05" in script_of(lift_stage=1.0, ke_hold=1e-5)[1]
+
+
+def test_a_continuous_lift_is_one_phase_at_lift_speed():
+    p, script = script_of()
+    assert walls.lift_phases(p) == ("lift",)
+    (ph,) = walls.lift_phase_list(p, HEALTH_EVERY)
+    assert ph.t_max == pytest.approx((p["H_i"] + p["d"]) / p["lift_speed"]) and ph.stop is None
+    assert "v_still" not in script and "PHASE hold" not in script
+    assert walls.lift_phases(params.validate({**SMALL, "lift_speed": 0.0})) == ()
+
+
+@pytest.mark.parametrize("bad, named", [
+    ({"lift_speed": 0.0}, "lift_speed > 0"),
+    ({"ke_rest": 0.0}, "ke_rest > 0"),
+])
+def test_a_staged_lift_needs_a_lift_and_a_rest_criterion(bad, named):
+    with pytest.raises(params.ParameterError, match="lift_stage") as err:
+        params.validate({**SMALL, "lift_stage": 0.5, **bad})
+    assert named in str(err.value)
+    with pytest.raises(params.ParameterError, match="t_hold_max"):
+        params.validate({**SMALL, "lift_stage": 0.5, "t_hold_max": 0.0})
+
+
+def test_a_staged_lift_is_another_run():
+    base = params.validate({**SMALL, "mu": 0.5, "S_i": 1.5})
+    staged = params.validate({**SMALL, "mu": 0.5, "S_i": 1.5, "lift_stage": 0.5})
+    assert identity.run_id("column", base) != identity.run_id("column", staged)
+    # the pour does not depend on the lift: both lift the same packing
+    assert identity.pour_id(base) == identity.pour_id(staged)
+
+
+def _rim(ds):
+    t, z = ds["time"].values, ds["z_mold"].values
+    return t, z
+
+
+@pytest.mark.lammps
+@pytest.mark.smoke
+def test_the_rim_rises_in_steps_and_clears_the_column(tmp_path):
+    v, stage = 0.2, 1.0
+    kw = {**SMALL, "mu": 0.5, "S_i": 4.0, "seed": 1, "lift_speed": v, "lift_stage": stage,
+          "output_every": 0.002}
+    ds = record.read(runner.run_column(kw, tmp_path / "staged", progress=lambda s: None))
+    assert ds.attrs["status"] == "ok"
+    p = record.params_of(ds)
+    t, z = _rim(ds)
+    dz, dt = np.diff(z), np.diff(t)
+    assert (dz >= -1e-12).all()  # the rim never comes down
+    assert (dz <= v * dt + 1e-7).all()  # nor jumps: it moves at lift_speed (8-digit output)
+    n = walls.lift_stages(p)
+    cleared = n * stage * p["d"]  # the rim's last height: n steps, each rounded up one dt
+    assert cleared >= p["H_i"] + p["d"]
+    assert z[-1] == pytest.approx(cleared, abs=n * v * float(ds["dt"]) + 1e-9)
+    # the collapsing column made the mold wait: the rim stood still while grains moved
+    lifting = (t > t[np.argmax(z > 0)]) & (z < z[-1] - 1e-9)
+    still = lifting[1:] & (dz == 0)
+    assert still.sum() * 0.002 > 0.02
+    # and the lift took longer than the steps alone (lift_stage d / lift_speed each)
+    starts = ds.attrs["phase_start_times"]
+    assert '"hold0"' in starts and '"lift1"' in starts
