@@ -35,6 +35,11 @@ PROTOCOLS: dict[str, dict] = {
     # looser holds: at most 0.1 s, or until the mean grain KE is below 1e-5 J
     "staged1_hold0.1": {"lift_speed": 0.2, "lift_stage": 1.0, "t_hold_max": 0.1},
     "staged1_ke1e-5": {"lift_speed": 0.2, "lift_stage": 1.0, "ke_hold": 1e-5},
+    # holds of at least 0.05 s (~1.5 sqrt(d/g): the grains a step leaves unsupported start
+    # to move), then until the mean grain KE is below 1e-7 J (a slow lift's quiet level is
+    # 1e-8 - 1e-10 J between the events its rim sets off, which reach 1e-6 - 5e-6 J)
+    **{f"qs{s:g}": {"lift_speed": 0.2, "lift_stage": s, "t_hold_min": 0.05, "ke_hold": 1e-7}
+       for s in (0.5, 1.0, 2.0)},
 }
 FAST = "lift0.2"  # the cost reference: today's default lift
 
@@ -108,11 +113,23 @@ def outcomes(r: dict | None, gamma: float, keep: float) -> tuple[bool, bool] | N
     return r["H_f_over_H_i"] >= gamma, r["kept"] >= keep
 
 
+def t_interval(x: list[float], level: float = 0.9) -> tuple[float, float]:
+    """A t-interval of the mean of paired differences (columns on one pour share its
+    packing, so the columns of one seed are not independent: read it as descriptive)."""
+    from scipy import stats
+
+    if len(x) < 2:
+        return (float("nan"), float("nan"))
+    m, se = float(np.mean(x)), float(np.std(x, ddof=1) / np.sqrt(len(x)))
+    h = float(stats.t.ppf(0.5 + level / 2, len(x) - 1)) * se
+    return m - h, m + h
+
+
 def summary(table: list[dict], protocols: list[str], ref: str, gamma: float, keep: float
             ) -> list[dict]:
     """Per protocol: columns, outcome matches with the reference (height, escape), the
-    mean paired difference in H_f/H_i and kept, and CPU (sum, median, ratio to FAST on
-    the columns both ran)."""
+    mean paired difference in H_f/H_i and kept with 90 % t-intervals, and CPU (sum,
+    median, ratio to FAST on the columns both ran)."""
     out = []
     for pr in protocols:
         both = [r for r in table if outcomes(r[pr], gamma, keep) and outcomes(r[ref], gamma,
@@ -132,7 +149,9 @@ def summary(table: list[dict], protocols: list[str], ref: str, gamma: float, kee
             "paired_with_reference": len(both), "same_outcome_by_height": same_h,
             "same_outcome_by_escape": same_e,
             "mean_dH_f_over_H_i": float(np.mean(dh)) if dh else None,
+            "dH_f_over_H_i_interval": t_interval(dh),
             "mean_dkept": float(np.mean(dk)) if dk else None,
+            "dkept_interval": t_interval(dk),
             "cpu_s_sum": float(np.sum(cpu)), "cpu_s_median": float(np.median(cpu)) if cpu
             else None,
             "cpu_ratio_to_lift0.2": (float(sum(a for a, _ in fast) / sum(b for _, b in fast))
@@ -189,8 +208,10 @@ def main() -> int:
             return "-" if v is None else format(v, fmt)
         print(f"  {s['protocol']:<{width}}  {s['same_outcome_by_height']}/"
               f"{s['paired_with_reference']}, {s['same_outcome_by_escape']}/"
-              f"{s['paired_with_reference']};  {f(s['mean_dH_f_over_H_i'], '+.3f')}, "
-              f"{f(s['mean_dkept'], '+.3f')};  median {f(s['cpu_s_median'], '.0f')} "
+              f"{s['paired_with_reference']};  {f(s['mean_dH_f_over_H_i'], '+.3f')} "
+              f"[{s['dH_f_over_H_i_interval'][0]:+.3f}, {s['dH_f_over_H_i_interval'][1]:+.3f}], "
+              f"{f(s['mean_dkept'], '+.3f')} [{s['dkept_interval'][0]:+.3f}, "
+              f"{s['dkept_interval'][1]:+.3f}];  median {f(s['cpu_s_median'], '.0f')} "
               f"(sum {s['cpu_s_sum']:.0f}); x{f(s['cpu_ratio_to_lift0.2'], '.2f')}")
     path = _output.write(args.name, [{"columns": table, "summary": summ,
                                       "reference": args.reference, "gamma": args.gamma,

@@ -298,3 +298,33 @@ def test_s_c_map_figures_draw_both_regimes(tmp_path):
         figures.render(fig, str(tmp_path / fig), {"dpi": 50}, **files)
         assert (tmp_path / f"{fig}.png").stat().st_size > 1000
         assert (tmp_path / f"{fig}.pdf").exists()
+
+
+def test_a_column_stopped_at_its_fate_counts_as_collapsed_but_not_in_appendix_a():
+    grid = [[0.3, 0.35, 0.45, 0.5, 0.6, 0.7, 0.8]] * 3
+    h = synthetic_heights([0.4] * 3, grid, collapsed=lambda N: 0.2 + 0.02 * N)
+    h["n_remaining"] = xr.where(h["H_f_over_H_i"] > 0.9, 0.97, 0.5) * 100
+    h["n_grains"] = h["H_f_over_H_i"] * 0 + 100
+    base = estimates.fit_all(h, n_boot=200, min_points=3).sel(mu=0.3, B=0.166)
+    # seed 1 at 0.8 d stopped early: its H_f is an upper bound, here far above its rest
+    # height (still below gamma): the outcome stays, the fit must not see the height
+    fated = h.copy(deep=True)
+    fated["fate_stopped"] = h["H_f_over_H_i"] * 0
+    fated["fate_stopped"].loc[dict(S_i=0.8, seed=1)] = 1
+    fated["H_f_over_H_i"].loc[dict(S_i=0.8, seed=1)] = 0.7
+    dropped = h.copy(deep=True)
+    dropped["H_f_over_H_i"].loc[dict(S_i=0.8, seed=1)] = np.nan
+    a = estimates.fit_all(fated, n_boot=200, min_points=3).sel(mu=0.3, B=0.166)
+    b = estimates.fit_all(dropped, n_boot=200, min_points=3).sel(mu=0.3, B=0.166)
+    assert float(a["S_c_over_d"]) == float(b["S_c_over_d"])  # Appendix A leaves it out
+    assert float(a["S_c_over_d"]) != pytest.approx(float(
+        estimates.fit_all(fated.drop_vars("fate_stopped"), n_boot=200, min_points=3).sel(
+            mu=0.3, B=0.166)["S_c_over_d"]), abs=1e-6)  # (its height would have moved it)
+    # its outcome still counts: the seeds' brackets are the base's
+    np.testing.assert_array_equal(a["seed_bracket_lo_over_d"].values,
+                                  base["seed_bracket_lo_over_d"].values)
+    # a fate bound looser than the line's gamma decided nothing: refused
+    loose = fated.copy(deep=True)
+    loose["H_f_over_H_i"].loc[dict(S_i=0.8, seed=1)] = 0.93
+    with pytest.raises(ValueError, match="fate_height"):
+        estimates.fit_all(loose, n_boot=20, min_points=3)

@@ -58,6 +58,22 @@ def test_log_steps_date_and_thermo_time():
     assert lo.thermo_time("Step Time Atoms CPU") is None
 
 
+def test_log_profile_gives_each_run_its_phase_and_sections():
+    table = ("Section |  min time  |  avg time  |  max time  |%varavg| %total\n"
+             "---------------------------------------------------------------\n"
+             "Pair    | 0.4        | 0.5        | 0.6        |   0.0 | 50.00\n"
+             "Modify  | 0.3        | 0.3        | 0.3        |   0.0 | 30.00\n"
+             "Other   |            | 0.2        |            |       | 20.00\n")
+    log = ("PHASE relax 0.05\nLoop time of 1 on 2 procs for 100 steps with 9 atoms\n" + table
+           + "PHASE lift0 0.01\nLoop time of 2.5 on 2 procs for 40 steps with 9 atoms\n"
+           + table.replace("0.5 ", "2.0 "))
+    relax, lift = lo.log_profile(log)
+    assert (relax["phase"], relax["steps"], relax["loop_s"]) == ("relax", 100, 1.0)
+    assert relax["Pair"] == 0.5 and relax["Modify"] == 0.3 and relax["Other"] == 0.2
+    assert relax["Bond"] == 0.0  # a section the log leaves out costs nothing
+    assert lift["phase"] == "lift0" and lift["Pair"] == 2.0 and lift["steps"] == 40
+
+
 @pytest.mark.parametrize("err, needle", [
     ("ERROR: Fix halt condition for fix-id health_strain met on step 1200 with value 0.31",
      "health check health_strain (loop bond strain above 0.2) breached at step 1200 "

@@ -30,7 +30,8 @@ def test_a_staged_lift_steps_then_holds_until_the_grains_are_still():
     assert all(ph.t_max == 0.3 and ph.stop == "still" and ph.check == HEALTH_EVERY
                for ph in holds)
     # the script: each hold freezes the rim where it is and ends once the grains are still
-    assert f"variable still equal v_kepg<{p['ke_rest']:.6g}" in script
+    assert f"variable still equal (time-v_th>=0)*(v_kepg<{p['ke_rest']:.6g})" in script
+    assert script.count("variable th equal $(time)") == n - 1  # each hold's own clock
     assert script.count("fix stop all halt 50 v_still > 0.5") == n - 1
     order = [ln.split()[2] for ln in script.splitlines() if ln.startswith('print "PHASE')]
     assert order == ["pour", "relax", *names, "settle", "done"]  # an inline pour first
@@ -41,7 +42,8 @@ def test_a_staged_lift_steps_then_holds_until_the_grains_are_still():
     assert script.count("region mold cylinder") == 1  # one mold, defined once
     assert "unfix mold" in script.split('print "PHASE settle')[0].rsplit("PHASE lift", 1)[1]
     # a looser hold bound, when given, replaces ke_rest
-    assert "variable still equal v_kepg<1e-05" in script_of(lift_stage=1.0, ke_hold=1e-5)[1]
+    looser = script_of(lift_stage=1.0, ke_hold=1e-5, t_hold_min=0.05)[1]
+    assert "variable still equal (time-v_th>=0.05)*(v_kepg<1e-05)" in looser
 
 
 def test_a_continuous_lift_is_one_phase_at_lift_speed():
@@ -102,3 +104,51 @@ def test_the_rim_rises_in_steps_and_clears_the_column(tmp_path):
     # and the lift took longer than the steps alone (lift_stage d / lift_speed each)
     starts = ds.attrs["phase_start_times"]
     assert '"hold0"' in starts and '"lift1"' in starts
+
+
+def test_the_fate_stop_watches_the_lift_and_the_settle_and_ends_at_the_final_dump():
+    p, script = script_of(lift_stage=2.0, fate_stop=True, fate_height=0.7, fate_kept=0.6)
+    assert ("variable fate equal (v_mdz>v_Htop+0.0115)*(v_Htop<0.7*v_H0)*(v_nfp<0.6*v_N0)"
+            in script)
+    # taken as the lift starts, after the relax
+    relax_end = script.index('print "PHASE lift0')
+    assert script.index("variable H0 equal $(v_Htop)") < relax_end
+    assert script.index('print "PHASE relax') < script.index("variable H0 equal $(v_Htop)")
+    n_phases = len(walls.lift_phases(p))
+    assert script.count('"jump SELF fatedone"') == n_phases  # after each lift phase
+    assert script.index("label fatedone") < script.index("write_dump all custom final.dump")
+    assert script.index('print "PHASE settle') < script.index("label fatedone")
+    assert script.count("fix fate all halt 50 v_fate > 0.5") == 1
+    assert "unfix fate" not in script  # held to the end
+    # the mold removed at once: no rim to wait for
+    _, instant = script_of(lift_speed=0.0, fate_stop=True)
+    assert "variable fate equal (v_Htop<0.75*v_H0)*(v_nfp<0.75*v_N0)" in instant
+    assert "jump SELF" not in instant and "label fatedone" in instant
+    # off by default, and never in the scenes whose end state is their result
+    assert "v_fate" not in script_of()[1]
+    for kind in ("pedestal", "compression"):
+        q = params.validate({**SMALL, "mu": 0.5, "S_i": 1.5, "fate_stop": True,
+                             "bond_stiffness_scale": 1.0}, kind)
+        sc = scene.build(kind, q)
+        assert "v_fate" not in lammps_input.build(sc, timestep.choose(sc)["dt"])[1]
+
+
+@pytest.mark.lammps
+def test_a_column_stops_at_its_fate_with_its_outcome_and_a_standing_one_runs_on(tmp_path):
+    def run(name, **kw):
+        vals = {**SMALL, "mu": 0.5, "seed": 1, **kw}
+        return record.read(runner.run_column(vals, tmp_path / name, progress=lambda s: None))
+
+    full, fated = run("full", S_i=4.0), run("fated", S_i=4.0, fate_stop=True)
+    assert full.attrs["status"] == fated.attrs["status"] == "ok"
+    assert float(full["fate_stopped"]) == 0 and float(fated["fate_stopped"]) == 1
+    assert float(fated["steps"]) < float(full["steps"])
+    kept = float(fated["n_remaining"]) / float(fated["n_grains"])
+    assert float(fated["H_f_over_H_i"]) < 0.75 and kept < 0.75  # stopped past both bounds
+    # an upper bound of where it comes to rest, and collapsed either way
+    assert float(fated["H_f_over_H_i"]) >= float(full["H_f_over_H_i"]) - 1e-9
+    assert float(full["H_f_over_H_i"]) < 0.75
+    # a column that stands never meets its fate: the checks change nothing
+    a, b = run("stand", S_i=0.75), run("stand_fate", S_i=0.75, fate_stop=True)
+    assert float(b["fate_stopped"]) == 0 and float(a["steps"]) == float(b["steps"])
+    assert float(a["H_f"]) == float(b["H_f"])

@@ -122,6 +122,9 @@ def test_configs_that_differ_in_one_override_share_no_run():
     # the preset's softened strings under a plate: refused, naming the knob, before any run
     (lambda c: c["scenes"]["compression"]["numerics"].pop("bond_stiffness_scale"),
      "invalid compression run"),
+    # a fate bound that a standing column could meet
+    (lambda c: c["numerics"].update(fate_stop=True, fate_height=0.95), "fate_height < 0.9"),
+    (lambda c: c["protocol"].update(name="slow"), "protocol.name = 'slow' is unknown"),
 ])
 def test_bad_values_are_refused_with_the_study_named(edit, needle):
     cfg = merged()

@@ -56,6 +56,26 @@ def _transition_into(out: dict, ij: tuple, t: dict, seeds) -> None:
         out["env_hi"][ij] = np.nanmax(out["seed_hi"][ij][br])
 
 
+def fated_of(line: xr.Dataset, ratio: np.ndarray) -> np.ndarray:
+    """Which of a line's runs (as line_runs flattens them) stopped once their fate was
+    decided (records from before fate_stop have none)."""
+    if "fate_stopped" not in line:
+        return np.zeros(ratio.shape, bool)
+    return line["fate_stopped"].values.ravel() == 1
+
+
+def _check_fated(fated, ratio, kept, gamma: float, keep: float, mu, B) -> None:
+    """A column stopped at its fate is collapsed only if it had already fallen below the
+    line's gamma and lost more than keep allows: a looser fate bound reads nothing."""
+    bad = fated & ((ratio >= gamma) | (kept >= keep))
+    if bad.any():
+        raise ValueError(
+            f"line mu = {mu:g}, B = {B:g}: {int(bad.sum())} column(s) stopped at their fate "
+            f"(fate_stop) still stood by height at gamma = {gamma:.3g} or by escape at keep = "
+            f"{keep:g} when they stopped, so their outcome is not decided: allowed fate_height "
+            "< gamma and fate_kept < keep")
+
+
 def _appendix_a_into(out: dict, ij: tuple, r: dict, lo_q: float, hi_q: float,
                      s_idx: np.ndarray, ok: np.ndarray) -> None:
     """A line's Appendix-A fit (fit.critical_spacing's ``r``, its bootstrap ends), kept
@@ -210,10 +230,15 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
                     if "n_remaining" in sub else np.full_like(ratio, np.nan))
             lines[i, j] = reading.read_line(s_idx, ratio, kept, seed_idx, gamma, level=level,
                                             **rc)
+            _check_fated(fated_of(sub, ratio), ratio, kept, lines[i, j]["gamma"]["value"],
+                         rc["keep"], mu, B)
             t = refine.transition(s_idx, ratio, seed_idx, gamma, n_boot, level, rng_seed)
             _transition_into(out, (i, j), t, seeds)
-            r = fit.critical_spacing(N_S, ratio, H_d, gamma, min_points, group=s_idx)
-            lo_q, hi_q = fit.bootstrap(N_S, ratio, seed_idx, H_d, gamma, n_boot, rng_seed,
+            # a column stopped once its fate was decided has an upper bound for H_f, not its
+            # rest height: its outcome counts, its height does not enter Appendix A's fit
+            rest = np.where(fated_of(sub, ratio), np.nan, ratio)
+            r = fit.critical_spacing(N_S, rest, H_d, gamma, min_points, group=s_idx)
+            lo_q, hi_q = fit.bootstrap(N_S, rest, seed_idx, H_d, gamma, n_boot, rng_seed,
                                        level=level, group=s_idx, min_points=min_points)
             _appendix_a_into(out, (i, j), r, lo_q, hi_q, s_idx, np.isfinite(ratio))
     th = theory.critical_spacing(mus[:, None], Bs[None, :], geo["rho_g"], geo["g"], geo["H_i"],

@@ -21,7 +21,7 @@ VARS = {k: record.SCALARS[k] for k in (
     "H_f", "H_i", "H_f_over_H_i", "n_remaining", "n_grains", "N_S", "wall_time",
     "core_seconds", "steps", "dt", "max_bond_strain", "max_overlap_over_d",
     "max_overlap_over_d_run", "final_ke_per_grain", "lost_atoms", "pour_wall_time",
-    "cpu_seconds", "pour_cpu_seconds")}
+    "cpu_seconds", "pour_cpu_seconds", "fate_stopped")}
 GEOMETRY = ("d", "H_i", "R_mold", "h", "rho_g", "g", "E_g", "E_l")
 
 

@@ -67,6 +67,32 @@ def log_steps(log_text: str) -> int:
                                           log_text))
 
 
+SECTIONS = ("Pair", "Bond", "Neigh", "Comm", "Output", "Modify", "Other")
+
+
+def log_profile(log_text: str) -> list[dict]:
+    """Each ``run`` of the log with the phase it ran in (the last ``PHASE <name>`` marker
+    before it): its steps, loop seconds and the seconds LAMMPS's timer gives each section
+    (SECTIONS; the average over ranks)."""
+    out: list[dict] = []
+    phase = "start"
+    row: dict | None = None
+    for line in log_text.splitlines():
+        if line.startswith("PHASE "):
+            phase = line.split()[1]
+        m = re.match(r"Loop time of (\S+) on \d+ procs for (\d+) steps", line)
+        if m:
+            row = {"phase": phase, "loop_s": float(m.group(1)), "steps": int(m.group(2)),
+                   **dict.fromkeys(SECTIONS, 0.0)}
+            out.append(row)
+            continue
+        tok = [t.strip() for t in line.split("|")]
+        if row is not None and len(tok) == 6 and tok[0] in SECTIONS:
+            # min | avg | max | %varavg | %total ("Other" has only its average)
+            row[tok[0]] = float(tok[2])
+    return out
+
+
 def log_date(log_text: str) -> str:
     """The LAMMPS version date the log starts with, e.g. '22 Jul 2025 - Update 4'."""
     m = re.search(r"LAMMPS \(([^)]*)\)", log_text)

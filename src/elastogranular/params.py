@@ -81,6 +81,9 @@ PROTOCOL: dict[str, Param] = {
                      "grains' mean kinetic energy is below ke_rest (at most t_hold_max): "
                      "quasi-static, paying only for the settling each step needs; 0 = a "
                      "continuous lift"),
+    "t_hold_min": _p(0.0, 0.0, 10.0, "s", "staged lift: the shortest hold after a step (the "
+                     "grains a step leaves unsupported need about sqrt(d/g) to start to move; "
+                     "a hold that ends at once lets the next step come before they do)"),
     "t_hold_max": _p(0.5, 0.0, 10.0, "s", "staged lift: the longest hold after a step",
                      lo_open=True),
     "ke_hold": _p(0.0, 0.0, 1.0, "J", "staged lift: a hold ends once the mean grain kinetic "
@@ -125,6 +128,15 @@ NUMERICS: dict[str, Param] = {
                             "rest (mean grain KE below ke_rest); false = settle for "
                             "t_settle_max (the pour's early stop follows ke_rest alone)",
                             kind=bool),
+    "fate_stop": _p(False, None, None, "", "stop a column (column, rigid_rings) once its fate "
+                    "is decided: the mold has left its top and the top is below fate_height "
+                    "H_i with fewer than fate_kept of its grains on the footprint; its heights "
+                    "are then upper bounds (collapsed by any gamma >= fate_height and keep >= "
+                    "fate_kept), and Appendix A leaves it out", kind=bool),
+    "fate_height": _p(0.75, 0.0, 1.0, "1", "fate_stop: the top's bound, as a fraction of H_i",
+                      lo_open=True),
+    "fate_kept": _p(0.75, 0.0, 1.0, "1", "fate_stop: the grains' bound, as a fraction of the "
+                    "column's", lo_open=True),
     "fill_overfill": _p(1.3, 1.0, 3.0, "1", "grains poured / grains needed to reach H_i"),
     "shared_pour": _p(True, None, None, "", "pour the grains once per (mu, seed, geometry, grain "
                       "numerics) without loops and start every loop spacing and loop, lift or "

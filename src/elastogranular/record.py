@@ -51,6 +51,8 @@ SCALARS = {
     "max_overlap_over_d_run": ("1", "largest grain-grain overlap / d over the run"),
     "final_ke_per_grain": ("J", "mean grain kinetic energy at the end"),
     "max_bead_omega": ("rad s-1", "largest loop-bead angular velocity (beads do not spin)"),
+    "fate_stopped": ("1", "1: the run stopped once its fate was decided (fate_stop): its "
+                     "heights are upper bounds of where it would have come to rest"),
     "pour_steps": ("1", "timesteps of the shared pour this run started from (NaN: poured "
                    "inline; a shared pour's steps count once per pour)"),
     "pour_wall_time": ("s", "wall-clock time of that pour"),

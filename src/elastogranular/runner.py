@@ -153,6 +153,7 @@ def run_scene(values: dict, out_dir: str | os.PathLike, scene_kind: str = "colum
                           effect_names, everything, starts, pour_info)
     scal = _run_scalars(p, sc, scene_kind, dt, wall, cpu, steps, ranks, threads, packing,
                         pour_info, series)
+    scal["fate_stopped"] = float(any(ln == "FATE decided" for ln in log_text.splitlines()))
     status, arrays = _measured(sc, scene_kind, work, dt, series, rc, err, scal)
     attrs["status"] = status
     ds = record.build(p, scal, series, arrays, attrs)

@@ -96,7 +96,7 @@ def _grain_blocks(sc: Scene, dt: float, everything: bool) -> list:
     if lift:
         b.append(walls.mold_lift(sc, everything))
         if p["lift_stage"] > 0:
-            b.append(walls.lift_holds(p["ke_hold"] or p["ke_rest"]))
+            b.append(walls.lift_holds(p))
     b.append(grains.grains(sc, _ke_bound(sc)))
     if (p["ke_rest"] > 0 or everything) and not poured:
         b.append(settle.pour_stop(p["ke_rest"]))
@@ -115,6 +115,10 @@ def _grain_blocks(sc: Scene, dt: float, everything: bool) -> list:
         b.append(loops.bead_motion(post))
     if kind == "pedestal":
         b.append(loops.tracking(output_steps(p, dt)))
+    if p["fate_stop"] and kind in ("column", "rigid_rings"):
+        # before the snapshots: its label must come before the final dump it jumps to
+        b.append(settle.fate_stop((*walls.lift_phases(p), "settle"), p["d"],
+                                  p["fate_height"], p["fate_kept"], lift))
     if compressed:
         b += [walls.plate(sc, output_steps(p, dt), bond_strain=not sc.rigid_rings),
               grains.snapshot("settle", "settled.dump"),

@@ -99,12 +99,28 @@ def planned_run(cfg: dict, study: str, scene: str, sweep: dict, blocks: dict, fo
     except params.ParameterError as exc:
         where = "grid" if study == "main" else study
         raise params.ParameterError(f"invalid {where} run {sweep}: {exc}") from None
+    _check_fate(cfg.get("fit") or {}, p)
     rid = run_id(scene, p, blocks["preset"])
     pour = f"{POURS}/{pour_id(p)}" if params.uses_shared_pour(p, scene) else None
     return {"path": f"{folder}/{rid}", "run_id": rid, "study": study, "scene": scene,
             "preset": blocks["preset"], **{k: sweep.get(k) for k in params.SWEEP_KEYS},
             "blocks": blocks, "ranks": int(cfg["run"]["ranks"]),
             "timeout_s": float(cfg["run"]["timeout_s"]), "pour": pour, **extra}
+
+
+def _check_fate(fit: dict, p: dict) -> None:
+    """A fate bound must lie below what the fit reads as standing, or a column stopped at
+    it could still stand (the plateau gamma, known only from the runs, is checked again
+    when the fit reads them)."""
+    if not p["fate_stop"]:
+        return
+    gamma, keep = float(fit.get("gamma", 0.9)), float(fit.get("keep", 0.9))
+    if p["fate_height"] >= gamma or p["fate_kept"] >= keep:
+        raise params.ParameterError(
+            f"numerics.fate_height = {p['fate_height']:g}, fate_kept = {p['fate_kept']:g}: a "
+            f"column stopped there could still stand by height at fit.gamma = {gamma:g} or by "
+            f"escape at fit.keep = {keep:g}; allowed: fate_height < {gamma:g} and fate_kept < "
+            f"{keep:g}")
 
 
 def pour_run(run: dict) -> dict:

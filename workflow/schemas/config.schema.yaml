@@ -264,6 +264,13 @@ properties:
           [d] (default 0)'
         minimum: 0.0
         maximum: 10.0
+      t_hold_min:
+        type: number
+        description: 'staged lift: the shortest hold after a step (the grains a step leaves unsupported
+          need about sqrt(d/g) to start to move; a hold that ends at once lets the next step come before
+          they do) [s] (default 0)'
+        minimum: 0.0
+        maximum: 10.0
       t_hold_max:
         type: number
         description: 'staged lift: the longest hold after a step [s] (default 0.5)'
@@ -363,6 +370,22 @@ properties:
         type: boolean
         description: end the settle phase once the column is at rest (mean grain KE below ke_rest); false
           = settle for t_settle_max (the pour's early stop follows ke_rest alone) (default True)
+      fate_stop:
+        type: boolean
+        description: 'stop a column (column, rigid_rings) once its fate is decided: the mold has left
+          its top and the top is below fate_height H_i with fewer than fate_kept of its grains on the
+          footprint; its heights are then upper bounds (collapsed by any gamma >= fate_height and keep
+          >= fate_kept), and Appendix A leaves it out (default False)'
+      fate_height:
+        type: number
+        description: 'fate_stop: the top''s bound, as a fraction of H_i [1] (default 0.75)'
+        exclusiveMinimum: 0.0
+        maximum: 1.0
+      fate_kept:
+        type: number
+        description: 'fate_stop: the grains'' bound, as a fraction of the column''s [1] (default 0.75)'
+        exclusiveMinimum: 0.0
+        maximum: 1.0
       fill_overfill:
         type: number
         description: grains poured / grains needed to reach H_i [1] (default 1.3)

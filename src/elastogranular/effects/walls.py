@@ -79,10 +79,16 @@ def mold_lift(sc, everything: bool = False) -> Block:
                  spans=(Span(("mold",), cmds, frozenset(phases)),), actions=tuple(acts))
 
 
-def lift_holds(ke_still: float) -> Block:
-    """A staged lift's holds end once the mean grain KE is below ``ke_still`` (ke_hold, or
-    ke_rest): the mold waits while grains move, and goes on at once when none do."""
-    return Block("lift_holds", setup=(f"variable still equal v_kepg<{ke_still:.6g}",))
+def lift_holds(p: dict) -> Block:
+    """A staged lift's holds end once, after at least t_hold_min, the mean grain KE is
+    below ke_hold (or ke_rest): the mold waits while grains move, and goes on as soon as
+    none do."""
+    ke = p["ke_hold"] or p["ke_rest"]
+    holds = [n for n in lift_phases(p) if n.startswith("hold")]
+    return Block("lift_holds", setup=(
+        "variable th equal 0.0",
+        f"variable still equal (time-v_th>={p['t_hold_min']:.9g})*(v_kepg<{ke:.6g})"),
+        actions=tuple((f"before:{n}", "variable th equal $(time)") for n in holds))
 
 
 def lift_time(p: dict) -> float:
