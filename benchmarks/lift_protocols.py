@@ -40,7 +40,14 @@ PROTOCOLS: dict[str, dict] = {
     # 1e-8 - 1e-10 J between the events its rim sets off, which reach 1e-6 - 5e-6 J)
     **{f"qs{s:g}": {"lift_speed": 0.2, "lift_stage": s, "t_hold_min": 0.05, "ke_hold": 1e-7}
        for s in (0.5, 1.0, 2.0)},
+    # small steps and no least hold: the mold moves while the grains are quiet (mean KE below
+    # 1e-7 J) and waits while they move, one step behind them
+    **{f"adapt{s:g}": {"lift_speed": 0.2, "lift_stage": s, "ke_hold": 1e-7}
+       for s in (0.1, 0.25)},
 }
+# each with the fate-decided stop (numerics fate_stop): what it saves, and that no outcome
+# changes
+PROTOCOLS.update({f"{k}+fate": {**v, "fate_stop": True} for k, v in list(PROTOCOLS.items())})
 FAST = "lift0.2"  # the cost reference: today's default lift
 
 
@@ -144,8 +151,14 @@ def summary(table: list[dict], protocols: list[str], ref: str, gamma: float, kee
         fast = [(r[pr]["cpu_s"], r[FAST]["cpu_s"]) for r in table
                 if FAST in r and r[pr] and r[FAST] and r[pr]["status"] == r[FAST]["status"]
                 == "ok"]
+        # the steps it runs on the columns the reference collapsed by both criteria (what a
+        # fate-decided stop saves there)
+        fell = [r for r in both if not any(outcomes(r[ref], gamma, keep))]
+        s_pr, s_ref = (sum(r[x]["steps"] for r in fell) for x in (pr, ref))
         out.append({
             "protocol": pr, "settings": PROTOCOLS[pr], "columns": len(cpu),
+            "collapsed_by_reference": len(fell),
+            "steps_saved_on_collapsed": (1 - s_pr / s_ref) if s_ref else None,
             "paired_with_reference": len(both), "same_outcome_by_height": same_h,
             "same_outcome_by_escape": same_e,
             "mean_dH_f_over_H_i": float(np.mean(dh)) if dh else None,
@@ -206,13 +219,16 @@ def main() -> int:
     for s in summ:
         def f(v, fmt):
             return "-" if v is None else format(v, fmt)
+        saved = s["steps_saved_on_collapsed"]
         print(f"  {s['protocol']:<{width}}  {s['same_outcome_by_height']}/"
               f"{s['paired_with_reference']}, {s['same_outcome_by_escape']}/"
               f"{s['paired_with_reference']};  {f(s['mean_dH_f_over_H_i'], '+.3f')} "
               f"[{s['dH_f_over_H_i_interval'][0]:+.3f}, {s['dH_f_over_H_i_interval'][1]:+.3f}], "
               f"{f(s['mean_dkept'], '+.3f')} [{s['dkept_interval'][0]:+.3f}, "
               f"{s['dkept_interval'][1]:+.3f}];  median {f(s['cpu_s_median'], '.0f')} "
-              f"(sum {s['cpu_s_sum']:.0f}); x{f(s['cpu_ratio_to_lift0.2'], '.2f')}")
+              f"(sum {s['cpu_s_sum']:.0f}); x{f(s['cpu_ratio_to_lift0.2'], '.2f')}; steps "
+              f"saved on the {s['collapsed_by_reference']} the reference collapsed: "
+              f"{f(saved and 100 * saved, '.0f')} %")
     path = _output.write(args.name, [{"columns": table, "summary": summ,
                                       "reference": args.reference, "gamma": args.gamma,
                                       "keep": args.keep, "sets": args.set}])

@@ -79,3 +79,33 @@ def test_the_gap_to_the_theory_at_the_measured_alpha_is_conservative():
     assert findings._gap(c, 1.9) == "; S_c by escape minus it: -0.40 [-0.70, -0.10] d"
     c["S_c_escape_lo_over_d"] = np.nan  # no interval: no gap quoted
     assert findings._gap(c, 1.9) == ""
+
+
+def test_the_lift_protocol_tables_say_what_the_benchmark_wrote():
+    from elastogranular import findings_lift
+
+    col = {"status": "ok", "H_f_over_H_i": 0.9, "kept": 0.95, "cpu_s": 10.0}
+    b = {"reference": "lift0.02", "gamma": 0.9, "keep": 0.9,
+         "columns": [{"mu": 0.3, "B": 0.166, "S_i": 1.5, "seed": 1,
+                      "lift0.02": col, "qs1": {**col, "H_f_over_H_i": 0.85},
+                      "lift0.2": None}],
+         "summary": [
+             {"protocol": "qs1", "settings": {"lift_stage": 1.0, "fate_stop": True},
+              "columns": 4, "paired_with_reference": 4, "same_outcome_by_height": 3,
+              "same_outcome_by_escape": 4, "mean_dH_f_over_H_i": -0.012,
+              "dH_f_over_H_i_interval": [-0.11, 0.086], "mean_dkept": None,
+              "dkept_interval": [float("nan"), float("nan")], "cpu_s_median": 87.0,
+              "cpu_ratio_to_lift0.2": 3.48},
+             {"protocol": "lift0.02", "settings": {"lift_speed": 0.02}, "columns": 6,
+              "paired_with_reference": 6, "same_outcome_by_height": 6,
+              "same_outcome_by_escape": 6, "mean_dH_f_over_H_i": 0.0,
+              "dH_f_over_H_i_interval": [0.0, 0.0], "mean_dkept": 0.0,
+              "dkept_interval": [0.0, 0.0], "cpu_s_median": 201.0,
+              "cpu_ratio_to_lift0.2": 6.67}]}
+    table = findings_lift.protocol_summary(b)
+    row = next(r for r in table.splitlines() if r.startswith("| `qs1`"))
+    assert "| lift_stage 1, fate_stop | 4 | 3/4, 4/4 | -0.012 [-0.110, +0.086] | – | 87 | 3.48× |" \
+        in row
+    assert "`lift0.02` |" not in table and "6 columns, median 201 CPU-s" in table
+    cols = findings_lift.protocol_columns(b)
+    assert "| 0.3 | 1.5 | 1 | 0.850 \\| 0.950 | 0.900 \\| 0.950 |\n" in cols

@@ -1,0 +1,77 @@
+"""The docs' findings on lift protocols and the fate-decided stop, from what
+benchmarks/lift_protocols.py writes (results/benchmarks/lift_protocols*.json). Pure
+functions of those dicts (docs_blocks.py says which block of which page each writes)."""
+
+from __future__ import annotations
+
+
+def _f(v, fmt: str) -> str:
+    return "–" if v is None else format(v, fmt)
+
+
+def _interval(m, iv) -> str:
+    if m is None:
+        return "–"
+    lo, hi = iv
+    return f"{m:+.3f} [{lo:+.3f}, {hi:+.3f}]" if lo == lo else f"{m:+.3f}"
+
+
+def protocol_summary(b: dict) -> str:
+    """Each protocol against the reference on the same columns: outcomes that agree, the
+    mean paired differences (90 % t-intervals over columns) and the CPU a column."""
+    ref, n_ref = b["reference"], "lift0.2"
+    out = [f"| protocol | settings | columns | same outcome as {ref}: by height, by escape | "
+           "ΔH_f/H_i | Δ kept | CPU-s a column (median) | CPU ÷ 0.2 m/s lift's |",
+           "|" + "---|" * 8]
+    for s in b["summary"]:
+        if s["protocol"] == ref:
+            continue
+        n = s["paired_with_reference"]
+        sets = ", ".join(f"{k} {v:g}" if not isinstance(v, bool) else k
+                         for k, v in s["settings"].items())
+        out.append(f"| `{s['protocol']}` | {sets} | {s['columns']} | "
+                   f"{s['same_outcome_by_height']}/{n}, {s['same_outcome_by_escape']}/{n} | "
+                   f"{_interval(s['mean_dH_f_over_H_i'], s['dH_f_over_H_i_interval'])} | "
+                   f"{_interval(s['mean_dkept'], s['dkept_interval'])} | "
+                   f"{_f(s['cpu_s_median'], '.0f')} | "
+                   f"{_f(s['cpu_ratio_to_lift0.2'] if s['protocol'] != n_ref else 1.0, '.2f')}× |")
+    ref_row = next(s for s in b["summary"] if s["protocol"] == ref)
+    out.append(f"\n{ref} itself: {ref_row['columns']} columns, median "
+               f"{_f(ref_row['cpu_s_median'], '.0f')} CPU-s a column "
+               f"({_f(ref_row['cpu_ratio_to_lift0.2'], '.2f')}× the 0.2 m/s lift's). Outcomes "
+               f"by height at γ = {b['gamma']:g} and by escape at keep = {b['keep']:g}; the "
+               "intervals are over columns, several of which share a seed's pour, so read "
+               "them as descriptive.")
+    return "\n".join(out) + "\n"
+
+
+def protocol_columns(b: dict) -> str:
+    """Every column: H_f/H_i | kept under each protocol, on the same pour."""
+    protos = [s["protocol"] for s in b["summary"]]
+    out = ["| μ | S_i [d] | seed | " + " | ".join(f"`{p}`" for p in protos) + " |",
+           "|" + "---|" * (3 + len(protos))]
+    for r in b["columns"]:
+        cells = []
+        for p in protos:
+            x = r.get(p)
+            cells.append("–" if not x or x["status"] != "ok"
+                         else f"{x['H_f_over_H_i']:.3f} \\| {x['kept']:.3f}")
+        out.append(f"| {r['mu']:g} | {r['S_i']:g} | {r['seed']} | " + " | ".join(cells) + " |")
+    return "\n".join(out) + "\n"
+
+
+def fate_summary(b: dict) -> str:
+    """The fate-decided stop against the same protocol without it, on the same columns:
+    outcomes that agree and the steps it saves on the columns that collapsed."""
+    ref = b["reference"]
+    out = [f"| protocol | columns | collapsed without the stop | same outcome as `{ref}`: by "
+           "height, by escape | steps saved on the collapsed |", "|" + "---|" * 5]
+    for s in b["summary"]:
+        if s["protocol"] == ref:
+            continue
+        n = s["paired_with_reference"]
+        saved = s["steps_saved_on_collapsed"]
+        out.append(f"| `{s['protocol']}` | {s['columns']} | {s['collapsed_by_reference']} | "
+                   f"{s['same_outcome_by_height']}/{n}, {s['same_outcome_by_escape']}/{n} | "
+                   f"{_f(saved and 100 * saved, '.0f')} % |")
+    return "\n".join(out) + "\n"
