@@ -26,7 +26,7 @@ from pathlib import Path
 import _output  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
 import numpy as np
 
-from elastogranular import record
+from elastogranular import protocols, record
 
 PROTOCOLS: dict[str, dict] = {
     **{f"lift{v:g}": {"lift_speed": v} for v in (0.2, 0.1, 0.05, 0.02, 0.01)},
@@ -45,6 +45,8 @@ PROTOCOLS: dict[str, dict] = {
     **{f"adapt{s:g}": {"lift_speed": 0.2, "lift_stage": s, "ke_hold": 1e-7}
        for s in (0.1, 0.25)},
 }
+# qs1 is the named protocol staged (protocols.py) at the default lift_speed
+assert PROTOCOLS["qs1"] == {"lift_speed": 0.2, **protocols.PROTOCOLS["staged"]}
 # each with the fate-decided stop (numerics fate_stop): what it saves, and that no outcome
 # changes
 PROTOCOLS.update({f"{k}+fate": {**v, "fate_stop": True} for k, v in list(PROTOCOLS.items())})

@@ -109,3 +109,17 @@ def test_the_lift_protocol_tables_say_what_the_benchmark_wrote():
     assert "`lift0.02` |" not in table and "6 columns, median 201 CPU-s" in table
     cols = findings_lift.protocol_columns(b)
     assert "| 0.3 | 1.5 | 1 | 0.850 \\| 0.950 | 0.900 \\| 0.950 |\n" in cols
+
+
+def test_the_profile_table_gives_each_phase_and_section_beside_the_base():
+    from elastogranular import findings_lift
+
+    def row(name, loop, pair, h=0.95):
+        return {"variant": name, "cpu_s": loop, "loop_s": loop, "H_f_over_H_i": h,
+                "phases": {"relax": 1.0, "lift": loop - 3.0, "settle": 2.0},
+                "sections": {"Pair": pair, "Modify": loop - pair, "Output": 0.0}}
+    t = findings_lift.profile_table({"rows": [row("base", 10.0, 6.0),
+                                              row("cheaper", 8.0, 6.0, 0.96)]})
+    assert "| relax | lift | settle [s] | Pair | Modify [% of loop] |" in t
+    assert "Output" not in t  # a section under 0.5 % of the loop is left out
+    assert "| cheaper | 8.0 | 8.0 (0.80) | 0.9600 | 1.0 | 5.0 | 2.0 | 75 | 25 |" in t

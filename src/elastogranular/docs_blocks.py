@@ -24,6 +24,7 @@ from .findings import (
     ring_line,
     shard_table,
 )
+from .findings_lift import fate_summary, profile_table, protocol_columns, protocol_summary
 from .findings_side import (
     accuracy_brackets,
     compression_summary,
@@ -56,6 +57,10 @@ def _shards(root: Path) -> str:
         if f.exists():
             heights[r["shard"]] = xr.load_dataset(f)
     return shard_table(rows, heights)
+
+
+def _bench(root: Path, name: str) -> dict:
+    return json.loads((root / "results/benchmarks" / f"{name}.json").read_text())[0]
 
 
 def blocks(root: str | Path) -> dict[tuple[str, str], Callable[[], str]]:
@@ -112,6 +117,14 @@ def blocks(root: str | Path) -> dict[tuple[str, str], Callable[[], str]]:
             _nc(root, "results/accuracy_cost.nc")),
         ("numerics_and_cost.md", "accuracy-cost-table"):
             _file(root, "results/accuracy_cost_table.md"),
+        ("numerics_and_cost.md", "lift-protocols-table"): lambda: protocol_summary(
+            _bench(root, "lift_protocols")),
+        ("numerics_and_cost.md", "lift-protocols-columns"): lambda: protocol_columns(
+            _bench(root, "lift_protocols")),
+        ("numerics_and_cost.md", "fate-stop-table"): lambda: "\n".join(
+            fate_summary(_bench(root, n)) for n in ("fate_stop_lift", "fate_stop_qs")),
+        ("numerics_and_cost.md", "column-profile-table"): lambda: profile_table(
+            _bench(root, "column_profile")),
     }
 
 

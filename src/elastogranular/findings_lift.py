@@ -75,3 +75,21 @@ def fate_summary(b: dict) -> str:
                    f"{s['same_outcome_by_height']}/{n}, {s['same_outcome_by_escape']}/{n} | "
                    f"{_f(saved and 100 * saved, '.0f')} % |")
     return "\n".join(out) + "\n"
+
+
+def profile_table(b: dict) -> str:
+    """benchmarks/column_profile.py: one column's loop time by phase and LAMMPS section
+    under each variant, beside the base's."""
+    rows = b["rows"]
+    base = rows[0]
+    phases = list(dict.fromkeys(k for r in rows for k in r["phases"]))
+    secs = [s for s in base["sections"] if base["sections"][s] / base["loop_s"] >= 0.005]
+    out = ["| variant | CPU-s | loop s (÷ base) | H_f/H_i | " + " | ".join(phases) + " [s] | "
+           + " | ".join(secs) + " [% of loop] |", "|" + "---|" * (4 + len(phases) + len(secs))]
+    for r in rows:
+        out.append(f"| {r['variant']} | {r['cpu_s']:.1f} | {r['loop_s']:.1f} "
+                   f"({r['loop_s'] / base['loop_s']:.2f}) | {r['H_f_over_H_i']:.4f} | "
+                   + " | ".join(f"{r['phases'].get(p, 0.0):.1f}" for p in phases) + " | "
+                   + " | ".join(f"{100 * r['sections'][s] / r['loop_s']:.0f}" for s in secs)
+                   + " |")
+    return "\n".join(out) + "\n"

@@ -3,9 +3,14 @@
 
 - ``lift`` (the default): the mold rises continuously at lift_speed (0.2 m/s, Froude
   number ~0.6: the project's screening lift; the paper's experiments lift at 20 mm/s).
-- ``staged``: the mold rises in steps of lift_stage d at lift_speed and after each step
-  holds still until the grains' mean kinetic energy is below ke_hold (or ke_rest), at most
-  t_hold_max: quasi-static by construction, it pays only for the settling each step needs.
+- ``staged``: the mold rises in steps of lift_stage d (1 d) at lift_speed and after each
+  step holds still for at least t_hold_min (0.05 s, about 1.5 sqrt(d/g): the grains a step
+  leaves unsupported need that long to start to move), then until the grains' mean
+  kinetic energy is below ke_hold (1e-7 J: a 20 mm/s lift's columns rest at 1e-8 - 1e-10
+  J between the failures its rim sets off, which reach 1e-6 - 5e-6 J), at most
+  t_hold_max: quasi-static by construction, it pays only for the settling each step
+  needs. Without the least hold, a step's hold ends before the grains have moved and the
+  lift acts as a continuous one (benchmarks/lift_protocols.py, docs/numerics_and_cost.md).
 - ``instant``: the mold is removed at once (lift_speed = 0), as the authors' public
   simulation input removes its mold.
 
@@ -19,7 +24,7 @@ from . import params
 
 PROTOCOLS: dict[str, dict] = {
     "lift": {},
-    "staged": {"lift_stage": 1.0},
+    "staged": {"lift_stage": 1.0, "t_hold_min": 0.05, "ke_hold": 1e-7},
     "instant": {"lift_speed": 0.0},
 }
 DEFAULT = "lift"

@@ -15,9 +15,12 @@ Column protocol (phases ``pour``, ``relax``, ``lift``, ``settle``):
 4. lift    the mold (an open cylinder moving at lift_speed) rises until its rim clears
            the column top; lift_speed = 0 removes it at once (no lift phase). A staged
            lift (lift_stage > 0) rises in steps of lift_stage d (phases lift0, lift1,
-           ...), each followed by a hold (hold0, ...) with the mold still until the
-           grains' mean KE is below ke_rest (checked every 50 steps), at most t_hold_max:
-           the mold waits while grains move and goes on at once when none do.
+           ...), each followed by a hold (hold0, ...) with the mold still for at least
+           t_hold_min and then until the grains' mean KE is below ke_hold (or ke_rest;
+           checked every 50 steps), at most t_hold_max: the mold waits while grains
+           move and goes on as soon as none do. The protocol (protocols.py) sets these.
+6. fate    with fate_stop, from the lift on the run ends once the column's fate is
+           decided (effects/settle.fate_stop).
 5. settle  the free column comes to rest (mean grain KE below ke_rest) or t_settle_max
            (all of it with settle_early_stop false).
 With drop_height > 0 the settled, filled column is raised and falls onto the floor inside
