@@ -24,7 +24,7 @@ import argparse
 import json
 import sys
 import tempfile
-from contextlib import contextmanager
+from contextlib import contextmanager, nullcontext
 from pathlib import Path
 
 import _output  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
@@ -55,10 +55,9 @@ def skin_scale(factor):
 
 
 VARIANTS = {
-    "base": (lambda: patched(effects, "HEALTH_EVERY", effects.HEALTH_EVERY), {}),
+    "base": (nullcontext, {}),
     "health_every_500": (lambda: patched(effects, "HEALTH_EVERY", 500), {}),
-    "output_every_0.05": (lambda: patched(effects, "HEALTH_EVERY", effects.HEALTH_EVERY),
-                          {"output_every": 0.05}),
+    "output_every_0.05": (nullcontext, {"output_every": 0.05}),
     "skin_0.2d": (lambda: skin_scale(2.0), {}),
 }
 

@@ -31,19 +31,13 @@ from elastogranular import protocols, record
 PROTOCOLS: dict[str, dict] = {
     **{f"lift{v:g}": {"lift_speed": v} for v in (0.2, 0.1, 0.05, 0.02, 0.01)},
     "instant": {"lift_speed": 0.0},
-    **{f"staged{s:g}": {"lift_speed": 0.2, "lift_stage": s} for s in (0.25, 0.5, 1.0, 2.0)},
-    # looser holds: at most 0.1 s, or until the mean grain KE is below 1e-5 J
-    "staged1_hold0.1": {"lift_speed": 0.2, "lift_stage": 1.0, "t_hold_max": 0.1},
-    "staged1_ke1e-5": {"lift_speed": 0.2, "lift_stage": 1.0, "ke_hold": 1e-5},
+    # holds that end as soon as the mean grain KE is below ke_rest, checked at once
+    **{f"staged{s:g}": {"lift_speed": 0.2, "lift_stage": s} for s in (0.5, 1.0)},
     # holds of at least 0.05 s (~1.5 sqrt(d/g): the grains a step leaves unsupported start
     # to move), then until the mean grain KE is below 1e-7 J (a slow lift's quiet level is
     # 1e-8 - 1e-10 J between the events its rim sets off, which reach 1e-6 - 5e-6 J)
     **{f"qs{s:g}": {"lift_speed": 0.2, "lift_stage": s, "t_hold_min": 0.05, "ke_hold": 1e-7}
        for s in (0.5, 1.0, 2.0)},
-    # small steps and no least hold: the mold moves while the grains are quiet (mean KE below
-    # 1e-7 J) and waits while they move, one step behind them
-    **{f"adapt{s:g}": {"lift_speed": 0.2, "lift_stage": s, "ke_hold": 1e-7}
-       for s in (0.1, 0.25)},
 }
 # qs1 is the named protocol staged (protocols.py) at the default lift_speed
 assert PROTOCOLS["qs1"] == {"lift_speed": 0.2, **protocols.PROTOCOLS["staged"]}

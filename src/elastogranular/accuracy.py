@@ -28,7 +28,8 @@ import numpy as np
 
 from . import params, presets, protocols, refine, study
 
-PROTOCOL_KNOBS = ("lift_speed", "ke_rest", "t_settle_max", "settle_early_stop", "t_relax")
+# The protocol's keys, and the rest criterion and settle that end the column after it.
+PROTOCOL_KNOBS = (*params.PROTOCOL, "ke_rest", "t_settle_max", "settle_early_stop", "t_relax")
 # Numerics knobs that change the pour: variants moving them are compared as ensembles.
 GRAIN_KNOBS = tuple(k for k in params.POUR_KEYS if k in params.NUMERICS)
 FOLDER = "accuracy_cost"
@@ -39,7 +40,7 @@ def variant_id(base: str, moved: dict | None = None) -> str:
     return base + "".join(f"+{k}_{v:g}" for k, v in sorted((moved or {}).items()))
 
 
-def _check_numerics(where: str, moved: dict) -> dict:
+def _check_moved(where: str, moved: dict) -> dict:
     """Keys a variant moves from the base: numerics keys, or protocol keys (the lift)."""
     out = {}
     for k, v in moved.items():
@@ -87,7 +88,7 @@ def lines(cfg: dict) -> list[dict]:
 def _references(cfg: dict, seeds: list, n_lines: int) -> list[dict]:
     """The base, the numerics reference and the protocol reference."""
     base, ref = cfg["base"], cfg["reference"]
-    ref_num = _check_numerics("accuracy_cost.reference.numerics", ref.get("numerics", {}))
+    ref_num = _check_moved("accuracy_cost.reference.numerics", ref.get("numerics", {}))
     ref_id = ref.get("name") or variant_id(ref["preset"], ref_num)
     # both references may run on fewer lines and seeds than the base: each costs several
     # base runs a column (the numerics reference's beads at h, the paper's slow lift)
@@ -102,7 +103,7 @@ def _references(cfg: dict, seeds: list, n_lines: int) -> list[dict]:
     pr_seeds = _seeds("accuracy_cost.protocol_reference.seeds", pr.pop("seeds", seeds))
     pr_lines = _line_indices("accuracy_cost.protocol_reference.lines", pr.pop("lines", None),
                              n_lines)
-    proto = _check_numerics("accuracy_cost.protocol_reference", pr)
+    proto = _check_moved("accuracy_cost.protocol_reference", pr)
     bad = sorted(set(proto) - set(PROTOCOL_KNOBS))
     if bad:
         raise params.ParameterError(f"accuracy_cost.protocol_reference moves {bad}: allowed "
@@ -119,11 +120,10 @@ def _moved(cfg: dict, seeds: list) -> list[dict]:
     out = [{"id": p, "preset": p, "numerics": {}, "part": "numerics", "seeds": seeds,
             "start": base} for p in cfg.get("presets", [])]
     # the base's values of every knob: its preset's numerics, the default protocol's keys
-    base_num = {**{k: q.default for k, q in params.PROTOCOL.items()}, **protocols.values({}),
-                **presets.numerics(base)}
+    base_num = {**params.defaults(), **protocols.values({}), **presets.numerics(base)}
     for knob, values in (cfg.get("knobs") or {}).items():
         for v in values:
-            moved = _check_numerics("accuracy_cost.knobs", {knob: v})
+            moved = _check_moved("accuracy_cost.knobs", {knob: v})
             if moved[knob] == base_num[knob]:
                 continue  # the base itself
             out.append({"id": variant_id(base, moved), "preset": base, "numerics": moved,

@@ -230,13 +230,13 @@ def fit_all(heights: xr.Dataset, gamma: float = 0.9, min_points: int = fit.MIN_P
                     if "n_remaining" in sub else np.full_like(ratio, np.nan))
             lines[i, j] = reading.read_line(s_idx, ratio, kept, seed_idx, gamma, level=level,
                                             **rc)
-            _check_fated(fated_of(sub, ratio), ratio, kept, lines[i, j]["gamma"]["value"],
-                         rc["keep"], mu, B)
+            fated = fated_of(sub, ratio)
+            _check_fated(fated, ratio, kept, lines[i, j]["gamma"]["value"], rc["keep"], mu, B)
             t = refine.transition(s_idx, ratio, seed_idx, gamma, n_boot, level, rng_seed)
             _transition_into(out, (i, j), t, seeds)
             # a column stopped once its fate was decided has an upper bound for H_f, not its
             # rest height: its outcome counts, its height does not enter Appendix A's fit
-            rest = np.where(fated_of(sub, ratio), np.nan, ratio)
+            rest = np.where(fated, np.nan, ratio)
             r = fit.critical_spacing(N_S, rest, H_d, gamma, min_points, group=s_idx)
             lo_q, hi_q = fit.bootstrap(N_S, rest, seed_idx, H_d, gamma, n_boot, rng_seed,
                                        level=level, group=s_idx, min_points=min_points)

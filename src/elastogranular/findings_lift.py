@@ -19,7 +19,7 @@ def _interval(m, iv) -> str:
 def protocol_summary(b: dict) -> str:
     """Each protocol against the reference on the same columns: outcomes that agree, the
     mean paired differences (90 % t-intervals over columns) and the CPU a column."""
-    ref, n_ref = b["reference"], "lift0.2"
+    ref = b["reference"]
     out = [f"| protocol | settings | columns | same outcome as {ref}: by height, by escape | "
            "ΔH_f/H_i | Δ kept | CPU-s a column (median) | CPU ÷ 0.2 m/s lift's |",
            "|" + "---|" * 8]
@@ -34,7 +34,7 @@ def protocol_summary(b: dict) -> str:
                    f"{_interval(s['mean_dH_f_over_H_i'], s['dH_f_over_H_i_interval'])} | "
                    f"{_interval(s['mean_dkept'], s['dkept_interval'])} | "
                    f"{_f(s['cpu_s_median'], '.0f')} | "
-                   f"{_f(s['cpu_ratio_to_lift0.2'] if s['protocol'] != n_ref else 1.0, '.2f')}× |")
+                   f"{_f(s['cpu_ratio_to_lift0.2'], '.2f')}× |")
     ref_row = next(s for s in b["summary"] if s["protocol"] == ref)
     out.append(f"\n{ref} itself: {ref_row['columns']} columns, median "
                f"{_f(ref_row['cpu_s_median'], '.0f')} CPU-s a column "

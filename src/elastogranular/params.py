@@ -77,10 +77,10 @@ PROTOCOL: dict[str, Param] = {
     "lift_froude": _p(0.0, 0.0, 100.0, "1", "lift speed in physical terms: lift_speed = "
                       "lift_froude * sqrt(g d); 0 = lift_speed as given"),
     "lift_stage": _p(0.0, 0.0, 10.0, "d", "staged lift: the mold rises in steps of this many "
-                     "d at lift_speed, each followed by a hold with the mold still until the "
-                     "grains' mean kinetic energy is below ke_rest (at most t_hold_max): "
-                     "quasi-static, paying only for the settling each step needs; 0 = a "
-                     "continuous lift"),
+                     "d at lift_speed, each followed by a hold with the mold still for at "
+                     "least t_hold_min, then until the grains' mean kinetic energy is below "
+                     "ke_hold (at most t_hold_max): quasi-static, paying only for the "
+                     "settling each step needs; 0 = a continuous lift"),
     "t_hold_min": _p(0.0, 0.0, 10.0, "s", "staged lift: the shortest hold after a step (the "
                      "grains a step leaves unsupported need about sqrt(d/g) to start to move; "
                      "a hold that ends at once lets the next step come before they do)"),

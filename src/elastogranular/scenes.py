@@ -19,10 +19,10 @@ Column protocol (phases ``pour``, ``relax``, ``lift``, ``settle``):
            t_hold_min and then until the grains' mean KE is below ke_hold (or ke_rest;
            checked every 50 steps), at most t_hold_max: the mold waits while grains
            move and goes on as soon as none do. The protocol (protocols.py) sets these.
-6. fate    with fate_stop, from the lift on the run ends once the column's fate is
-           decided (effects/settle.fate_stop).
 5. settle  the free column comes to rest (mean grain KE below ke_rest) or t_settle_max
            (all of it with settle_early_stop false).
+With fate_stop, from the lift on the run ends once the column's fate is decided
+(effects/settle.fate_stop).
 With drop_height > 0 the settled, filled column is raised and falls onto the floor inside
 the mold before the lift (the impact scene).
 

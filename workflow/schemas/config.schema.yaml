@@ -259,9 +259,9 @@ properties:
       lift_stage:
         type: number
         description: 'staged lift: the mold rises in steps of this many d at lift_speed, each followed
-          by a hold with the mold still until the grains'' mean kinetic energy is below ke_rest (at most
-          t_hold_max): quasi-static, paying only for the settling each step needs; 0 = a continuous lift
-          [d] (default 0)'
+          by a hold with the mold still for at least t_hold_min, then until the grains'' mean kinetic
+          energy is below ke_hold (at most t_hold_max): quasi-static, paying only for the settling each
+          step needs; 0 = a continuous lift [d] (default 0)'
         minimum: 0.0
         maximum: 10.0
       t_hold_min:

@@ -6,7 +6,7 @@ column that is momentarily still at the start of its collapse is not taken as at
 
 from __future__ import annotations
 
-from . import Block
+from . import HEALTH_EVERY, Block, Span
 
 
 def pour_stop(ke_rest: float) -> Block:
@@ -23,8 +23,6 @@ def fate_stop(after: tuple[str, ...], d: float, height: float, kept: float, lift
     ``height`` and by escape at any keep >= ``kept``. Checked every HEALTH_EVERY steps
     during the phases ``after`` (the lift's, then settle), each of which it ends; after a
     lift phase it jumps to the final dump. The log says ``FATE decided``."""
-    from . import HEALTH_EVERY, Span
-
     first = after[0]
     rim = f"(v_mdz>v_Htop+{d:.9g})*" if lifted else ""
     jump = 'if "${fate} > 0.5" then "print \'FATE decided\'" "jump SELF fatedone"'
