@@ -18,6 +18,7 @@ lift's on the same columns). Writes results/benchmarks/<--name>.json.
 from __future__ import annotations
 
 import argparse
+import socket
 import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
@@ -26,7 +27,7 @@ from pathlib import Path
 import _output  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
 import numpy as np
 
-from elastogranular import protocols, record
+from elastogranular import findings_lift, protocol_scores, protocols, record
 
 PROTOCOLS: dict[str, dict] = {
     **{f"lift{v:g}": {"lift_speed": v} for v in (0.2, 0.1, 0.05, 0.02, 0.01)},
@@ -38,6 +39,9 @@ PROTOCOLS: dict[str, dict] = {
     # 1e-8 - 1e-10 J between the events its rim sets off, which reach 1e-6 - 5e-6 J)
     **{f"qs{s:g}": {"lift_speed": 0.2, "lift_stage": s, "t_hold_min": 0.05, "ke_hold": 1e-7}
        for s in (0.5, 1.0, 2.0)},
+    # the authors' public input's protocol (protocols.py): a frictional mold removed at
+    # once after 0.25 s in it, viscous drag on grains and loops
+    "authors": protocols.PROTOCOLS["authors"],
 }
 # qs1 is the named protocol staged (protocols.py) at the default lift_speed
 assert PROTOCOLS["qs1"] == {"lift_speed": 0.2, **protocols.PROTOCOLS["staged"]}
@@ -65,25 +69,27 @@ def column_dir(runs: Path, proto: str, mu: float, B: float, S: float, seed: int)
 def column_cmd(runs: Path, proto: str, mu: float, B: float, S: float, seed: int,
                sets: list[str], timeout: float) -> tuple[list[str], Path]:
     out = column_dir(runs, proto, mu, B, S, seed)
-    extra = [a for k, v in PROTOCOLS[proto].items() for a in ("--set", f"{k}={v}")]
+    extra = [a for k, v in PROTOCOLS[proto].items()
+             for a in ("--set", f"{k}={str(v).lower() if isinstance(v, bool) else v}")]
     return (["elastogranular", "run", "--mu", f"{mu:g}", "--B", f"{B:g}", "--S-i", f"{S:g}",
              "--seed", str(seed), "--pour", str(runs / f"pour_mu{mu:g}_s{seed}" / "record.nc"),
              "--timeout", str(timeout), "--out", str(out), *sets, *extra], out)
 
 
-def run_all(args, sets: list[str]) -> None:
+def run_all(args, sets: list[str], earlier: dict) -> None:
     runs = Path(args.runs)
     runs.mkdir(parents=True, exist_ok=True)
     pours = [pour_cmd(runs, mu, s, sets) for mu in args.mu for s in args.seeds]
     cols = [column_cmd(runs, pr, mu, B, S, s, sets, args.timeout) for pr in args.protocols
-            for mu in args.mu for B in args.B for S in args.S_i for s in args.seeds]
+            for mu in args.mu for B in args.B for S in args.S_i for s in args.seeds
+            if (mu, B, S, s, pr) not in earlier]
     with ThreadPoolExecutor(args.jobs) as pool:
         for stage in (pours, cols):
             todo = [(c, o) for c, o in stage if not (o / "record.nc").exists()]
             list(pool.map(lambda co: _run(co[0], co[1].parent / f"{co[1].name}.log"), todo))
 
 
-def read(out: Path) -> dict | None:
+def read(out: Path, machine: str) -> dict | None:
     path = out / "record.nc"
     if not path.exists():
         return None
@@ -93,10 +99,29 @@ def read(out: Path) -> dict | None:
     return {"status": "ok", "H_f_over_H_i": float(ds["H_f_over_H_i"]),
             "kept": float(ds["n_remaining"]) / float(ds["n_grains"]),
             "cpu_s": float(ds["cpu_seconds"]), "simulated_s": float(ds["simulated_time"]),
-            "steps": int(ds["steps"])}
+            "steps": int(ds["steps"]), "machine": machine}
 
 
-def rows(args) -> list[dict]:
+def carried(path: str | None) -> dict:
+    """The column records of an earlier report of this benchmark, keyed (mu, B, S_i, seed,
+    protocol): a study resumed on a machine without the earlier run directories keeps the
+    columns those runs measured (each entry is the record those runs wrote, as read())."""
+    if not path:
+        return {}
+    import json
+
+    out = {}
+    for rep in json.loads(Path(path).read_text()):
+        for r in rep["columns"]:
+            for pr, x in r.items():
+                if isinstance(x, dict):
+                    # reports from before the machine was named: one earlier machine
+                    out[(r["mu"], r["B"], r["S_i"], r["seed"], pr)] = {"machine": "earlier",
+                                                                        **x}
+    return out
+
+
+def rows(args, earlier: dict) -> list[dict]:
     runs = Path(args.runs)
     out = []
     for mu in args.mu:
@@ -105,7 +130,9 @@ def rows(args) -> list[dict]:
                 for s in args.seeds:
                     row = {"mu": mu, "B": B, "S_i": S, "seed": s}
                     for pr in args.protocols:
-                        row[pr] = read(column_dir(runs, pr, mu, B, S, s))
+                        # this machine's record first; an earlier report's if none
+                        row[pr] = (read(column_dir(runs, pr, mu, B, S, s), args.machine)
+                                   or earlier.get((mu, B, S, s, pr)))
                     out.append(row)
     return out
 
@@ -143,16 +170,23 @@ def summary(table: list[dict], protocols: list[str], ref: str, gamma: float, kee
                      for r in both)
         dh = [r[pr]["H_f_over_H_i"] - r[ref]["H_f_over_H_i"] for r in both]
         dk = [r[pr]["kept"] - r[ref]["kept"] for r in both]
-        cpu = [r[pr]["cpu_s"] for r in table if r[pr] and r[pr]["status"] == "ok"]
+        ok = [r[pr] for r in table if r[pr] and r[pr]["status"] == "ok"]
+        # CPU seconds are a machine's: the median over the machine that ran most of this
+        # protocol's columns, the ratio over columns whose two runs shared a machine
+        machines = [x.get("machine") for x in ok]
+        where = max(set(machines), key=machines.count) if machines else None
+        cpu = [x["cpu_s"] for x in ok if x.get("machine") == where]
         fast = [(r[pr]["cpu_s"], r[FAST]["cpu_s"]) for r in table
                 if FAST in r and r[pr] and r[FAST] and r[pr]["status"] == r[FAST]["status"]
-                == "ok"]
+                == "ok" and r[pr].get("machine") == r[FAST].get("machine")]
         # the steps it runs on the columns the reference collapsed by both criteria (what a
         # fate-decided stop saves there)
         fell = [r for r in both if not any(outcomes(r[ref], gamma, keep))]
         s_pr, s_ref = (sum(r[x]["steps"] for r in fell) for x in (pr, ref))
         out.append({
-            "protocol": pr, "settings": PROTOCOLS[pr], "columns": len(cpu),
+            "protocol": pr, "settings": PROTOCOLS[pr], "columns": len(ok),
+            "cpu_machine": where, "cpu_columns": len(cpu),
+            "cpu_paired_with_lift0.2": len(fast),
             "collapsed_by_reference": len(fell),
             "steps_saved_on_collapsed": (1 - s_pr / s_ref) if s_ref else None,
             "paired_with_reference": len(both), "same_outcome_by_height": same_h,
@@ -181,18 +215,31 @@ def main() -> int:
                     help="physical or numerics overrides of every run (e.g. rho_g=2500)")
     ap.add_argument("--gamma", type=float, default=0.9)
     ap.add_argument("--keep", type=float, default=0.9)
+    ap.add_argument("--level", type=float, default=0.9, help="the S_c intervals' level")
     ap.add_argument("--runs", default="results/lift_protocols/runs")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--timeout", type=float, default=7200)
     ap.add_argument("--no-run", action="store_true", help="report what has run")
+    ap.add_argument("--machine", default=socket.gethostname(),
+                    help="the name this machine's runs carry in the report: CPU seconds are "
+                         "compared only between runs of one machine")
+    ap.add_argument("--previous", metavar="JSON",
+                    help="an earlier report of this benchmark: its columns count where --runs "
+                         "has no record (runs are then made only for the rest, on pours "
+                         "remade from the same seeds)")
     ap.add_argument("--name", default="lift_protocols")
     args = ap.parse_args()
     protos = list(dict.fromkeys([*args.protocols, args.reference]))
     args.protocols = protos
     sets = [a for s in args.set for a in ("--set", s)]
+    earlier = carried(args.previous)
     if not args.no_run:
-        run_all(args, sets)
-    table = rows(args)
+        run_all(args, sets, earlier)
+    table = rows(args, earlier)
+    if not any(r[pr] for r in table for pr in protos):
+        print(f"no column of this grid has a record in {args.runs}: nothing to report",
+              file=sys.stderr)
+        return 1
     width = max(len(p) for p in protos)
     print(f"H_f/H_i | kept, paired on each seed's pour (outcome by height at gamma = "
           f"{args.gamma:g}, by escape at keep = {args.keep:g}; * = differs from "
@@ -225,7 +272,18 @@ def main() -> int:
               f"(sum {s['cpu_s_sum']:.0f}); x{f(s['cpu_ratio_to_lift0.2'], '.2f')}; steps "
               f"saved on the {s['collapsed_by_reference']} the reference collapsed: "
               f"{f(saved and 100 * saved, '.0f')} %")
-    path = _output.write(args.name, [{"columns": table, "summary": summ,
+    s_c = protocol_scores.s_c_by_protocol(table, protos, args.reference, args.gamma,
+                                          args.keep, args.level)
+    print(f"\nS_c [d] by each criterion (censored normal MLE over the seeds' brackets, "
+          f"{100 * args.level:g} % profile interval, or a bound), and S_c - S_c("
+          f"{args.reference}) paired on the pours")
+    for r in s_c:
+        d = r.get("dS_c")
+        print(f"  mu {r['mu']:g} {r['criterion']:<6} {r['protocol']:<{width}}  "
+              f"{findings_lift.s_c_text(r)}  d: {findings_lift.s_c_text(d, '+')}  "
+              f"({r['columns']} columns)")
+    path = _output.write(args.name, [{"columns": table, "summary": summ, "s_c": s_c,
+                                      "level": args.level,
                                       "reference": args.reference, "gamma": args.gamma,
                                       "keep": args.keep, "sets": args.set}])
     print(f"wrote {path}")

@@ -23,7 +23,8 @@ scene: {}                  # physical overrides of the paper defaults [SI], e.g.
 
 protocol: {}               # how the mold leaves the column (protocols.py): name: lift (the
                            # default: a continuous lift at lift_speed 0.2 m/s) | staged |
-                           # instant, and overrides of its keys, e.g. lift_speed: 0.1 (m/s)
+                           # instant | authors, and overrides of its keys, e.g.
+                           # lift_speed: 0.1 (m/s)
 
 numerics: {}               # overrides of the preset, e.g. ke_rest: 1.0e-7 (J);
                            # shared_pour: false pours around the loops in every run

@@ -111,6 +111,29 @@ def test_the_lift_protocol_tables_say_what_the_benchmark_wrote():
     assert "| 0.3 | 1.5 | 1 | 0.850 \\| 0.950 | 0.900 \\| 0.950 |\n" in cols
 
 
+def test_the_protocol_s_c_table_gives_values_intervals_and_bounds_as_written():
+    from elastogranular import findings_lift
+
+    nan = float("nan")
+    est = {"S_c": 1.41, "lo": 1.22, "hi": 1.63, "bound": "", "bound_value": nan}
+    rows = [{"mu": 0.55, "protocol": "lift0.02", "criterion": "height", "threshold": 0.9,
+             "columns": 20, **est},
+            {"mu": 0.55, "protocol": "qs1", "criterion": "escape", "threshold": 0.9,
+             "columns": 20, "S_c": nan, "lo": nan, "hi": nan,
+             "bound": "<", "bound_value": 1.5,
+             "dS_c": {"S_c": -0.04, "lo": -0.21, "hi": 0.12, "bound": "", "bound_value": nan}}]
+    b = {"reference": "lift0.02", "level": 0.9, "s_c": rows,
+         "summary": [{"protocol": "qs1", "cpu_ratio_to_lift0.2": 2.9},
+                     {"protocol": "lift0.02", "cpu_ratio_to_lift0.2": 6.5}]}
+    t = findings_lift.s_c_table([("μ = 0.55", b)])
+    assert ("| μ = 0.55 | height, γ = 0.9 | `lift0.02` (ref) | 1.41 [1.22, 1.63] | – | 20 "
+            "| 6.50× |") in t
+    assert ("| μ = 0.55 | escape, keep = 0.9 | `qs1` | < 1.50 | -0.04 [-0.21, +0.12] | 20 "
+            "| 2.90× |") in t
+    assert "90 % profile-likelihood interval" in t
+    assert "the paired difference's is not yet" in t
+
+
 def test_the_profile_table_gives_each_phase_and_section_beside_the_base():
     from elastogranular import findings_lift
 
@@ -123,3 +146,16 @@ def test_the_profile_table_gives_each_phase_and_section_beside_the_base():
     assert "| relax | lift | settle [s] | Pair | Modify [% of loop] |" in t
     assert "Output" not in t  # a section under 0.5 % of the loop is left out
     assert "| cheaper | 8.0 | 8.0 (0.80) | 0.9600 | 1.0 | 5.0 | 2.0 | 75 | 25 |" in t
+
+
+def test_the_protocol_cost_estimate_scales_each_study_by_the_measured_ratio():
+    from elastogranular import findings_lift
+
+    b = {"summary": [{"protocol": "qs1", "cpu_ratio_to_lift0.2": 2.5,
+                      "cpu_paired_with_lift0.2": 12},
+                     {"protocol": "authors", "cpu_ratio_to_lift0.2": 0.5}]}
+    t = findings_lift.protocol_cost_estimate(2.0, 30.0, b)
+    assert ("`qs1`: 2.50× the 0.2 m/s lift's CPU (12 columns paired with a 0.2 m/s lift on "
+            "one machine): the default study's 2.00 core-hours would be about 5.0, the paper "
+            "study's estimated 30 about 75.") in t
+    assert "`authors`: 0.50×" in t and "about 1.0, the paper study's estimated 30 about 15" in t

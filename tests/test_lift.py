@@ -1,6 +1,7 @@
 """The mold lift: continuous at lift_speed, or staged (steps of lift_stage d, each held
 until the grains are still)."""
 
+import json
 import math
 
 import numpy as np
@@ -102,8 +103,13 @@ def test_the_rim_rises_in_steps_and_clears_the_column(tmp_path):
     still = lifting[1:] & (dz == 0)
     assert still.sum() * 0.002 > 0.02
     # and the lift took longer than the steps alone (lift_stage d / lift_speed each)
-    starts = ds.attrs["phase_start_times"]
-    assert '"hold0"' in starts and '"lift1"' in starts
+    starts = json.loads(ds.attrs["phase_start_times"])
+    assert "hold0" in starts and "lift1" in starts
+    # each step's phase lasts its lift_stage d / lift_speed, to a step (the starts are the
+    # times the phases began, not the last output sample before them)
+    step = stage * p["d"] / v
+    assert starts["hold0"] - starts["lift0"] == pytest.approx(step, abs=1.5 * float(ds["dt"]))
+    assert starts["hold1"] - starts["lift1"] == pytest.approx(step, abs=1.5 * float(ds["dt"]))
 
 
 def test_the_fate_stop_watches_the_lift_and_the_settle_and_ends_at_the_final_dump():
@@ -152,3 +158,43 @@ def test_a_column_stops_at_its_fate_with_its_outcome_and_a_standing_one_runs_on(
     a, b = run("stand", S_i=0.75), run("stand_fate", S_i=0.75, fate_stop=True)
     assert float(b["fate_stopped"]) == 0 and float(a["steps"]) == float(b["steps"])
     assert float(a["H_f"]) == float(b["H_f"])
+
+
+def test_the_authors_protocol_damps_from_the_release_and_removes_a_frictional_mold_at_once():
+    from elastogranular import protocols, sources
+    from elastogranular.effects import drag
+
+    p, script = script_of(**protocols.values({"name": "authors"}))
+    sc = scene.build("column", p)
+    assert walls.lift_phases(p) == ()  # removed at once: no lift phase
+    order = [ln.split()[2] for ln in script.splitlines() if ln.startswith('print "PHASE')]
+    assert order == ["pour", "relax", "settle", "done"]
+    assert 'print "PHASE relax 0.25 ' in script  # the input's 0.25 s string settle
+    # drag as rates: 0.2 g on a grain, 0.025 g M_ring on a bead of M_ring / 158
+    assert p["damp_grains"] == pytest.approx(0.2 * 9.8)
+    assert p["damp_loops"] == pytest.approx(0.025 * 9.8 * sources.AUTHORS_RING_BEADS)
+    gg = float(script.split("fix draggrains grains viscous ")[1].split()[0])
+    gl = float(script.split("fix dragloops beads viscous ")[1].split()[0])
+    assert gg == pytest.approx(1.96 * sc.grain_mass, rel=1e-8)
+    # on the loop's true mass per bead (linear density times the bead spacing), whatever
+    # the bead-inertia knob: heavier numerical beads get the same drag per length
+    m_true = p["rho_l"] * math.pi * p["h"] ** 2 / 4 * sc.loops.r0
+    assert sc.loops.r0 == pytest.approx(p["bead_spacing"] * p["h"], rel=0.01)
+    assert gl == pytest.approx(38.71 * m_true, rel=1e-8)
+    heavy = scene.build("column", {**p, "bead_mass_scale": 4.0})
+    assert heavy.loops.bead_mass == pytest.approx(4 * m_true)
+    assert sc.loops.bead_mass != pytest.approx(heavy.loops.bead_mass)
+    assert drag.drag(heavy, ("relax",)).spans[1].commands == \
+        drag.drag(sc, ("relax",)).spans[1].commands
+    # held from the loops' release on: not during the pour, never unfixed
+    pour, after = script.split('print "PHASE pour')[1].split("\nrun ", 1)
+    assert "fix drag" not in pour and "fix draggrains" in after.split('print "PHASE relax')[0]
+    assert "unfix draggrains" not in script
+    # the mold has the grains' sliding and rolling friction; the pour wall keeps mu_mold
+    mold = next(ln for ln in script.splitlines() if ln.startswith("fix moldstatic"))
+    wall = next(ln for ln in script.splitlines() if ln.startswith("fix pourwall"))
+    assert " 0.5 rolling sds " in mold and "rolling" not in wall
+    # the default mold is frictionless and undamped
+    plain = script_of()[1]
+    assert "fix drag" not in plain
+    assert "rolling" not in next(ln for ln in plain.splitlines() if "fix moldstatic" in ln)

@@ -24,7 +24,14 @@ from .findings import (
     ring_line,
     shard_table,
 )
-from .findings_lift import fate_summary, profile_table, protocol_columns, protocol_summary
+from .findings_lift import (
+    fate_summary,
+    profile_table,
+    protocol_columns,
+    protocol_cost_estimate,
+    protocol_summary,
+    s_c_table,
+)
 from .findings_side import (
     accuracy_brackets,
     compression_summary,
@@ -61,6 +68,10 @@ def _shards(root: Path) -> str:
 
 def _bench(root: Path, name: str) -> dict:
     return json.loads((root / "results/benchmarks" / f"{name}.json").read_text())[0]
+
+
+def _has_bench(root: Path, name: str) -> bool:
+    return (root / "results/benchmarks" / f"{name}.json").is_file()
 
 
 def blocks(root: str | Path) -> dict[tuple[str, str], Callable[[], str]]:
@@ -121,11 +132,30 @@ def blocks(root: str | Path) -> dict[tuple[str, str], Callable[[], str]]:
             _bench(root, "lift_protocols")),
         ("numerics_and_cost.md", "lift-protocols-columns"): lambda: protocol_columns(
             _bench(root, "lift_protocols")),
+        ("numerics_and_cost.md", "lift-protocols-s-c"): lambda: s_c_table(
+            [(title, _bench(root, n)) for n, title in LIFT_LINES.items()
+             if _has_bench(root, n)]),
+        ("numerics_and_cost.md", "lift-protocols-lines"): lambda: "\n".join(
+            f"{title}:\n\n{protocol_summary(_bench(root, n))}" if _has_bench(root, n)
+            else f"{title}: not run yet (results/benchmarks/{n}.json).\n"
+            for n, title in LIFT_LINES.items() if n != "lift_protocols"),
+        ("numerics_and_cost.md", "protocol-cost-estimate"): lambda: protocol_cost_estimate(
+            sum(shards.cost(_nc(root, "results/heights.nc"))[1:]) / 3600,
+            sum(r.get("est_core_hours", 0.0) for r in json.loads(
+                (root / "results/benchmarks/paper_cost.json").read_text())),
+            _bench(root, "lift_protocols")),
         ("numerics_and_cost.md", "fate-stop-table"): lambda: "\n".join(
             fate_summary(_bench(root, n)) for n in ("fate_stop_lift", "fate_stop_qs")),
         ("numerics_and_cost.md", "column-profile-table"): lambda: profile_table(
             _bench(root, "column_profile")),
     }
+
+
+# benchmarks/lift_protocols.py's files, one a line, and what each line is
+LIFT_LINES = {"lift_protocols": "μ = 0.3, the default regime",
+              "lift_protocols_mu0.55": "μ = 0.55, the default regime",
+              "lift_protocols_glass": "μ = 0.55, glass grains, B × 0.1 (the β_he sweep's "
+                                      "softest loops)"}
 
 
 # Pages generated whole: page -> what writes it from the files below the root.

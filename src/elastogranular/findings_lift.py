@@ -16,12 +16,17 @@ def _interval(m, iv) -> str:
     return f"{m:+.3f} [{lo:+.3f}, {hi:+.3f}]" if lo == lo else f"{m:+.3f}"
 
 
+def _on(s: dict) -> str:
+    """Which machine a median's runs were made on, where the report names machines."""
+    return f" ({s['cpu_machine']})" if s.get("cpu_machine") else ""
+
+
 def protocol_summary(b: dict) -> str:
     """Each protocol against the reference on the same columns: outcomes that agree, the
     mean paired differences (90 % t-intervals over columns) and the CPU a column."""
     ref = b["reference"]
     out = [f"| protocol | settings | columns | same outcome as {ref}: by height, by escape | "
-           "ΔH_f/H_i | Δ kept | CPU-s a column (median) | CPU ÷ 0.2 m/s lift's |",
+           "ΔH_f/H_i | Δ kept | CPU-s a column (median, one machine) | CPU ÷ 0.2 m/s lift's |",
            "|" + "---|" * 8]
     for s in b["summary"]:
         if s["protocol"] == ref:
@@ -33,15 +38,57 @@ def protocol_summary(b: dict) -> str:
                    f"{s['same_outcome_by_height']}/{n}, {s['same_outcome_by_escape']}/{n} | "
                    f"{_interval(s['mean_dH_f_over_H_i'], s['dH_f_over_H_i_interval'])} | "
                    f"{_interval(s['mean_dkept'], s['dkept_interval'])} | "
-                   f"{_f(s['cpu_s_median'], '.0f')} | "
+                   f"{_f(s['cpu_s_median'], '.0f')}{_on(s)} | "
                    f"{_f(s['cpu_ratio_to_lift0.2'], '.2f')}× |")
     ref_row = next(s for s in b["summary"] if s["protocol"] == ref)
     out.append(f"\n{ref} itself: {ref_row['columns']} columns, median "
-               f"{_f(ref_row['cpu_s_median'], '.0f')} CPU-s a column "
+               f"{_f(ref_row['cpu_s_median'], '.0f')} CPU-s a column{_on(ref_row)} "
                f"({_f(ref_row['cpu_ratio_to_lift0.2'], '.2f')}× the 0.2 m/s lift's). Outcomes "
                f"by height at γ = {b['gamma']:g} and by escape at keep = {b['keep']:g}; the "
                "intervals are over columns, several of which share a seed's pour, so read "
                "them as descriptive.")
+    return "\n".join(out) + "\n"
+
+
+def s_c_text(e: dict | None, sign: str = "") -> str:
+    """An S_c (``sign`` "+": a difference) with its interval, or the bound the data give."""
+    if not e:
+        return "–"
+    fmt = f"{sign}.2f"
+    if e["S_c"] == e["S_c"]:  # not NaN
+        iv = (f" [{e['lo']:{fmt}}, {e['hi']:{fmt}}]" if e["lo"] == e["lo"]
+              else " (no interval)")
+        return f"{e['S_c']:{fmt}}{iv}"
+    return f"{e['bound']} {e['bound_value']:{fmt}}" if e["bound"] else "no bound"
+
+
+def s_c_table(benches: list[tuple[str, dict]]) -> str:
+    """S_c of each protocol by both criteria, and its difference from the reference paired
+    on the pours (protocol_scores.s_c_by_protocol rows): (line's title, benchmark file)
+    pairs."""
+    out = ["| line | criterion | protocol | S_c / d | S_c − S_c(ref) / d, paired | columns | "
+           "CPU ÷ 0.2 m/s lift's |", "|" + "---|" * 7]
+    for title, b in benches:
+        ratio = {s["protocol"]: s["cpu_ratio_to_lift0.2"] for s in b["summary"]}
+        ref = b["reference"]
+        for r in b["s_c"]:
+            d = r.get("dS_c")
+            crit = (f"height, γ = {r['threshold']:g}" if r["criterion"] == "height"
+                    else f"escape, keep = {r['threshold']:g}")
+            name = f"`{r['protocol']}`" + (" (ref)" if r["protocol"] == ref else "")
+            out.append(f"| {title} | {crit} | {name} | {s_c_text(r)} | "
+                       f"{'–' if r['protocol'] == ref else s_c_text(d, '+')} | {r['columns']} | "
+                       f"{_f(ratio.get(r['protocol']), '.2f')}× |")
+    lev = benches[0][1].get("level", 0.9) if benches else 0.9
+    out.append(f"\nS_c: the censored normal MLE over each seed's bracket, its "
+               f"{100 * lev:g} % profile-likelihood interval t-calibrated "
+               "(switch_mle.py), or the one-sided bound the data give where the interval "
+               "leaves the sampled spacings. The paired difference reads each seed's "
+               "difference bracket on its own pour; where two protocols agree on every "
+               "column of a seed that bracket is ± its width, so the point value inside a "
+               "flat likelihood means little and the interval is what the runs say. The "
+               "single reading's interval is checked for coverage by simulation "
+               "(s_c_reading.md); the paired difference's is not yet.")
     return "\n".join(out) + "\n"
 
 
@@ -92,4 +139,27 @@ def profile_table(b: dict) -> str:
                    + " | ".join(f"{r['phases'].get(p, 0.0):.1f}" for p in phases) + " | "
                    + " | ".join(f"{100 * r['sections'][s] / r['loop_s']:.0f}" for s in secs)
                    + " |")
+    return "\n".join(out) + "\n"
+
+
+def protocol_cost_estimate(default_core_h: float, paper_core_h: float, b: dict,
+                           protocols: tuple[str, ...] = ("qs1", "authors")) -> str:
+    """What the default study (its heights.nc's CPU) and the paper study (paper_cost.py's
+    estimate) would cost under each protocol, at the CPU ratio to the 0.2 m/s lift the
+    benchmark measured on its columns: an extrapolation from one line, said as one."""
+    by = {s["protocol"]: s for s in b["summary"]}
+    out = []
+    for pr in protocols:
+        s = by.get(pr)
+        if not s or s.get("cpu_ratio_to_lift0.2") is None:
+            continue
+        r = s["cpu_ratio_to_lift0.2"]
+        n = s.get("cpu_paired_with_lift0.2")
+        cols = f" ({n} columns paired with a 0.2 m/s lift on one machine)" if n else ""
+        out.append(f"- `{pr}`: {r:.2f}× the 0.2 m/s lift's CPU{cols}: the default study's "
+                   f"{default_core_h:.2f} core-hours would be about {r * default_core_h:.1f}, "
+                   f"the paper study's estimated {paper_core_h:.0f} about "
+                   f"{r * paper_core_h:.0f}.")
+    out.append("\nThese scale one line's ratio (μ = 0.3, the default regime) to every line, "
+               "pours included; on other regimes the ratio is to be measured.")
     return "\n".join(out) + "\n"

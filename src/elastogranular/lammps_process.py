@@ -87,9 +87,11 @@ def execute(cmd, env, cwd: Path, log: Path, progress: Callable[[str], None], t_t
                     logf.write(line)
                     s = line.strip()
                     if s.startswith("PHASE "):
-                        phase = s.split()[1]
+                        f = s.split()
+                        phase = f[1]
                         if starts is not None:
-                            starts[phase] = t_sim_last
+                            # the time the marker prints; else the last thermo line's
+                            starts[phase] = float(f[3]) if len(f) > 3 else t_sim_last
                         progress(f"[{label}] phase {phase} at simulated {t_sim_last:.3f} s of "
                                  f"at most {t_total:.3f} s, wall {time.perf_counter() - t0:.0f} s")
                     elif out_.is_error(s):

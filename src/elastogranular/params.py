@@ -89,6 +89,19 @@ PROTOCOL: dict[str, Param] = {
     "ke_hold": _p(0.0, 0.0, 1.0, "J", "staged lift: a hold ends once the mean grain kinetic "
                   "energy is below this; 0 = ke_rest (a looser bound lets the last grains of "
                   "a flow finish during the next step)"),
+    "t_in_mold": _p(0.0, 0.0, 5.0, "s", "how long loops and grains settle together in the "
+                    "static mold before it leaves (the relax phase); 0 = the numerics' "
+                    "t_relax"),
+    "mold_as_grains": _p(False, None, None, "", "the mold has the grains' contact model "
+                         "(sliding mu_s and rolling mu_r) while it holds and leaves the column, "
+                         "as the authors' input's mold; false = mu_mold (the pour wall keeps "
+                         "mu_mold either way)", kind=bool),
+    "damp_grains": _p(0.0, 0.0, 1e3, "s-1", "viscous drag on each grain, as a rate: force = "
+                      "-damp_grains m_grain v (fix viscous), from the loops' release on; 0 = "
+                      "none"),
+    "damp_loops": _p(0.0, 0.0, 1e4, "s-1", "viscous drag on the loops, as a rate on their "
+                     "true mass: each bead's force = -damp_loops m_bead,true v, from their "
+                     "release on; 0 = none"),
 }
 
 

@@ -13,6 +13,10 @@
   lift acts as a continuous one (benchmarks/lift_protocols.py, docs/numerics_and_cost.md).
 - ``instant``: the mold is removed at once (lift_speed = 0), as the authors' public
   simulation input removes its mold.
+- ``authors``: the authors' public input as it ran (sources.AUTHORS_PROTOCOL): loops and
+  grains settle 0.25 s in a mold with the grains' friction, which is then removed at once,
+  under viscous drag on the grains (1.96 s-1) and the loops (38.7 s-1) from the loops'
+  release on.
 
 A config's ``protocol:`` block names one (``name:``) and may set any protocol key
 (params.PROTOCOL) over it; ``values`` resolves the block.
@@ -20,12 +24,13 @@ A config's ``protocol:`` block names one (``name:``) and may set any protocol ke
 
 from __future__ import annotations
 
-from . import params
+from . import params, sources
 
 PROTOCOLS: dict[str, dict] = {
     "lift": {},
     "staged": {"lift_stage": 1.0, "t_hold_min": 0.05, "ke_hold": 1e-7},
     "instant": {"lift_speed": 0.0},
+    "authors": dict(sources.AUTHORS_PROTOCOL),
 }
 DEFAULT = "lift"
 

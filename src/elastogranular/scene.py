@@ -47,6 +47,7 @@ class Loops:
     angle_b: float  # cosine angle coefficient [J]
     bead_mass: float  # [kg]
     bead_density: float  # density giving bead_mass for a sphere of diameter h [kg m-3]
+    true_bead_mass: float  # the loop's linear density times r0, bead_mass_scale not applied
 
 
 @dataclass(frozen=True)
@@ -105,7 +106,8 @@ def build_loops(p: dict, heights: np.ndarray | None = None, rigid: bool = False)
     area = math.pi * h**2 / 4
     EA = p["E_l"] * area * p["bond_stiffness_scale"]
     EI = p["B"] * h
-    bead_mass = p["rho_l"] * area * r0 * (1.0 if rigid else p["bead_mass_scale"])
+    true_bead_mass = p["rho_l"] * area * r0
+    bead_mass = true_bead_mass * (1.0 if rigid else p["bead_mass_scale"])
     bead_volume = math.pi / 6 * h**3
     empty = np.zeros((0, 3))
     return Loops(
@@ -120,6 +122,7 @@ def build_loops(p: dict, heights: np.ndarray | None = None, rigid: bool = False)
         angle_b=0.0 if rigid else EI / r0,
         bead_mass=bead_mass,
         bead_density=bead_mass / bead_volume,
+        true_bead_mass=true_bead_mass,
     )
 
 
@@ -173,7 +176,7 @@ def grain_stiffness(p: dict) -> tuple[float, float, float]:
 def no_loops() -> Loops:
     z = np.zeros((0, 3))
     return Loops(z, np.zeros(0, int), np.zeros((0, 2), int), np.zeros((0, 3), int),
-                 np.zeros(0), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+                 np.zeros(0), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 
 
 @dataclass(frozen=True)

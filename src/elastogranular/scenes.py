@@ -11,7 +11,10 @@ Column protocol (phases ``pour``, ``relax``, ``lift``, ``settle``):
            at R_mold - h keeps them there); loops are held in place (not integrated) so
            grains settle around them; stops early once the mean grain KE is below ke_rest.
 2. trim    grains whose top lies above H_i are deleted (the experiment's levelled fill).
-3. relax   loops are released and everything settles briefly inside the mold (R_mold).
+3. relax   loops are released and everything settles briefly inside the mold (R_mold):
+           t_in_mold (a protocol key), else t_relax; with damp_grains / damp_loops a
+           viscous drag acts from here on (effects/drag.py), with mold_as_grains the
+           mold has the grains' friction.
 4. lift    the mold (an open cylinder moving at lift_speed) rises until its rim clears
            the column top; lift_speed = 0 removes it at once (no lift phase). A staged
            lift (lift_stage > 0) rises in steps of lift_stage d (phases lift0, lift1,
@@ -51,7 +54,7 @@ import math
 import numpy as np
 
 from . import effects as fx
-from .effects import Phase, contact, grains, gravity, loads, loops, removal, settle, walls
+from .effects import Phase, contact, drag, grains, gravity, loads, loops, removal, settle, walls
 from .params import COMPRESSION_SCENES
 from .scene import Scene
 
@@ -109,6 +112,8 @@ def _grain_blocks(sc: Scene, dt: float, everything: bool) -> list:
         b.append(grains.trim(p["H_i"], p["d"]))
     if p["drop_height"] > 0:
         b.append(grains.drop(p["drop_height"], walls.lift_phases(p)[0] if lift else "settle"))
+    if p["damp_grains"] > 0 or (p["damp_loops"] > 0 and sc.has_loops):
+        b.append(drag.drag(sc, post))
     if sc.rigid_rings:
         b.append(loops.rigid_rings(post))
     elif sc.has_loops:
@@ -152,7 +157,7 @@ def _grain_phases(sc: Scene) -> list[Phase]:
     if sc.kind == "pour":
         return [pour, Phase("trimmed", 0.0)]
     ph = [] if "packing" in sc.extras else [pour]
-    ph.append(Phase("relax", p["t_relax"]))
+    ph.append(Phase("relax", p["t_in_mold"] or p["t_relax"]))
     ph += walls.lift_phase_list(p, fx.HEALTH_EVERY)
     ph.append(Phase("settle", p["t_settle_max"], "rested" if rest else None))
     if sc.kind in COMPRESSION_SCENES:

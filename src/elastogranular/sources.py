@@ -26,8 +26,8 @@ AUTHORS_MU = tuple(round(0.05 * i, 2) for i in range(1, 12))  # its mu_s = mu_r 
 # LAMMPS documents as -(U_min/2)[1 + cos(theta - theta_0)]: its bending coefficient in the
 # paper's B (1 + cos theta) form is U_min/2. Both set theta_0 = pi - 0.0198835 rad, half the
 # ring's own turning angle at its N = 158 beads (2 pi/N), so their loops start pre-bent,
-# and both damp loops (0.025 g m_bead) and grains (0.2 g m_grain) with fix viscous and
-# remove a frictional mold at once. Which version the paper's figures came from is not
+# and both damp loops and grains with fix viscous and remove a frictional mold at once
+# (AUTHORS_PROTOCOL). Which version the paper's figures came from is not
 # known. ``bending_factor``: their B over E_l pi h^3/64 (the paper's B).
 AUTHORS_INPUT_VERSIONS: dict[str, dict] = {
     "437cc8b": {"date": "2021-02-24", "U_min_factor": 0.5, "bending_factor": 0.25,
@@ -38,6 +38,23 @@ AUTHORS_INPUT_VERSIONS: dict[str, dict] = {
 
 
 AUTHORS_INPUT_FILE = "LAMMPSStructures 1d/ColumnWithLoops/in.columnWithLoops"
+
+
+# How that input takes the mold away (both versions), as protocol keys (params.PROTOCOL):
+# the grains settle 0.25 s (loops frozen), the loops are released and settle 0.25 s with
+# them in the mold, the mold (a wall as frictional as the grains, sliding and rolling) is
+# removed at once, and the column runs 2 s. fix viscous acts throughout, with
+# gamma = 0.2 g m_grain on each grain (g = 9.8 there: a rate of 1.96 s-1) and gamma =
+# 0.025 g M_ring on each loop bead, M_ring = mass(loops)/numrings being a whole ring's
+# mass: on a bead of mass M_ring/158 that is a rate of 0.025 g 158 = 38.7 s-1 (a 26 ms time
+# constant, against 0.51 s on the grains). Here the rates act from the loops' release on
+# (the pour is this project's, shared and undamped) and the settle ends at rest.
+AUTHORS_G = 9.8  # [m s-2] the input's gravity
+AUTHORS_RING_BEADS = 158
+AUTHORS_PROTOCOL: dict[str, float | bool] = {
+    "lift_speed": 0.0, "t_in_mold": 0.25, "mold_as_grains": True,
+    "damp_grains": 0.2 * AUTHORS_G, "damp_loops": 0.025 * AUTHORS_G * AUTHORS_RING_BEADS,
+}
 
 
 AUTHORS_THETA0_DEFICIT = 0.019883497807529  # rad: pi - theta_0 in both versions

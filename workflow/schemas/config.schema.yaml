@@ -241,6 +241,7 @@ properties:
       name:
         type: string
         enum:
+        - authors
         - instant
         - lift
         - staged
@@ -258,10 +259,10 @@ properties:
         maximum: 100.0
       lift_stage:
         type: number
-        description: 'staged lift: the mold rises in steps of this many d at lift_speed, each followed
-          by a hold with the mold still for at least t_hold_min, then until the grains'' mean kinetic
-          energy is below ke_hold (at most t_hold_max): quasi-static, paying only for the settling each
-          step needs; 0 = a continuous lift [d] (default 0)'
+        description: 'staged lift: the mold rises in steps of this many d at lift_speed, each followed by
+          a hold with the mold still for at least t_hold_min, then until the grains'' mean kinetic energy
+          is below ke_hold (at most t_hold_max): quasi-static, paying only for the settling each step needs;
+          0 = a continuous lift [d] (default 0)'
         minimum: 0.0
         maximum: 10.0
       t_hold_min:
@@ -282,6 +283,29 @@ properties:
           (a looser bound lets the last grains of a flow finish during the next step) [J] (default 0)'
         minimum: 0.0
         maximum: 1.0
+      t_in_mold:
+        type: number
+        description: how long loops and grains settle together in the static mold before it leaves (the
+          relax phase); 0 = the numerics' t_relax [s] (default 0)
+        minimum: 0.0
+        maximum: 5.0
+      mold_as_grains:
+        type: boolean
+        description: the mold has the grains' contact model (sliding mu_s and rolling mu_r) while it holds
+          and leaves the column, as the authors' input's mold; false = mu_mold (the pour wall keeps mu_mold
+          either way) (default False)
+      damp_grains:
+        type: number
+        description: 'viscous drag on each grain, as a rate: force = -damp_grains m_grain v (fix viscous),
+          from the loops'' release on; 0 = none [s-1] (default 0)'
+        minimum: 0.0
+        maximum: 1000.0
+      damp_loops:
+        type: number
+        description: 'viscous drag on the loops, as a rate on their true mass: each bead''s force = -damp_loops
+          m_bead,true v, from their release on; 0 = none [s-1] (default 0)'
+        minimum: 0.0
+        maximum: 10000.0
   numerics:
     type: object
     additionalProperties: false

@@ -120,7 +120,8 @@ def compose(blocks, phases, dt: float, *, boundary: str, skin: float, every: int
             if s not in active:
                 out += s.commands
         active = want
-        out.append(f'print "PHASE {ph.name} {ph.t_max:.6g}"')
+        # the simulated time the phase begins at, for the record's phase_start_times
+        out.append(f'print "PHASE {ph.name} {ph.t_max:.6g} $(time:%.10g)"')
         if ph.stop:
             out.append(f"fix stop all halt {ph.check or every} v_{ph.stop} > 0.5 "
                        "error continue")

@@ -42,9 +42,18 @@ def pour_wall(sc, radius: float, phases=("pour",), everything: bool = False) -> 
         frozenset(phases)),))
 
 
+def mold_model(sc, everything: bool = False) -> str:
+    """The mold's contact model while it holds and leaves the column: the grains' own
+    (sliding and rolling friction) with mold_as_grains, as the authors' mold; else
+    mu_mold."""
+    if sc.params["mold_as_grains"]:
+        return wall_model(sc, everything=everything)
+    return wall_model(sc, sc.params["mu_mold"], everything)
+
+
 def mold_static(sc, phases=("relax",), everything: bool = False) -> Block:
+    m = mold_model(sc, everything)
     p = sc.params
-    m = wall_model(sc, p["mu_mold"], everything)
     return Block("mold_static", spans=(Span(("moldstatic",), (
         f"fix moldstatic all wall/gran granular {m} zcylinder {p['R_mold']:.9g}",),
         frozenset(phases)),))
@@ -54,7 +63,7 @@ def mold_lift(sc, everything: bool = False) -> Block:
     """The mold lifted at lift_speed: continuously, or (lift_stage > 0) in steps of
     lift_stage d, each followed by a hold with the mold still (lift_holds)."""
     p = sc.params
-    m = wall_model(sc, p["mu_mold"], everything)
+    m = mold_model(sc, everything)
     # The rim's height mdz is redefined at each phase boundary from its current value, so
     # it is continuous across a step and its hold whatever a phase's step rounding.
     moving = f"variable mdz equal v_mz0+{p['lift_speed']:.9g}*(time-v_t0)"
