@@ -54,3 +54,33 @@ def test_cpu_is_compared_only_between_runs_of_one_machine(lp):
     # the median is the majority machine's: the fast 0.2 m/s lifts, not the slow one
     assert by["lift0.2"]["cpu_machine"] == "fast" and by["lift0.2"]["cpu_s_median"] == 25.0
     assert by["lift0.2"]["columns"] == 3 and by["lift0.2"]["cpu_columns"] == 2
+
+
+def test_the_study_budget_scales_the_replayed_cost_by_each_protocols_ratio():
+    from elastogranular import findings_lift
+
+    replay = [{"line": "results mu 0.3 B 0.166 J", "design": "staircase from the pilot, "
+               "0.125 d steps (doubling)", "columns_per_seed": 5.0, "cpu_per_column_s": 72.0,
+               "cpu_s": 36000.0, "seeds": 100, "switch_sd_d": 0.2},
+              {"line": "results mu 0.3 B 0.166 J", "design": "today (default)",
+               "columns_per_seed": 9.0, "cpu_per_column_s": 72.0, "cpu_s": 1.0, "seeds": 1,
+               "switch_sd_d": 0.2}]
+    # a seed costs 5 x 72 s = 0.1 core-h at 0.2 m/s, 0.3 at 3x; a share is 0.5 core-h
+    text = findings_lift.study_budget(replay, {"0.3": ("0.3", {"lift0.2": 1.0, "qs1": 3.0})})
+    rows = [r for r in text.splitlines() if r.startswith("| μ = 0.3")]
+    assert len(rows) == 2  # the staircase row only, once a protocol
+    cells = [[c.strip() for c in r.split("|")[1:-1]] for r in rows]
+    assert cells[0][3] == "10.0 (100)" and cells[1][3] == "30.0 (100)"
+    assert cells[0][4] == "5" and cells[1][4] == "1"
+    half = 2.131847 * 0.2 / 5 ** 0.5  # t_0.95 at 4 degrees of freedom
+    assert cells[0][5] == f"{half:.2f}" and cells[1][5] == "–"
+
+
+def test_the_paired_coverage_table_has_a_cell_a_design_response_and_seed_count():
+    from elastogranular import findings_lift
+
+    rows = [{"design_name": "grid", "sd_shift_d": 0.0, "shift_d": 0.15, "seeds": n,
+             "coverage": 0.9 + n / 1000, "half_width": float("nan") if n == 3 else 0.1,
+             "mean_d": 1.55, "sd_d": 0.15, "studies": 1000, "level": 0.9} for n in (3, 5)]
+    text = findings_lift.paired_coverage_table(rows)
+    assert "| grid | 0 | 0.15 | 90.3 % (–) | 90.5 % (0.100) |" in text

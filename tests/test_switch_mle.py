@@ -118,3 +118,36 @@ def test_two_stages_place_the_others_at_the_pilots_estimate():
     assert np.all(st["hi"][3:] - st["lo"][3:] <= 0.125 + 1e-9)
     assert designs.two_stage(xs[:3], STAIRCASE, DEFAULT, 3)["n_runs"] == designs.study(
         xs[:3], DEFAULT)["n_runs"]
+
+
+# the spacings benchmarks/lift_protocols.py runs every protocol at: 1-2 d, 0.25 d apart
+PROTOCOL_GRID = designs.Design("grid", (1.0, 1.25, 1.5, 1.75, 2.0), 0.25, 0)
+
+
+@pytest.mark.parametrize("design", [PROTOCOL_GRID, DEFAULT], ids=["grid", "default"])
+@pytest.mark.parametrize("sd_shift", [0.0, 0.2])
+def test_the_paired_difference_covers_the_true_shift(design, sd_shift):
+    """2000 paired comparisons: a protocol that moves each pour's switch by 0.15 d, plus
+    the pour's own response N(0, sd_shift); the 90 % interval of the paired difference
+    (or its bound) holds 0.15 d 87-95 % of the time. Where the two protocols mostly
+    agree within one bracket (sd_shift 0) it holds it more often: the interval cannot be
+    narrower than the brackets."""
+    r = designs.paired_coverage(1.55, 0.15, 0.15, sd_shift, 5, design, 2000, 0.9,
+                                rng_seed=11)
+    assert r["n_none"] <= 20
+    # a bound counts as covering when the truth is on its side: few studies may end so
+    assert r["n_bound"] <= 300, r
+    assert r["coverage"] >= 0.87, r
+    if sd_shift:  # pours that respond apart: calibrated, not merely wide
+        assert r["coverage"] <= 0.95, r
+
+
+def test_the_paired_interval_is_no_narrower_than_the_brackets():
+    """No shift, every pour responding alike: on the 0.25 d grid 20 seeds leave the
+    paired half-width near the grid step, while bisection to 0.1 d reaches about half of
+    0.1 d: to read a protocol's shift to +-0.1 d, the brackets must be that fine."""
+    coarse, fine = (designs.paired_coverage(1.55, 0.15, 0.0, 0.0, 20, d, 300, 0.9,
+                                            rng_seed=3)["half_width"]
+                    for d in (PROTOCOL_GRID, DEFAULT))
+    assert coarse > 0.2
+    assert fine < 0.1

@@ -125,3 +125,37 @@ def seeds_for(sd: float, target: float, level: float = 0.9, n_max: int = 200) ->
         if stats.t.ppf((1 + level) / 2, n - 1) * sd / np.sqrt(n) <= target:
             return n
     return n_max
+
+
+def paired_coverage(mean: float, sd: float, shift: float, sd_shift: float, n_seeds: int,
+                    design: Design, n_studies: int, level: float = 0.9,
+                    rng_seed: int = 0) -> dict:
+    """Synthetic paired comparisons, as two protocols on the same pours are compared: each
+    pour's switch point under the reference is x ~ N(mean, sd), under the other protocol
+    x + shift + N(0, sd_shift) (the pour's own response to the change); both are bracketed
+    by ``design`` (placed at the truth when it is around a pilot), and
+    reading.paired_difference reads the mean difference. How often its interval (or
+    bound, counted as in ``coverage``) holds ``shift``, n_bound, n_none and the median
+    half-width [d]."""
+    from . import reading
+
+    rng = np.random.default_rng(rng_seed)
+    hit, n_bound, n_none, half = 0, 0, 0, []
+    for _ in range(n_studies):
+        xb = rng.normal(mean, sd, n_seeds)
+        xa = xb + shift + rng.normal(0.0, sd_shift, n_seeds)
+        a, b = (study(x, design, pilot=mean) for x in (xa, xb))
+        r = reading.paired_difference(
+            *({"seed_brackets": dict(enumerate(zip(s["lo"], s["hi"], strict=True)))}
+              for s in (a, b)), level)
+        if r["bound"]:
+            n_bound += 1
+            hit += (shift > r["bound_value"]) if r["bound"] == ">" else (
+                shift < r["bound_value"])
+        elif np.isfinite(r["lo"]):
+            hit += r["lo"] <= shift <= r["hi"]
+            half.append((r["hi"] - r["lo"]) / 2)
+        else:
+            n_none += 1
+    return {"coverage": hit / n_studies, "n_bound": n_bound, "n_none": n_none,
+            "half_width": float(np.median(half)) if half else np.nan}

@@ -26,11 +26,13 @@ from .findings import (
 )
 from .findings_lift import (
     fate_summary,
+    paired_coverage_table,
     profile_table,
     protocol_columns,
     protocol_cost_estimate,
     protocol_summary,
     s_c_table,
+    study_budget,
 )
 from .findings_side import (
     accuracy_brackets,
@@ -139,11 +141,16 @@ def blocks(root: str | Path) -> dict[tuple[str, str], Callable[[], str]]:
             f"{title}:\n\n{protocol_summary(_bench(root, n))}" if _has_bench(root, n)
             else f"{title}: not run yet (results/benchmarks/{n}.json).\n"
             for n, title in LIFT_LINES.items() if n != "lift_protocols"),
+        ("numerics_and_cost.md", "paired-coverage-table"): lambda: paired_coverage_table(
+            json.loads((root / "results/benchmarks/paired_coverage.json").read_text())),
         ("numerics_and_cost.md", "protocol-cost-estimate"): lambda: protocol_cost_estimate(
             sum(shards.cost(_nc(root, "results/heights.nc"))[1:]) / 3600,
             sum(r.get("est_core_hours", 0.0) for r in json.loads(
                 (root / "results/benchmarks/paper_cost.json").read_text())),
             _bench(root, "lift_protocols")),
+        ("numerics_and_cost.md", "study-budget-table"): lambda: study_budget(
+            json.loads((root / "results/benchmarks/design_replay.json").read_text()),
+            _lift_ratios(root)),
         ("numerics_and_cost.md", "fate-stop-table"): lambda: "\n".join(
             fate_summary(_bench(root, n)) for n in ("fate_stop_lift", "fate_stop_qs")),
         ("numerics_and_cost.md", "column-profile-table"): lambda: profile_table(
@@ -156,6 +163,19 @@ LIFT_LINES = {"lift_protocols": "μ = 0.3, the default regime",
               "lift_protocols_mu0.55": "μ = 0.55, the default regime",
               "lift_protocols_glass": "μ = 0.55, glass grains, B × 0.1 (the β_he sweep's "
                                       "softest loops)"}
+
+
+def _lift_ratios(root: Path, protocols=("lift0.2", "qs1", "authors")) -> dict:
+    """{mu: (the mu it was measured on, {protocol: CPU / 0.2 m/s lift's})} for the default
+    study's lines, from each line's lift-protocol benchmark, else the mu = 0.3 line's."""
+    def of(name):
+        by = {s["protocol"]: s.get("cpu_ratio_to_lift0.2") for s in _bench(root, name)["summary"]}
+        return {p: by[p] for p in protocols if by.get(p) is not None}
+
+    base = ("0.3", of("lift_protocols"))
+    own = {"0.55": "lift_protocols_mu0.55"}
+    return {"0.3": base, **{mu: (mu, of(n)) if _has_bench(root, n) else base
+                            for mu, n in own.items()}}
 
 
 # Pages generated whole: page -> what writes it from the files below the root.

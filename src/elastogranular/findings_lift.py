@@ -4,9 +4,15 @@ functions of those dicts (docs_blocks.py says which block of which page each wri
 
 from __future__ import annotations
 
+import numpy as np
+
 
 def _f(v, fmt: str) -> str:
     return "–" if v is None else format(v, fmt)
+
+
+def _finite(v):
+    return v if v == v else None
 
 
 def _interval(m, iv) -> str:
@@ -88,7 +94,7 @@ def s_c_table(benches: list[tuple[str, dict]]) -> str:
                "column of a seed that bracket is ± its width, so the point value inside a "
                "flat likelihood means little and the interval is what the runs say. The "
                "single reading's interval is checked for coverage by simulation "
-               "(s_c_reading.md); the paired difference's is not yet.")
+               "(s_c_reading.md), the paired difference's in the table below.")
     return "\n".join(out) + "\n"
 
 
@@ -162,4 +168,81 @@ def protocol_cost_estimate(default_core_h: float, paper_core_h: float, b: dict,
                    f"{r * paper_core_h:.0f}.")
     out.append("\nThese scale one line's ratio (μ = 0.3, the default regime) to every line, "
                "pours included; on other regimes the ratio is to be measured.")
+    return "\n".join(out) + "\n"
+
+
+def paired_coverage_table(rows: list[dict]) -> str:
+    """benchmarks/paired_coverage.py: per design and pour response, how often the paired
+    difference's interval holds the true shift, and its median half-width, by seeds."""
+    seeds = sorted({r["seeds"] for r in rows})
+    r0 = rows[0]
+    out = [f"Synthetic comparisons on shared pours (`python benchmarks/paired_coverage.py`, "
+           f"`results/benchmarks/paired_coverage.json`): reference switch points "
+           f"N({r0['mean_d']:g}, {r0['sd_d']:g}) d, the other protocol's the same plus the "
+           f"shift and each pour's own response N(0, sd_shift); {r0['studies']} studies a "
+           f"cell, {100 * r0['level']:.0f} % intervals. Each cell: coverage (median "
+           "half-width, d); a study read as a bound counts as covering when the truth lies "
+           "on its side.\n",
+           "| design | sd_shift (d) | shift (d) | " + " | ".join(f"{n} seeds" for n in seeds)
+           + " |", "|" + "---|" * (3 + len(seeds))]
+    cells = {(r["design_name"], r["sd_shift_d"], r["shift_d"], r["seeds"]): r for r in rows}
+    for key in dict.fromkeys((r["design_name"], r["sd_shift_d"], r["shift_d"]) for r in rows):
+        out.append(f"| {key[0]} | {key[1]:g} | {key[2]:g} | " + " | ".join(
+            f"{100 * c['coverage']:.1f} % ({_f(_finite(c['half_width']), '.3f')})"
+            if (c := cells.get((*key, n))) else "–" for n in seeds) + " |")
+    apart = [r["coverage"] for r in rows if r["sd_shift_d"] > 0 and r["seeds"] >= 5]
+    alike = [r for r in rows if r["sd_shift_d"] == 0 and r["seeds"] >= 5]
+    if apart and alike:
+        floor = {d: min(r["half_width"] for r in alike if r["design_name"] == d)
+                 for d in dict.fromkeys(r["design_name"] for r in alike)}
+        lo = min(r["coverage"] for r in alike)
+        out.append(f"\nWith 5 seeds or more, pours that respond apart (sd_shift > 0) are "
+                   f"covered {100 * min(apart):.1f}–{100 * max(apart):.1f} % of the time; pours "
+                   "that respond alike are covered " + ("every time" if lo == 1 else
+                                            f"at least {100 * lo:.1f} % of the time")
+                   + ", because then the interval is as wide as the brackets, however many "
+                   "seeds: its smallest median half-width is " + ", ".join(
+                       f"{v:.3f} d on {d}" for d, v in floor.items()) + ". How narrow a "
+                   "protocol's paired shift can be read is set by the brackets' width.")
+    return "\n".join(out) + "\n"
+
+
+def study_budget(replay: list[dict], ratios: dict[str, dict[str, float]],
+                 budget_core_h: float = 1.5, n_lines: int = 3,
+                 design: str = "staircase from the pilot, 0.125 d steps") -> str:
+    """What the default study's lines would cost under each protocol with the staircase
+    design (benchmarks/design_replay.py's rows for the default study's lines): the core-
+    hours for the replayed +-0.1 d, and the half-width an equal share of ``budget_core_h``
+    buys, t_{n-1} s / sqrt(n) at the seeds it pays for (the replay's columns a seed, pilot
+    included). ``ratios``: {line: {protocol: CPU / 0.2 m/s lift's}}, measured on that line
+    (or on the nearest measured one, said)."""
+    from scipy import stats
+
+    share = budget_core_h / n_lines
+    out = [f"| line | protocol | CPU ÷ 0.2 m/s (measured on) | core-h for ± 0.1 d (seeds) | "
+           f"seeds in {share:.2f} core-h | half-width then (d) |", "|" + "---|" * 6]
+    for r in replay:
+        if not (r["line"].startswith("results mu") and r["design"].startswith(design)):
+            continue
+        mu = r["line"].split()[2]
+        on, rs = ratios.get(mu, (None, {}))
+        for pr, ratio in rs.items():
+            per_seed = r["columns_per_seed"] * r["cpu_per_column_s"] * ratio / 3600
+            n = int(np.floor(share / per_seed + 1e-9))  # a whole number of seeds
+            half = (stats.t.ppf(0.95, n - 1) * r["switch_sd_d"] / np.sqrt(n) if n >= 2
+                    else np.nan)
+            out.append(f"| μ = {mu} | `{pr}` | {ratio:.2f}× (μ = {on}) | "
+                       f"{r['cpu_s'] * ratio / 3600:.1f} ({r['seeds']}) | {n} | "
+                       f"{_f(_finite(float(half)), '.2f')} |")
+    out.append(f"\nCPU a column: the committed default study's records at 0.2 m/s "
+               f"({replay[0]['cpu_per_column_s']:.0f} s a column on the loaded machine that "
+               "ran it: an idle machine takes less, so read the core-hours as upper "
+               "estimates), "
+               "times the protocol's ratio measured side by side on the same pours. The "
+               f"budget: {budget_core_h:g} core-hours (45 minutes on 2 cores) shared by the "
+               f"{n_lines} lines; μ = 0.1, a bound in the default study, is not replayed. The "
+               "half-width at a budget is the exact-data t-interval at the seeds it buys "
+               "(on the replay's 0.125 d staircases the MLE half-width it reports is within "
+               "0.005 d of that at the same seeds); "
+               "fewer than 2 seeds give none.")
     return "\n".join(out) + "\n"
