@@ -14,9 +14,15 @@ grid:                      # every combination is one LAMMPS run
                            # (the start grid when refine: is on)
   seeds: [1, 2, 3]         # packing seeds [1]
 
-refine:                    # per (mu, B, seed): bisect the bracket where the column switches
+refine:                    # per (mu, B, seed): find the bracket where the column switches
                            # from standing (H_f >= gamma H_i) to collapsed; false = fixed grid
-  tolerance: 0.1           # stop once the bracket is at most this wide [d]
+  design: staircase        # each line's first pilot_seeds seeds (the pilot) run the start
+                           # grid and bisect; the others step from the pilot's S_c (about half
+                           # bisection's columns at the same half-width: docs/s_c_reading.md,
+                           # the design replay); bisect = every seed as the pilot does
+  pilot_seeds: 3           # [1]: with seeds [1, 2, 3] every seed is the pilot's
+  step: 0.125              # the other seeds' step and final bracket width [d]
+  tolerance: 0.1           # the pilot's bisection: stop once the bracket is this wide [d]
   max_rounds: 4            # bisection rounds after the start grid [1]
 
 scene: {}                  # physical overrides of the paper defaults [SI], e.g. H_i: 0.16 (m)

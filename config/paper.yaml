@@ -37,6 +37,8 @@ grid:                      # the authors' regime: 70 kg/m3 grains, 1/beta_he = 5
                            # (+-0.0996 d at 5)
 
 refine:                    # per (mu, B, seed) and in the sweep: bisect each seed's bracket
+  design: bisect           # every seed, more_seeds included, as its committed runs were made
+                           # (config.yaml's staircase would start those seeds elsewhere)
   tolerance: 0.15          # [d]: two rounds from the 0.5 d start grid
   max_rounds: 3            # [1]
 

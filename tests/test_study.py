@@ -179,6 +179,9 @@ def test_a_large_grid_plans_quickly_and_uniquely():
         S_i=[0.5 + 0.25 * k for k in range(20)], seeds=list(range(1, 6))))
     for k in ("scenes", "loop_bending", "animation", "accuracy_cost"):
         cfg.pop(k)
+    # the default config's staircase: the start grid holds each line's 3 pilot seeds
+    assert len(study.plan(cfg)["main"]) == 10 * 5 * 20 * 3
+    cfg["refine"]["design"] = "bisect"
     main = study.plan(cfg)["main"]
     assert len(main) == 10 * 5 * 20 * 5 == 5000
     assert len({r["path"] for r in main}) == 5000
