@@ -159,3 +159,7 @@ def test_the_protocol_cost_estimate_scales_each_study_by_the_measured_ratio():
             "one machine): the default study's 2.00 core-hours would be about 5.0, the paper "
             "study's estimated 30 about 75.") in t
     assert "`authors`: 0.50×" in t and "about 1.0, the paper study's estimated 30 about 15" in t
+    o = {"summary": [{"protocol": "qs1", "cpu_ratio_to_lift0.2": 3.0,
+                      "cpu_paired_with_lift0.2": 9}]}
+    t = findings_lift.protocol_cost_estimate(2.0, 30.0, b, others=[("line two", o)])
+    assert t.rstrip().endswith("Measured on line two: `qs1` 3.00× (9 columns paired).")

@@ -147,7 +147,9 @@ def blocks(root: str | Path) -> dict[tuple[str, str], Callable[[], str]]:
             sum(shards.cost(_nc(root, "results/heights.nc"))[1:]) / 3600,
             sum(r.get("est_core_hours", 0.0) for r in json.loads(
                 (root / "results/benchmarks/paper_cost.json").read_text())),
-            _bench(root, "lift_protocols")),
+            _bench(root, "lift_protocols"),
+            others=[(title, _bench(root, n)) for n, title in LIFT_LINES.items()
+                    if n != "lift_protocols" and _has_bench(root, n)]),
         ("numerics_and_cost.md", "study-budget-table"): lambda: study_budget(
             json.loads((root / "results/benchmarks/design_replay.json").read_text()),
             _lift_ratios(root)),

@@ -149,10 +149,12 @@ def profile_table(b: dict) -> str:
 
 
 def protocol_cost_estimate(default_core_h: float, paper_core_h: float, b: dict,
-                           protocols: tuple[str, ...] = ("qs1", "authors")) -> str:
+                           protocols: tuple[str, ...] = ("qs1", "authors"),
+                           others: list[tuple[str, dict]] = ()) -> str:
     """What the default study (its heights.nc's CPU) and the paper study (paper_cost.py's
     estimate) would cost under each protocol, at the CPU ratio to the 0.2 m/s lift the
-    benchmark measured on its columns: an extrapolation from one line, said as one."""
+    benchmark measured on its columns: an extrapolation from one line, said as one.
+    ``others``: (title, report) of further lines, whose ratios are listed beside it."""
     by = {s["protocol"]: s for s in b["summary"]}
     out = []
     for pr in protocols:
@@ -168,6 +170,13 @@ def protocol_cost_estimate(default_core_h: float, paper_core_h: float, b: dict,
                    f"{r * paper_core_h:.0f}.")
     out.append("\nThese scale one line's ratio (μ = 0.3, the default regime) to every line, "
                "pours included; on other regimes the ratio is to be measured.")
+    for title, o in others:
+        by_o = {s["protocol"]: s for s in o["summary"]}
+        got = [f"`{pr}` {by_o[pr]['cpu_ratio_to_lift0.2']:.2f}× "
+               f"({by_o[pr].get('cpu_paired_with_lift0.2')} columns paired)"
+               for pr in protocols if (by_o.get(pr) or {}).get("cpu_ratio_to_lift0.2")]
+        if got:
+            out.append(f"Measured on {title}: " + ", ".join(got) + ".")
     return "\n".join(out) + "\n"
 
 
