@@ -478,6 +478,8 @@ def test_large_grid_commands_stay_far_below_the_argument_limit(tmp_path):
                          B=[0.0166, 0.166, 1.66, 16.6, 50.0],
                          S_i=[1.0 + 0.1 * k for k in range(20)], seeds=list(range(1, 6)))
         c["snapshots"]["mu"] = 0.05
+        # every seed in the start grid (a staircase plans each line's pilot seeds only)
+        c.setdefault("refine", {})["design"] = "bisect"
 
     wd = make_workdir(tmp_path, edit)
     proc = smk(wd, "-n", "-p", "--configfile", "study.yaml")
