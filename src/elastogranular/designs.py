@@ -93,25 +93,33 @@ def coverage(mean: float, sd: float, n_seeds: int, design: Design, n_studies: in
     it. Returns coverage, n_bound (studies reported as bounds), n_none (neither), the
     median half-width [d] and the mean columns a study."""
     rng = np.random.default_rng(rng_seed)
-    hit, n_bound, n_none, half, runs = 0, 0, 0, [], []
+    fits, runs = [], []
     for _ in range(n_studies):
         xs = rng.normal(mean, sd, n_seeds)
         st = (two_stage(xs, design, pilot_design, pilot_seeds, level) if pilot_design
               else study(xs, design, pilot=mean))
-        r = switch_mle.fit(st["lo"], st["hi"], level, st["S_range"])
+        fits.append(switch_mle.fit(st["lo"], st["hi"], level, st["S_range"]))
         runs.append(st["n_runs"])
+    return {**_score(fits, mean), "columns": float(np.mean(runs))}
+
+
+def _score(fits: list[dict], truth: float) -> dict:
+    """How often switch_mle results hold ``truth``: an interval that contains it, or a
+    bound with it on the bound's side; n_bound, n_none (neither) and the intervals'
+    median half-width."""
+    hit, n_bound, n_none, half = 0, 0, 0, []
+    for r in fits:
         if r["bound"]:
             n_bound += 1
-            hit += (mean > r["bound_value"]) if r["bound"] == ">" else (
-                mean < r["bound_value"])
+            hit += (truth > r["bound_value"]) if r["bound"] == ">" else (
+                truth < r["bound_value"])
         elif np.isfinite(r["lo"]):
-            hit += r["lo"] <= mean <= r["hi"]
+            hit += r["lo"] <= truth <= r["hi"]
             half.append((r["hi"] - r["lo"]) / 2)
         else:
             n_none += 1
-    return {"coverage": hit / n_studies, "n_bound": n_bound, "n_none": n_none,
-            "half_width": float(np.median(half)) if half else np.nan,
-            "columns": float(np.mean(runs))}
+    return {"coverage": hit / len(fits), "n_bound": n_bound, "n_none": n_none,
+            "half_width": float(np.median(half)) if half else np.nan}
 
 
 def seeds_for(sd: float, target: float, level: float = 0.9, n_max: int = 200) -> int:
@@ -140,22 +148,12 @@ def paired_coverage(mean: float, sd: float, shift: float, sd_shift: float, n_see
     from . import reading
 
     rng = np.random.default_rng(rng_seed)
-    hit, n_bound, n_none, half = 0, 0, 0, []
+    fits = []
     for _ in range(n_studies):
         xb = rng.normal(mean, sd, n_seeds)
         xa = xb + shift + rng.normal(0.0, sd_shift, n_seeds)
         a, b = (study(x, design, pilot=mean) for x in (xa, xb))
-        r = reading.paired_difference(
+        fits.append(reading.paired_difference(
             *({"seed_brackets": dict(enumerate(zip(s["lo"], s["hi"], strict=True)))}
-              for s in (a, b)), level)
-        if r["bound"]:
-            n_bound += 1
-            hit += (shift > r["bound_value"]) if r["bound"] == ">" else (
-                shift < r["bound_value"])
-        elif np.isfinite(r["lo"]):
-            hit += r["lo"] <= shift <= r["hi"]
-            half.append((r["hi"] - r["lo"]) / 2)
-        else:
-            n_none += 1
-    return {"coverage": hit / n_studies, "n_bound": n_bound, "n_none": n_none,
-            "half_width": float(np.median(half)) if half else np.nan}
+              for s in (a, b)), level))
+    return _score(fits, shift)
