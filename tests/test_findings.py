@@ -131,7 +131,7 @@ def test_the_protocol_s_c_table_gives_values_intervals_and_bounds_as_written():
     assert ("| μ = 0.55 | escape, keep = 0.9 | `qs1` | < 1.50 | -0.04 [-0.21, +0.12] | 20 "
             "| 2.90× |") in t
     assert "90 % profile-likelihood interval" in t
-    assert "the paired difference's is not yet" in t
+    assert "the paired difference's in the table below" in t
 
 
 def test_the_profile_table_gives_each_phase_and_section_beside_the_base():
