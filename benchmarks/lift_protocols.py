@@ -39,6 +39,10 @@ PROTOCOLS: dict[str, dict] = {
     # 1e-8 - 1e-10 J between the events its rim sets off, which reach 1e-6 - 5e-6 J)
     **{f"qs{s:g}": {"lift_speed": 0.2, "lift_stage": s, "t_hold_min": 0.05, "ke_hold": 1e-7}
        for s in (0.5, 1.0, 2.0)},
+    # qs1 with looser holds: a hold ends once the mean grain KE is below ke_hold, after the
+    # failures a step sets off have passed their peak (1e-6 - 5e-6 J) but before full rest
+    **{f"qs1ke{k:g}": {"lift_speed": 0.2, "lift_stage": 1.0, "t_hold_min": 0.05,
+                       "ke_hold": k} for k in (3e-7, 1e-6)},
     # the authors' public input's protocol (protocols.py): a frictional mold removed at
     # once after 0.25 s in it, viscous drag on grains and loops
     "authors": protocols.PROTOCOLS["authors"],
@@ -137,6 +141,24 @@ def rows(args, earlier: dict) -> list[dict]:
     return out
 
 
+def remade_pours(table: list[dict], earlier: dict, rerun: list[str]) -> dict:
+    """For each protocol run again (--rerun): how far its new records are from the earlier
+    report's on the same (mu, B, S_i, seed), i.e. whether pours remade from a seed on this
+    machine are the earlier pours."""
+    out = {}
+    for pr in rerun:
+        pairs = [(r[pr], earlier[(r["mu"], r["B"], r["S_i"], r["seed"], pr)]) for r in table
+                 if r.get(pr) and r[pr]["status"] == "ok"
+                 and (r["mu"], r["B"], r["S_i"], r["seed"], pr) in earlier
+                 and earlier[(r["mu"], r["B"], r["S_i"], r["seed"], pr)]["status"] == "ok"]
+        if pairs:
+            out[pr] = {"columns": len(pairs),
+                       "max_abs_dH": max(abs(a["H_f_over_H_i"] - b["H_f_over_H_i"])
+                                         for a, b in pairs),
+                       "max_abs_dkept": max(abs(a["kept"] - b["kept"]) for a, b in pairs)}
+    return out
+
+
 def outcomes(r: dict | None, gamma: float, keep: float) -> tuple[bool, bool] | None:
     if not r or r["status"] != "ok":
         return None
@@ -227,12 +249,17 @@ def main() -> int:
                     help="an earlier report of this benchmark: its columns count where --runs "
                          "has no record (runs are then made only for the rest, on pours "
                          "remade from the same seeds)")
+    ap.add_argument("--rerun", nargs="*", default=[], choices=sorted(PROTOCOLS),
+                    help="protocols run again on this machine although --previous holds "
+                         "their columns (CPU ratios need both runs on one machine); the "
+                         "report gives how far the new records are from the earlier ones")
     ap.add_argument("--name", default="lift_protocols")
     args = ap.parse_args()
     protos = list(dict.fromkeys([*args.protocols, args.reference]))
     args.protocols = protos
     sets = [a for s in args.set for a in ("--set", s)]
-    earlier = carried(args.previous)
+    carried_all = carried(args.previous)
+    earlier = {k: v for k, v in carried_all.items() if k[4] not in args.rerun}
     if not args.no_run:
         run_all(args, sets, earlier)
     table = rows(args, earlier)
@@ -256,6 +283,10 @@ def main() -> int:
             flag = "".join("*" if ref and o[i] != ref[i] else " " for i in (0, 1))
             print(f"  {pr:<{width}}  {x['H_f_over_H_i']:.3f} | {x['kept']:.3f} {flag}  "
                   f"{x['cpu_s']:7.1f} CPU-s  {x['simulated_s']:.2f} s simulated")
+    remade = remade_pours(table, carried_all, args.rerun)
+    for pr, r in remade.items():
+        print(f"{pr} rerun on pours remade from the seeds: {r['columns']} columns, largest "
+              f"|change| in H_f/H_i {r['max_abs_dH']:.3g}, in kept {r['max_abs_dkept']:.3g}")
     summ = summary(table, protos, args.reference, args.gamma, args.keep)
     print(f"\nagainst {args.reference}: same outcome by height, by escape; mean paired "
           "difference in H_f/H_i and kept; CPU-s a column; CPU against lift0.2")
@@ -285,7 +316,8 @@ def main() -> int:
     path = _output.write(args.name, [{"columns": table, "summary": summ, "s_c": s_c,
                                       "level": args.level,
                                       "reference": args.reference, "gamma": args.gamma,
-                                      "keep": args.keep, "sets": args.set}])
+                                      "keep": args.keep, "sets": args.set,
+                                      "remade_pours": remade}])
     print(f"wrote {path}")
     return 0
 

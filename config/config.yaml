@@ -78,12 +78,34 @@ scenes:                    # side studies; each is its own target: snakemake --c
     seeds: [1, 2]          # packing seeds [1]
     scene: {}              # physical overrides for this scene only [SI]
     numerics: {}           # numerics overrides for this scene only
-  pedestal:                # column on a pedestal of its diameter; S_i > S_c: 4 runs
-    mu: [0.3, 0.55]        # [1]; each also in grid.mu (S_c comes from the main study)
+  pedestal:                # tall columns on a pedestal of their diameter, S_i > S_c (the
+                           # paper's Fig. 5a-b): 18 runs on 9 tall pours
+    mu: [0.1, 0.3, 0.55]   # [1]; each also in grid.mu (S_c comes from the main study)
     B: [0.166]             # [J]; each also in grid.B
-    S_i: [4.0]             # initial loop spacing [d] (the paper: ~3.6 S_c)
+    S_i: [3.0, 4.5]        # initial loop spacing [d]: 9 and 6 loops, 1.7-2.8 S_c at mu 0.3
+                           # and 0.55 (the paper: ~3.6 S_c)
+    seeds: [1, 2, 3]       # [1]
+    scene:
+      H_i: 0.33            # [m] the paper's Fig. 5a columns (28.7 d)
+    numerics: {}
+  helix:                   # the column wound in one helix of pitch S_i (the paper's Fig. 5c):
+                           # its critical pitch against the strings' S_c; 16 runs on the
+                           # main study's pours
+    mu: [0.3, 0.55]        # [1]; each also in grid.mu (the strings it is read against)
+    B: [1.66]              # [J] the helix's bending coefficient (EI = B h): a printed rod,
+                           # 10x the strings' (at the strings' B it does not hold at 1 d)
+    S_i: [1.0, 1.5, 2.0, 2.5]   # pitches [d]
     seeds: [1, 2]          # [1]
+    refine: false          # the pitch grid alone
     scene: {}
+    numerics: {}
+  helix_uncoil:            # a standing helix column uncoiled turn by turn (Fig. 5c): 4 runs
+    mu: [0.3, 0.55]        # [1]
+    B: [1.66]              # [J] the helix's (as helix:)
+    S_i: [1.0]             # pitch [d]: below both lines' S_c, so the column stands first
+    seeds: [1, 2]          # [1]
+    scene:
+      uncoil_turns: 100    # [1] every turn (a column has (H_i - h)/P of them)
     numerics: {}
   pile:                    # no loops: angle of repose vs mu (mu_r = mu_s): 16 runs
     mu: [0.1, 0.2, 0.3, 0.4, 0.55]   # [1]

@@ -196,7 +196,8 @@ scenes:                    # the paper's other scenes in the same regime
     B: [0.0838456]         # [J] (in grid.B)
     S_i: [4.0]             # [d]
     seeds: [1, 2, 3]       # [1]
-    scene: {}
+    scene:
+      H_i: 0.16            # [m] the paper's column (config.yaml's pedestal is tall)
     numerics: {}
   pile:                    # angle of repose vs mu
     mu: [0.05, 0.15, 0.25, 0.35, 0.45, 0.55]   # [1]
@@ -226,6 +227,8 @@ scenes:                    # the paper's other scenes in the same regime
     B: 0.0838456           # [J]
     scene: {}
     numerics: {}
+  helix: null              # the default study's (config.yaml): not in this regime
+  helix_uncoil: null
   compression: null        # the default study's (a plate load does not scale with these
                            # grains' density: their softening is refused under a plate)
 

@@ -61,8 +61,20 @@ scenes:                    # tiny side studies (each its own target)
     B: [0.166]             # [J] (in grid.B)
     S_i: [2.0]             # [d]
     seeds: [1]             # [1]
-    scene: {}
+    scene: {H_i: 0.06}     # [m] (config.yaml's columns are tall: set it here)
     numerics: {}
+  helix:                   # one helix column that stands and one that does not
+    mu: [0.5]              # [1] (in grid.mu)
+    B: [1.66]              # [J] (a stiff rod, as config.yaml's)
+    S_i: [1.0, 3.0]        # pitches [d]
+    seeds: [1]             # [1]
+    refine: false
+  helix_uncoil:            # the standing one, uncoiled
+    mu: [0.5]              # [1]
+    B: [1.66]              # [J]
+    S_i: [1.0]             # pitch [d]
+    seeds: [1]             # [1]
+    scene: {uncoil_turns: 3}   # [1]
   pile:                    # (nested keys merge into config.yaml's: set them here)
     mu: [0.5]              # [1]
     seeds: [1]             # [1]

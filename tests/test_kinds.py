@@ -141,10 +141,10 @@ def test_a_new_side_study_is_one_kind_module_one_figure_module_and_its_block(tmp
 
 def test_measured_alpha_is_every_study_with_a_pile_or_a_list_of_them():
     assert study_kinds.REPOSE_FROM == {"main": "pile", "rigid_rings": "pile",
-                                       "beta_he_sweep": "beta_he_pile"}
+                                       "beta_he_sweep": "beta_he_pile", "helix": "pile"}
     every = {"fit": {"measured_alpha": True}}
     assert [s for s in KINDS if study_kinds.measured_alpha(every, s)] == [
-        "main", "rigid_rings", "beta_he_sweep"]
+        "main", "rigid_rings", "beta_he_sweep", "helix"]
     some = {"fit": {"measured_alpha": ["beta_he_sweep"]}}
     assert [s for s in KINDS if study_kinds.measured_alpha(some, s)] == ["beta_he_sweep"]
     assert not any(study_kinds.measured_alpha({"fit": {}}, s) for s in KINDS)

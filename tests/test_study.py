@@ -67,7 +67,8 @@ def test_default_study_plan():
     assert main[0]["path"] == "runs/standard/mu0.100_B1.660e-01_S0.500_s1"
     assert {r["scene"] for r in main} == {"column"} and main[0]["ranks"] == 1
     assert set(runs) == {"main", "rigid_rings", "pedestal", "pile", "ring_compression",
-                         "loop_bending", "animation", "accuracy_cost", "compression"}
+                         "loop_bending", "animation", "accuracy_cost", "compression", "helix",
+                         "helix_uncoil"}
     assert all(r["path"].startswith("pile/runs/standard/") for r in runs["pile"])
     assert len(runs["rigid_rings"]) == 36 and runs["rigid_rings"][0]["B"] is None
     assert len(runs["ring_compression"]) == 1

@@ -196,7 +196,7 @@ def test_rerun_scope_bootstrap_setting(study):
 def test_side_studies_run_from_config(study):
     """Each scene is reachable from the config by its own target, and runs for real."""
     targets = ["ring_compression", "pile", "pedestal", "rigid_rings", "loop_bending",
-               "animation", "compression"]
+               "animation", "compression", "helix", "helix_uncoil"]
     smk(study, "--cores", "2", *targets, "--configfile", "study.yaml")
     res = study / "results/test"
     ring = xr.open_dataset(res / "ring_compression.nc")
@@ -208,6 +208,15 @@ def test_side_studies_run_from_config(study):
     assert rep["repose_angle"].attrs["units"] == "degree" and "arctan_mu" in rep
     ped = xr.open_dataset(res / "pedestal.nc")
     assert (ped["status"].values == "ok").all() and ped["series_mean_over_d"].ndim == 2
+    assert ped["S_f"].dims == ("run", "spacing", "sector") and ped.sizes["sector"] == 8
+    assert (ped["N_S"] == ped["n_loops"] + 1).all() and ped["H_top_over_d"].ndim == 2
+    hx = xr.open_dataset(res / "helix/critical_spacing.nc")
+    assert set(hx["mu"].values.tolist()) == {0.5} and float(hx["B"].values[0]) == 1.66
+    hh = xr.open_dataset(res / "helix/heights.nc")
+    assert sorted(hh["S_i"].values.tolist()) == [1.0, 3.0]  # its pitches
+    un = xr.open_dataset(res / "helix_uncoil.nc")
+    assert (un["status"].values == "ok").all() and int(un["turns_released"][0]) == 3
+    assert np.isfinite(un["drop_over_pitch"].values[0]).sum() == 3
     rig = xr.open_dataset(res / "rigid_rings/critical_spacing.nc")
     assert np.isinf(rig["B"].values).all()  # rigid: the theory's beta_he = 0
     assert float(rig["beta_he"].max()) == 0
@@ -227,7 +236,8 @@ def test_side_studies_run_from_config(study):
     assert pairs.count("\n") == 2  # the header, its rule and the one pair
     assert foot.startswith("Rigid rings bear more in") and "of 1 pairs" in foot
     for fig in ("ring_compression", "repose_angle", "pedestal_spacings", "rigid_vs_strings",
-                "loop_bending", "compression_curves", "compression_peak"):
+                "loop_bending", "compression_curves", "compression_peak", "pedestal_height",
+                "pedestal_final_spacing", "helix_vs_loops", "helix_uncoil"):
         assert (res / "figures" / f"{fig}.png").stat().st_size > 5000, fig
     from PIL import Image
 

@@ -202,6 +202,7 @@ def _study_commands(sub) -> None:
     pl.add_argument("--data", help="a side study's netCDF (ring, repose, pedestal)")
     pl.add_argument("--rigid", help="critical_spacing.nc of the rigid-ring study")
     pl.add_argument("--sweep", help="critical_spacing.nc of the beta_he sweep")
+    pl.add_argument("--helix", help="critical_spacing.nc of the helix study")
     pl.add_argument("--records", help="comma-separated run records (column_snapshots)")
     pl.add_argument("--renderer", choices=("auto", "ovito", "matplotlib"),
                     help="column_snapshots renderer (default auto: OVITO if installed)")

@@ -169,7 +169,8 @@ def cmd_plot(a) -> int:
 
     style = json.loads(a.style) if a.style else {}
     figures.render(a.figure, a.out, style, heights=a.heights, critical=a.critical,
-                   data=a.data, rigid=a.rigid, sweep=a.sweep, records=a.records,
+                   data=a.data, rigid=a.rigid, sweep=a.sweep, helix=a.helix,
+                   records=a.records,
                    renderer=a.renderer)
     return 0
 

@@ -25,6 +25,7 @@ SCENE_KEYS = {
     "pour": ("mu", "seed"),
     "compression": ("mu", "B", "S_i", "seed"),
     "compression_rigid": ("mu", "S_i", "seed"),
+    "helix": ("mu", "B", "S_i", "seed"),  # S_i: the helix's pitch
 }
 
 RUN_BLOCKS = ("preset", "scene", "protocol", "numerics")

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import xarray as xr
 
-from . import markers, reading_report, shards
+from . import findings_helix, findings_pedestal, markers, reading_report, shards
 from .findings import (
     b_pairs_table,
     cost_table,
@@ -148,6 +148,7 @@ def blocks(root: str | Path) -> dict[tuple[str, str], Callable[[], str]]:
             sum(r.get("est_core_hours", 0.0) for r in json.loads(
                 (root / "results/benchmarks/paper_cost.json").read_text())),
             _bench(root, "lift_protocols"),
+            protocols=("qs1", "qs1ke3e-07", "qs1ke1e-06", "authors"),
             others=[(title, _bench(root, n)) for n, title in LIFT_LINES.items()
                     if n != "lift_protocols" and _has_bench(root, n)]),
         ("numerics_and_cost.md", "study-budget-table"): lambda: study_budget(
@@ -157,14 +158,48 @@ def blocks(root: str | Path) -> dict[tuple[str, str], Callable[[], str]]:
             fate_summary(_bench(root, n)) for n in ("fate_stop_lift", "fate_stop_qs")),
         ("numerics_and_cost.md", "column-profile-table"): lambda: profile_table(
             _bench(root, "column_profile")),
+        ("adaptable_forms.md", "tall-columns-table"): lambda: _tall(root, "results"),
+        ("adaptable_forms.md", "tall-columns-runs"): lambda: _tall_runs(root, "results"),
+        ("adaptable_forms.md", "tall-columns-lift-check"): lambda: _tall_check(root),
+        ("adaptable_forms.md", "helix-table"): lambda: findings_helix.helix_table(
+            _nc(root, "results/critical_spacing.nc"),
+            _nc(root, "results/helix/critical_spacing.nc")),
+        ("adaptable_forms.md", "helix-torsion-table"): lambda: findings_helix.torsion_table(
+            _bench(root, "helix_torsion")),
+        ("adaptable_forms.md", "helix-uncoil-table"): lambda: findings_helix.uncoil_table(
+            _nc(root, "results/helix_uncoil.nc")),
     }
+
+
+def _tall(root: Path, study: str) -> str:
+    """The tall columns' S_f against S_c, per line (findings_pedestal.table)."""
+    return findings_pedestal.table(findings_pedestal.lines(
+        _nc(root, f"{study}/pedestal.nc"), _nc(root, f"{study}/critical_spacing.nc")))
+
+
+def _tall_runs(root: Path, study: str) -> str:
+    return findings_pedestal.runs_table(_nc(root, f"{study}/pedestal.nc"))
+
+
+def _tall_check(root: Path) -> str:
+    """The tall columns lifted at the paper's 20 mm/s against the study's lift, paired
+    on the same pours (once that check has run)."""
+    if not (root / "results/pedestal_lift_check/pedestal.nc").is_file():
+        return ("Not run yet (results/pedestal_lift_check/pedestal.nc, from "
+                "config/pedestal_lift_check.yaml).\n")
+    return findings_pedestal.paired_table(
+        _nc(root, "results/pedestal_lift_check/pedestal.nc"), _nc(root, "results/pedestal.nc"),
+        _nc(root, "results/critical_spacing.nc"))
 
 
 # benchmarks/lift_protocols.py's files, one a line, and what each line is
 LIFT_LINES = {"lift_protocols": "μ = 0.3, the default regime",
               "lift_protocols_mu0.55": "μ = 0.55, the default regime",
               "lift_protocols_glass": "μ = 0.55, glass grains, B × 0.1 (the β_he sweep's "
-                                      "softest loops)"}
+                                      "softest loops)",
+              "lift_protocols_mu0.55_holds": "μ = 0.55, the default regime, the staged lift "
+                                             "with looser holds (its 0.2 m/s lift rerun "
+                                             "beside them; 20 mm/s and qs1 carried)"}
 
 
 def _lift_ratios(root: Path, protocols=("lift0.2", "qs1", "authors")) -> dict:

@@ -26,12 +26,15 @@ def data_file(sc: Scene, blocks) -> str:
     zlo = -0.5 * h if scenes.boundary(sc).endswith("fm") else -L  # fixed floor at z = 0
     zhi = g[:, 2].max() + d if ng else L
     bonds = flavour == "hybrid" and len(lp.bonds) > 0
-    angles = bonds and len(lp.angles) > 0 and "angle" in style
+    angles = bonds and len(lp.angles) > 0 and ("angle" in style or "molecular" in style)
+    dihedrals = bonds and len(lp.dihedrals) > 0 and "molecular" in style
     lines = ["elastogranular " + sc.kind, "", f"{ng + nb} atoms", f"{n_types(sc)} atom types"]
     if bonds:
         lines += [f"{len(lp.bonds)} bonds", "1 bond types"]
     if angles:
         lines += [f"{len(lp.angles)} angles", "1 angle types"]
+    if dihedrals:
+        lines += [f"{len(lp.dihedrals)} dihedrals", "1 dihedral types"]
     lines += ["", f"{-L:.6g} {L:.6g} xlo xhi", f"{-L:.6g} {L:.6g} ylo yhi",
               f"{zlo:.6g} {zhi:.6g} zlo zhi", "", f"Atoms # {flavour}", ""]
     rho_g = p["rho_g"]
@@ -62,6 +65,10 @@ def data_file(sc: Scene, blocks) -> str:
         lines += ["", "Angles", ""]
         lines += [f"{n} 1 {a + ng + 1} {b + ng + 1} {c + ng + 1}"
                   for n, (a, b, c) in enumerate(lp.angles, 1)]
+    if dihedrals:
+        lines += ["", "Dihedrals", ""]
+        lines += [f"{n} 1 " + " ".join(str(i + ng + 1) for i in q)
+                  for n, q in enumerate(lp.dihedrals, 1)]
     return "\n".join(lines) + "\n"
 
 

@@ -103,28 +103,55 @@ def repose_angle(grains_xyz: np.ndarray, d: float, lo: float = 1.5, hi: float = 
     return out
 
 
-def loop_spacings(bead_xyz: np.ndarray, loop: np.ndarray, n_sectors: int = 8) -> np.ndarray:
-    """Local spacings between adjacent loops, in ``n_sectors`` angular sectors.
-
-    Each loop's beads are averaged per sector (the loop's local height there); a spacing
-    is the difference between neighbouring loops (ordered by height) in the same sector,
-    as the paper measures S_f at several points around the circumference. Loops that
-    fell below the column's foot (z < 0) are left out.
-    """
+def loop_sector_heights(bead_xyz: np.ndarray, loop: np.ndarray, n_sectors: int = 8
+                        ) -> np.ndarray:
+    """Each loop's local height in ``n_sectors`` equal angular sectors around the column
+    axis: the mean height of its beads in the sector, (n_loops, n_sectors), loops in loop-id
+    order (NaN where a loop has no bead in a sector)."""
     phi = np.arctan2(bead_xyz[:, 1], bead_xyz[:, 0])
     sb = ((phi + np.pi) / (2 * np.pi) * n_sectors).astype(int) % n_sectors
-    z = []
-    for k in np.unique(loop):
-        m = loop == k
-        zk = np.array([bead_xyz[m & (sb == j), 2].mean() if (m & (sb == j)).any() else np.nan
-                       for j in range(n_sectors)])
-        if np.nanmean(zk) >= 0:
-            z.append(zk)
-    if len(z) < 2:
-        return np.zeros(0)
-    z = np.array(z)
-    z = z[np.argsort(np.nanmean(z, axis=1))]
-    s = np.diff(z, axis=0).ravel()
+    out = np.full((len(np.unique(loop)), n_sectors), np.nan)
+    for i, k in enumerate(np.unique(loop)):
+        for j in range(n_sectors):
+            m = (loop == k) & (sb == j)
+            if m.any():
+                out[i, j] = bead_xyz[m, 2].mean()
+    return out
+
+
+def final_spacings(sector_z: np.ndarray, ground: float | None = 0.0) -> np.ndarray:
+    """Local spacings of the loops still on the column, azimuth by azimuth: (n, n_sectors),
+    NaN-padded.
+
+    ``sector_z``: loop_sector_heights. Loops whose mean height is below the column's foot
+    (z < 0: fallen off the pedestal) are left out. In each sector the loops' local heights
+    are ordered and each spacing is the difference between neighbours there (tilted or
+    crossed loops are neighbours where they are, not by their mean heights), as the paper
+    measures S_f "at multiple points around the circumference". With ``ground`` (the
+    pedestal's top) the lowest loop's height above it is the first spacing: "a string will
+    fall until the spacing between it and the string below it (or the ground) is ... S_c".
+    """
+    z = np.asarray(sector_z, float)
+    if len(z):
+        z = z[np.nanmean(z, axis=1) >= 0]
+    n_sec = z.shape[1] if z.ndim == 2 else 0
+    cols = []
+    for j in range(n_sec):
+        zj = np.sort(z[np.isfinite(z[:, j]), j])
+        if ground is not None and len(zj):
+            zj = np.concatenate([[ground], zj])
+        cols.append(np.diff(zj))
+    n = max((len(c) for c in cols), default=0)
+    out = np.full((n, n_sec), np.nan)
+    for j, c in enumerate(cols):
+        out[:len(c), j] = c
+    return out
+
+
+def loop_spacings(bead_xyz: np.ndarray, loop: np.ndarray, n_sectors: int = 8) -> np.ndarray:
+    """Local spacings between adjacent loops (final_spacings without the ground), in
+    ``n_sectors`` angular sectors, flattened, sectors without beads left out."""
+    s = final_spacings(loop_sector_heights(bead_xyz, loop, n_sectors), ground=None).ravel()
     return s[np.isfinite(s)]
 
 
@@ -228,9 +255,10 @@ def grain_scene(kind: str, p: dict, grain_mass: float, rigid_rings: bool, initia
         res.update({"spacing_mean": float(sp.mean()) if len(sp) else np.nan,
                     "spacing_median": float(np.median(sp)) if len(sp) else np.nan,
                     "n_spacings": len(sp)})
-        if loop_com is not None and len(loop_com[0]):
-            t, z = loop_com
-            arrays["loop_com_z"] = (("loop_time", "loop"), z, t)
+    if kind in ("pedestal", "helix") and loop_com is not None and len(loop_com[0]):
+        t, z = loop_com
+        # a helix's turns: all of them, released or not (its final loops are those left)
+        arrays["loop_com_z"] = (("loop_time", "turn" if kind == "helix" else "loop"), z, t)
     return res, arrays
 
 
@@ -358,3 +386,25 @@ def inertial_number(p: dict, H: float, stress: float) -> float:
     if stress <= 0:
         return math.inf
     return p["plate_speed"] / H * p["d"] * math.sqrt(p["rho_g"] / stress)
+
+
+def helix_turns(ids: np.ndarray, mol: np.ndarray, xyz: np.ndarray, r0: float, EA: float,
+                n_turns: int) -> tuple[np.ndarray, np.ndarray]:
+    """Each turn's mean height [m] and mean tension [N] from a helix's beads (atom ids,
+    molecule ids 1..n_turns, positions): a bond joins consecutive ids, its tension is
+    EA (r - r0)/r0, and a turn holds the bonds that start on its beads. Turns with no bead
+    (released) read NaN."""
+    order = np.argsort(ids)
+    ids, mol, xyz = ids[order], mol[order].astype(int), xyz[order]
+    z, ten = np.full(n_turns, np.nan), np.full(n_turns, np.nan)
+    bonded = np.diff(ids) == 1
+    r = np.linalg.norm(np.diff(xyz, axis=0), axis=1)
+    t_bond = EA * (r - r0) / r0
+    for m in range(1, n_turns + 1):
+        on = mol == m
+        if on.any():
+            z[m - 1] = xyz[on, 2].mean()
+        b = on[:-1] & bonded
+        if b.any():
+            ten[m - 1] = t_bond[b].mean()
+    return z, ten

@@ -42,7 +42,8 @@ PHYSICS: dict[str, Param] = {
     "mu": _p(0.4, 0.0, 2.0, "1", "grain sliding friction coefficient mu_s (also grain-loop)"),
     "B": _p(0.166, 0.0, 100.0, "J", "loop bending coefficient of angle_style cosine at bead "
             "spacing r0 = h (paper's B; ring EI = B*h)"),
-    "S_i": _p(1.0, 0.0, 100.0, "d", "initial loop spacing in units of grain diameter d",
+    "S_i": _p(1.0, 0.0, 100.0, "d", "initial loop spacing in units of grain diameter d "
+              "(helix: its pitch, the rise of one turn)",
               lo_open=True),
     "seed": _p(1, 0, 2**31 - 1, "1", "random seed of the grain packing", kind=int),
     "d": _p(0.0115, 1e-4, 0.1, "m", "grain diameter"),
@@ -67,6 +68,10 @@ PHYSICS: dict[str, Param] = {
                            "F l^2/EI = 1", kind=int),
     "drop_height": _p(0.0, 0.0, 1.0, "m", "the filled mold is lifted by this much and dropped "
                       "onto the floor before the lift (impact scene; 0 = none)"),
+    "uncoil_turns": _p(0, 0, 1000, "1", "helix: once the free column rests, this many turns "
+                       "of its helix are released one at a time from the top (each turn's "
+                       "beads leave at once, as a turn peeled off; the column settles between "
+                       "releases); 0 = none", kind=int),
 }
 
 
@@ -129,6 +134,10 @@ NUMERICS: dict[str, Param] = {
                           "a grain's mass (never below the bead's true mass); 0 = "
                           "bead_mass_scale as given"),
     "bond_stiffness_scale": _p(0.1, 1e-4, 1.0, "1", "bond stiffness relative to Y = E_l*pi*h/8"),
+    "torsion_stiffness_scale": _p(0.01, 0.0, 1.0, "1", "helix: its torsional stiffness "
+                                  "relative to GJ = EI/(1 + nu_l) (the rod's torsion locks "
+                                  "its bending plane; at full GJ its near-straight dihedrals "
+                                  "need an 11x smaller step than the loops'; 0 = no torsion)"),
     "rolling_stiffness_scale": _p(0.1, 1e-4, 1.0, "1", "rolling spring K_r relative to "
                                   "k_r_ratio*K_t (its Coulomb cap mu_r F_n is kept; only the "
                                   "elastic rolling before the cap grows)"),
@@ -159,6 +168,8 @@ NUMERICS: dict[str, Param] = {
     "output_every": _p(0.01, 1e-5, 1.0, "s", "time-series cadence (not part of identity)"),
     "dump_every": _p(0.0, 0.0, 1.0, "s", "trajectory dump cadence for animations (traj.dump; "
                      "0 = none; not part of identity)"),
+    "t_turn_max": _p(1.0, 0.01, 60.0, "s", "helix uncoiling: the longest settle after a "
+                     "turn's release (it ends once the grains rest, after at least 0.05 s)"),
     "plate_speed": _p(0.01, 0.0, 1.0, "m s-1", "compression: the plate's constant downward "
                       "speed (quasi-static when the inertial number stays below 1e-3: "
                       "8e-4 at the paper's column's own weight)", lo_open=True),
@@ -172,7 +183,7 @@ NUMERICS: dict[str, Param] = {
 
 ALL: dict[str, Param] = {**PHYSICS, **PROTOCOL, **NUMERICS}
 SCENES = ("column", "rigid_rings", "pedestal", "pile", "ring_compression", "pour", "compression",
-          "compression_rigid")
+          "compression_rigid", "helix")
 # The compression scenes: the column (strings) or the rigid-ring column, loaded by a plate.
 COMPRESSION_SCENES = ("compression", "compression_rigid")
 # Largest bond strain a compression may reach (the run stops there: "bound reached"); half
@@ -180,7 +191,7 @@ COMPRESSION_SCENES = ("compression", "compression_rigid")
 COMPRESSION_BOND_STRAIN = 0.1
 SWEEP_KEYS = ("mu", "B", "S_i", "seed")
 # Scenes that can start from a shared pour (their grains fill the loops from inside).
-POURED_SCENES = ("column", "rigid_rings", "pedestal", *COMPRESSION_SCENES)
+POURED_SCENES = ("column", "rigid_rings", "pedestal", "helix", *COMPRESSION_SCENES)
 # What a pour depends on: the grains, their walls (the pour wall sits at R_mold - h), the
 # fill and the grain numerics. Loops, the lift and the settle do not touch it.
 POUR_KEYS = ("mu", "seed", "d", "E_g", "nu_g", "e_g", "rho_g", "mu_r_ratio", "k_r_ratio",
@@ -358,6 +369,14 @@ def _check_cross(v: dict[str, Any], scene: str = "column") -> None:
             f"S_i = {v['S_i']:g} d = {v['S_i'] * d:.4g} m is below the loop thickness h = {h:g} m;"
             f" allowed: S_i >= h/d = {h / d:.4g}"
         )
+    if scene == "helix" and v["S_i"] * d >= v["H_i"] - h:
+        raise ParameterError(
+            f"S_i = {v['S_i']:g} d: the helix's pitch leaves less than one turn below H_i = "
+            f"{v['H_i']:g} m; allowed: S_i < (H_i - h)/d = {(v['H_i'] - h) / d:.4g}")
+    if scene == "helix" and v["S_i"] * d < 2 * h:
+        raise ParameterError(
+            f"S_i = {v['S_i']:g} d: a helix pitch below 2 h lets its turns overlap; allowed: "
+            f"S_i >= 2 h/d = {2 * h / d:.4g}")
     if v["S_i"] * d >= v["H_i"]:
         raise ParameterError(
             f"S_i = {v['S_i']:g} d leaves no loop below H_i = {v['H_i']:g} m; allowed: "

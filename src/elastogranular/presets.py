@@ -26,6 +26,7 @@ PRESETS: dict[str, dict] = {
     "reference": {
         "dt_safety": 0.5, "E_g_scale": 1.0, "bead_spacing": 1.0, "bead_mass_scale": 1.0,
         "bond_stiffness_scale": 1.0, "rolling_stiffness_scale": 1.0, "t_settle_max": 3.0,
+        "torsion_stiffness_scale": 1.0,
         "ke_rest": 1e-7,
     },
     "standard": {},

@@ -255,17 +255,20 @@ def versus(pairs: list[tuple[str, xr.Dataset, xr.Dataset]], what: str) -> str:
 
 def pedestal_table(pairs: list[tuple[str, xr.Dataset, xr.Dataset]]) -> str:
     """The pedestal's final median spacing over S_c of each reading, per run."""
-    rows = ["| study | μ | seed | S_f median / d | " + " | ".join(
-        f"S_f / S_c {v}" for v in READ.values()) + " |", "|" + "---|" * (4 + len(READ))]
+    rows = ["| study | μ | S_i / d | seed | S_f median / d | " + " | ".join(
+        f"S_f / S_c {v}" for v in READ.values()) + " |", "|" + "---|" * (5 + len(READ))]
     for label, ped, crit in pairs:
         for k in range(ped.sizes["run"]):
             r = ped.isel(run=k)
             mu, B = float(r["mu"]), float(r["B"])
             c = crit.sel(mu=mu, B=B, method="nearest")
             sf = float(r["spacing_median_over_d"])
+            head = f"| {label} | {mu:g} | {float(r['S_i']):g} | {int(r['seed'])} | "
+            if not np.isfinite(sf):  # fewer than two loops left on the column
+                rows.append(head + "no two loops left |" + " – |" * len(READ))
+                continue
             cells = [_ratio_cell(sf, c, p) for p in READ]
-            rows.append(f"| {label} | {mu:g} | {int(r['seed'])} | {sf:.2f} | "
-                        + " | ".join(cells) + " |")
+            rows.append(head + f"{sf:.2f} | " + " | ".join(cells) + " |")
     return "\n".join(rows) + "\n"
 
 

@@ -96,6 +96,12 @@ SCENE_SCALARS = {
     "max_bond_tension": ("N", "compression: largest bond tension, EA x that strain (EA as "
                          "simulated)"),
     "max_loop_tension_final": ("N", "compression: largest mean loop tension at the end"),
+    "n_turns": ("1", "helix: its turns (the top one possibly partial)"),
+    "pitch": ("m", "helix: the rise of one turn (S_i d)"),
+    "H_settled": ("m", "helix uncoiling: the column top once it stood, before the first "
+                  "release"),
+    "H_settled_over_H_i": ("1", "helix uncoiling: H_settled / H_i"),
+    "turns_released": ("1", "helix uncoiling: turns released, top first"),
 }
 ARRAYS = {
     "loop_height_final": ("m", "final mean loop height"),
@@ -117,6 +123,10 @@ ARRAYS = {
     "floor_force": ("N", "force the floor carries"),
     "plate_n_footprint": ("1", "grains on the footprint under the plate"),
     "loop_tension_final": ("N", "mean tension of each loop at the end (EA as simulated)"),
+    "release_turn_z": ("m", "helix uncoiling: each turn's mean height as each release began "
+                       "(NaN: released)"),
+    "release_turn_tension": ("N", "helix uncoiling: each turn's mean bond tension as each "
+                             "release began (EA as simulated; NaN: released)"),
 }
 COORDS = {
     "r": ("m", "radial distance from the mold axis (bin centre)"),
@@ -129,6 +139,7 @@ REQUIRED = {
     "column": ("H_i", "final_ke_per_grain", "max_overlap_over_d", "H_f", "H_f_over_H_i"),
     "rigid_rings": ("H_i", "final_ke_per_grain", "max_overlap_over_d", "H_f", "H_f_over_H_i"),
     "pedestal": ("H_i", "final_ke_per_grain", "H_f", "H_f_over_H_i"),  # loops may all fall
+    "helix": ("H_i", "final_ke_per_grain", "max_overlap_over_d", "H_f", "H_f_over_H_i"),
     "pile": ("H_i", "final_ke_per_grain", "H_f", "heap_apex"),  # alpha may be NaN: too flat
     "ring_compression": ("D0", "max_Delta"),
     "pour": ("H_i", "n_grains", "final_ke_per_grain"),

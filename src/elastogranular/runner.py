@@ -32,6 +32,7 @@ from . import (
     provenance,
     record,
     scene,
+    scenes,
     timestep,
 )
 from . import lammps_output as out_
@@ -316,7 +317,43 @@ def _measure(sc: scene.Scene, work: Path, dt: float, series: dict) -> tuple[dict
     res, more = measure.grain_scene(
         sc.kind, sc.params, sc.grain_mass, sc.rigid_rings, initial, fin,
         removed=int(gone[-1]) if len(gone) else 0, loop_com=(t * dt, z))
+    if sc.kind == "helix":
+        hres, hmore = _measure_helix(sc, work, initial)
+        res.update(hres)
+        more.update(hmore)
     return res, {**arrays, **more}
+
+
+def _measure_helix(sc: scene.Scene, work: Path, initial: dict) -> tuple[dict, dict]:
+    """A helix's turns, and for an uncoiling (scenes.helix_releases) the standing column
+    before it (settled.dump) and every turn's height and tension as each release began
+    (release<j>.dump)."""
+    lp = sc.loops
+    n = scene.helix_turns(lp)
+    res = {"n_turns": n, "pitch": sc.params["S_i"] * sc.params["d"]}
+    rel = scenes.helix_releases(sc)
+    if not rel:
+        return res, {}
+    if not (work / "settled.dump").exists():
+        raise RunFailed("no settled.dump: the run ended before the uncoiling began")
+    settled = out_.particles(out_.read_dump(work / "settled.dump"))
+    g = settled["type"] == scene.GRAIN
+    res["H_settled"] = measure.column_height(settled["xyz"][g], sc.params["d"],
+                                             sc.params["R_mold"])
+    res["H_settled_over_H_i"] = res["H_settled"] / measure.column_height(
+        initial["xyz"][initial["type"] == scene.GRAIN], sc.params["d"], sc.params["R_mold"])
+    EA = 2 * lp.bond_k * lp.r0
+    zs, ts = [], []
+    for j in range(len(rel)):
+        cols = out_.read_dump(work / f"release{j}.dump")
+        z, ten = measure.helix_turns(np.asarray(cols["id"]).astype(int),
+                                     np.asarray(cols["mol"]), np.column_stack(
+                                         [cols["x"], cols["y"], cols["z"]]), lp.r0, EA, n)
+        zs.append(z)
+        ts.append(ten)
+    res["turns_released"] = len(rel)
+    return res, {"release_turn_z": (("release", "turn"), np.array(zs)),
+                 "release_turn_tension": (("release", "turn"), np.array(ts))}
 
 
 def _with_motion(cols: dict) -> dict:

@@ -6,7 +6,8 @@ of its own diameter), ``pile`` (no loops: the grains collapse into a heap) and
 ``ring_compression`` (one loop, no grains) and ``pour`` (the grains alone, poured inside
 the loops' inner radius and trimmed: the packing a column starts from when
 ``shared_pour`` is on), ``compression`` and ``compression_rigid`` (the column, with
-strings or rigid rings, loaded by a plate once it stands). Which effects each simulates
+strings or rigid rings, loaded by a plate once it stands), ``helix`` (the column wound in
+one continuous rod of pitch S_i, build_helix). Which effects each simulates
 is decided in scenes.py.
 
 Geometry (SI): the mold is a cylinder of inner radius R_mold on the floor z = 0. Loops
@@ -48,6 +49,14 @@ class Loops:
     bead_mass: float  # [kg]
     bead_density: float  # density giving bead_mass for a sphere of diameter h [kg m-3]
     true_bead_mass: float  # the loop's linear density times r0, bead_mass_scale not applied
+    # the bond angle at rest [degree]: 180 (a straight string bent into a loop: angle_style
+    # cosine) or a helix's own (stress-free as printed: cosine/shift, the same stiffness)
+    angle_theta0: float = 180.0
+    # torsion (a helix only): quadruplets of consecutive beads, their quadratic dihedral's
+    # stiffness K [J rad-2] (E = K (phi - phi0)^2) and rest angle phi0 [degree]
+    dihedrals: np.ndarray = field(default_factory=lambda: np.zeros((0, 4), int))
+    dihedral_k: float = 0.0
+    dihedral_phi0: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -124,6 +133,71 @@ def build_loops(p: dict, heights: np.ndarray | None = None, rigid: bool = False)
         bead_density=bead_mass / bead_volume,
         true_bead_mass=true_bead_mass,
     )
+
+
+def build_helix(p: dict) -> Loops:
+    """One continuous rod wound as a helix of pitch S_i d around the column (the paper's
+    Fig. 5c), from the floor (centre line at h/2) up to H_i - h/2, on the loops' radius
+    R_mold - h/2, with the loops' beads, stretching and bending (the same EA, EI and linear
+    density as build_loops at the same bead count a turn): bonds between consecutive beads,
+    angles at every inner bead, free ends. A printed helix is stress-free in its own shape,
+    so its angles rest at the helix's bond angle (angle_theta0; a loop's rest straight) with
+    the loops' bending stiffness, and its dihedrals at the helix's own with the rod's
+    torsional stiffness GJ = EI/(1 + nu_l). Without torsion an open rod's bending plane
+    turns freely from bead to bead: the helix could then open (bulge) at no cost in
+    bending and let the grains out, which a closed loop cannot do (its length bounds what
+    it encloses). The torsion also gives the helix its axial (spring) stiffness. Each turn
+    is a molecule of its own (loop_index, counted from the bottom), so turns collide as
+    loops do and the release of the top turns (uncoil_turns) removes whole molecules; a
+    turn's beads are consecutive.
+    At zero pitch one turn is build_loops' ring, open at one bond."""
+    h, R = p["h"], p["R_mold"]
+    ring = build_loops(p, heights=np.zeros(1))
+    n_per = len(ring.positions)
+    rise = p["S_i"] * p["d"]
+    z0, z1 = h / 2, p["H_i"] - h / 2
+    n = int(math.floor((z1 - z0) / rise * n_per)) + 1
+    k = np.arange(n)
+    phi = 2 * math.pi * k / n_per
+    radius = R - h / 2
+    pos = np.column_stack([radius * np.cos(phi), radius * np.sin(phi), z0 + rise * k / n_per])
+    # the chord between neighbours, with the rise: the bonds' rest length
+    r0 = math.hypot(2 * radius * math.sin(math.pi / n_per), rise / n_per)
+    area = math.pi * h**2 / 4
+    EA = p["E_l"] * area * p["bond_stiffness_scale"]
+    true_bead_mass = p["rho_l"] * area * r0
+    bead_mass = true_bead_mass * p["bead_mass_scale"]
+    b1, b2, b3 = pos[1] - pos[0], pos[2] - pos[1], pos[3] - pos[2]
+    theta0 = math.degrees(math.acos(float(np.dot(-b1, b2) / (np.linalg.norm(b1)
+                                                             * np.linalg.norm(b2)))))
+    # torsion GJ = E_l J / (2 (1 + nu_l)) with J = 2 I: EI / (1 + nu_l), on the dihedral of
+    # each four consecutive beads (phi changes by r0 times the centre line's torsion),
+    # scaled by the numerics' torsion_stiffness_scale
+    GJ = p["B"] * h / (1 + p["nu_l"])
+    return Loops(
+        positions=pos, loop_index=k // n_per,
+        bonds=np.column_stack([k[:-1], k[1:]]),
+        angles=np.column_stack([k[:-2], k[1:-1], k[2:]]),
+        heights=z0 + rise * (np.arange(int(k[-1] // n_per) + 1) + 0.5),
+        r0=r0, ring_radius=radius, bond_k=EA / (2 * r0), angle_b=p["B"] * h / r0,
+        bead_mass=bead_mass, bead_density=bead_mass / (math.pi / 6 * h**3),
+        true_bead_mass=true_bead_mass, angle_theta0=theta0,
+        dihedrals=np.column_stack([k[:-3], k[1:-2], k[2:-1], k[3:]]),
+        dihedral_k=GJ / (2 * r0) * p["torsion_stiffness_scale"],
+        dihedral_phi0=dihedral_angle(b1, b2, b3))
+
+
+def dihedral_angle(b1: np.ndarray, b2: np.ndarray, b3: np.ndarray) -> float:
+    """The dihedral angle [degree] of three consecutive bond vectors (IUPAC: cis 0,
+    right-handed positive), as LAMMPS's dihedral styles measure it."""
+    n1, n2 = np.cross(b1, b2), np.cross(b2, b3)
+    return math.degrees(math.atan2(float(np.linalg.norm(b2) * np.dot(b1, n2)),
+                                   float(np.dot(n1, n2))))
+
+
+def helix_turns(lp: Loops) -> int:
+    """The turns (molecules) of a helix, the top one possibly partial."""
+    return int(lp.loop_index.max()) + 1 if len(lp.loop_index) else 0
 
 
 def grains_needed(p: dict, packing: float = 0.58) -> int:
@@ -206,13 +280,14 @@ def build(kind: str, p: dict, packing: Packing | None = None) -> Scene:
         if kind not in POURED_SCENES:
             raise ValueError(f"scene {kind!r} cannot start from a shared pour")
         grains = np.asarray(packing.positions, float)
-        loops = build_loops(p, rigid=rigid)
+        loops = build_helix(p) if kind == "helix" else build_loops(p, rigid=rigid)
         extras = {"packing": packing}
     else:
         rng = np.random.default_rng(p["seed"])
         n = int(math.ceil(grains_needed(p) * p["fill_overfill"]))
         grains = grain_lattice(p, n, rng, inner=p["R_mold"] - (0 if kind == "pile" else p["h"]))
-        loops = no_loops() if kind in ("pile", "pour") else build_loops(p, rigid=rigid)
+        loops = (no_loops() if kind in ("pile", "pour") else build_helix(p) if kind == "helix"
+                 else build_loops(p, rigid=rigid))
     return Scene(kind=kind, params=dict(p), grains=grains, loops=loops,
                  grain_mass=p["rho_g"] * math.pi / 6 * p["d"] ** 3, E_contact=E, K_t=K_t,
                  K_r=K_r, rigid_rings=rigid, extras=extras)

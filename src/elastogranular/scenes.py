@@ -43,6 +43,12 @@ at plate_speed until strain_max, stress_max or the bond-strain bound (walls.plat
 floor keeps its contact forces so that force balance can be checked. settled.dump holds
 the standing column, final.dump the compressed one.
 
+Helix (``helix``): the column's phases with one continuous rod wound around the grains
+(scene.build_helix) instead of loops; with uncoil_turns > 0, after the settle, phases
+``release0``, ``release1``, ...: before each, the helix's top remaining turn is released
+(effects/loops.release_turns), and the column settles until at rest (at most t_turn_max).
+settled.dump holds the column before the first release, final.dump after the last.
+
 Ring compression (Appendix B): one loop, no grains, no gravity, no walls; point loads
 raised level by level (phases ``load0``, ``load1``, ...) under viscous damping.
 """
@@ -78,6 +84,7 @@ def _grain_blocks(sc: Scene, dt: float, everything: bool) -> list:
     compressed = kind in COMPRESSION_SCENES
     post = ("relax", *walls.lift_phases(p), "settle") + (("compress",) if compressed
                                                           else ())  # loops move
+    post += tuple(f"release{j}" for j in range(len(helix_releases(sc))))
     poured = "packing" in sc.extras  # starts from a shared pour: no pour, no trim
     b = []
     if p["g"] > 0 or everything:
@@ -120,9 +127,14 @@ def _grain_blocks(sc: Scene, dt: float, everything: bool) -> list:
         b.append(loops.stretching(sc.loops))
         if sc.loops.angle_b > 0 or everything:
             b.append(loops.bending(sc.loops))
+        if sc.loops.dihedral_k > 0:
+            b.append(loops.torsion(sc.loops))
         b.append(loops.bead_motion(post))
-    if kind == "pedestal":
+    if kind in ("pedestal", "helix"):
         b.append(loops.tracking(output_steps(p, dt)))
+    releases = helix_releases(sc)
+    if releases:
+        b.append(loops.release_turns(releases, p["ke_rest"]))
     if p["fate_stop"] and kind in ("column", "rigid_rings"):
         # before the snapshots: its label must come before the final dump it jumps to
         b.append(settle.fate_stop((*walls.lift_phases(p), "settle"), p["d"],
@@ -131,6 +143,9 @@ def _grain_blocks(sc: Scene, dt: float, everything: bool) -> list:
         b += [walls.plate(sc, output_steps(p, dt), bond_strain=not sc.rigid_rings),
               grains.snapshot("settle", "settled.dump"),
               grains.snapshots("relax", "compress", mol=sc.has_loops)]
+    elif releases:
+        b += [grains.snapshot("settle", "settled.dump"),
+              grains.snapshots("relax", f"release{len(releases) - 1}")]
     else:
         b.append(grains.snapshots("relax", "settle", mol=sc.has_loops))
     if p["dump_every"] > 0:
@@ -162,7 +177,18 @@ def _grain_phases(sc: Scene) -> list[Phase]:
     ph.append(Phase("settle", p["t_settle_max"], "rested" if rest else None))
     if sc.kind in COMPRESSION_SCENES:
         ph.append(Phase("compress", walls.compress_time(p)))  # the plate's cstop ends it
+    ph += [Phase(f"release{j}", p["t_turn_max"], "released" if stop else None)
+           for j in range(len(helix_releases(sc)))]
     return ph
+
+
+def helix_releases(sc: Scene) -> list[int]:
+    """The molecule ids of the helix turns an uncoiling releases, top first: uncoil_turns
+    of them (at most every turn)."""
+    if sc.kind != "helix" or sc.params["uncoil_turns"] <= 0:
+        return []
+    n = int(sc.loops.loop_index.max()) + 1
+    return [n - j for j in range(min(int(sc.params["uncoil_turns"]), n))]
 
 
 def ring_loads(sc: Scene) -> np.ndarray:
@@ -214,5 +240,5 @@ def effects_and_phases(sc: Scene, dt: float, everything: bool = False):
 
 def boundary(sc: Scene) -> str:
     # Fixed floor (grains never go below z = 0) unless grains fall off a pedestal.
-    grounded = ("column", "rigid_rings", "pile", "pour", *COMPRESSION_SCENES)
+    grounded = ("column", "rigid_rings", "pile", "pour", "helix", *COMPRESSION_SCENES)
     return "m m fm" if sc.kind in grounded else "m m m"

@@ -116,4 +116,6 @@ SOURCE: dict[str, str] = {
     "ring_load_max": "choice: the ring_compression check (Appendix B's load range)",
     "ring_load_levels": "choice: the ring_compression check",
     "drop_height": "choice: the impact scene only (0: off)",
+    "uncoil_turns": "choice: the helix uncoiling only (0: off); the paper uncoils its helix "
+                    "by hand, turn by turn",
 }

@@ -134,6 +134,17 @@ def candidates(scene: Scene) -> dict[str, float]:
             # Bending and pinching push the same bead across the ring: their stiffnesses add
             # (a Gershgorin bound on that bead's highest frequency).
             out["bead_transverse"] = 1 / math.sqrt(out["angle"] ** -2 + out["bead_pinched"] ** -2)
+        if lp.dihedral_k > 0:
+            # a helix's torsion: a bead moved by x across its bond turns a dihedral by about
+            # x / (r0 sin psi) (psi: the bond's turning angle); the four dihedrals a bead
+            # is in, and the zigzag mode's second differences, raise its stiffness to some
+            # tens of K / (r0 sin psi)^2. Measured on a free helix (B 0.166 and 1.66 J):
+            # the step 64 K gives is stable, 2x it blows up; 128 K leaves a margin of ~2.4
+            psi = math.radians(180.0 - lp.angle_theta0)
+            k_d = 128 * lp.dihedral_k / (lp.r0 * math.sin(psi)) ** 2
+            out["dihedral"] = 2 * math.pi / math.sqrt(k_d / mb)
+            out["bead_transverse"] = 1 / math.sqrt(out["bead_transverse"] ** -2
+                                                   + out["dihedral"] ** -2)
     if scene.kind in COMPRESSION_SCENES and len(lp.positions):
         # a bead (its own mass, ring or string) pressed by the plate's load on one grain
         out["bead_under_plate"] = _loaded_bead_period(p["stress_max"] * d**2, lp.bead_mass,

@@ -231,6 +231,13 @@ properties:
           (impact scene; 0 = none) [m] (default 0)
         minimum: 0.0
         maximum: 1.0
+      uncoil_turns:
+        type: integer
+        description: 'helix: once the free column rests, this many turns of its helix are released one
+          at a time from the top (each turn''s beads leave at once, as a turn peeled off; the column settles
+          between releases); 0 = none [1] (default 0)'
+        minimum: 0
+        maximum: 1000
   protocol:
     type: object
     additionalProperties: false
@@ -259,10 +266,10 @@ properties:
         maximum: 100.0
       lift_stage:
         type: number
-        description: 'staged lift: the mold rises in steps of this many d at lift_speed, each followed by
-          a hold with the mold still for at least t_hold_min, then until the grains'' mean kinetic energy
-          is below ke_hold (at most t_hold_max): quasi-static, paying only for the settling each step needs;
-          0 = a continuous lift [d] (default 0)'
+        description: 'staged lift: the mold rises in steps of this many d at lift_speed, each followed
+          by a hold with the mold still for at least t_hold_min, then until the grains'' mean kinetic
+          energy is below ke_hold (at most t_hold_max): quasi-static, paying only for the settling each
+          step needs; 0 = a continuous lift [d] (default 0)'
         minimum: 0.0
         maximum: 10.0
       t_hold_min:
@@ -363,6 +370,13 @@ properties:
         description: bond stiffness relative to Y = E_l*pi*h/8 [1] (default 0.1)
         minimum: 0.0001
         maximum: 1.0
+      torsion_stiffness_scale:
+        type: number
+        description: 'helix: its torsional stiffness relative to GJ = EI/(1 + nu_l) (the rod''s torsion
+          locks its bending plane; at full GJ its near-straight dihedrals need an 11x smaller step than
+          the loops''; 0 = no torsion) [1] (default 0.01)'
+        minimum: 0.0
+        maximum: 1.0
       rolling_stiffness_scale:
         type: number
         description: rolling spring K_r relative to k_r_ratio*K_t (its Coulomb cap mu_r F_n is kept; only
@@ -432,6 +446,12 @@ properties:
           [s] (default 0)
         minimum: 0.0
         maximum: 1.0
+      t_turn_max:
+        type: number
+        description: 'helix uncoiling: the longest settle after a turn''s release (it ends once the grains
+          rest, after at least 0.05 s) [s] (default 1)'
+        minimum: 0.01
+        maximum: 60.0
       plate_speed:
         type: number
         description: 'compression: the plate''s constant downward speed (quasi-static when the inertial

@@ -30,7 +30,8 @@ class Span:
 class Block:
     name: str  # the effect, as recorded in the run record
     parts: tuple[str, ...] = ()  # sub-effects recorded with it (e.g. friction models)
-    atom_style: tuple[str, ...] = ()  # "bond", "angle" (sphere is always there), "mol"
+    atom_style: tuple[str, ...] = ()  # "bond", "angle", "dihedral" (sphere is always
+    #                                   there), "mol"
     styles: tuple[str, ...] = ()  # pair/bond/angle styles, coefficients, exclusions
     setup: tuple[str, ...] = ()  # groups, computes, variables, persistent fixes
     spans: tuple[Span, ...] = ()
@@ -57,6 +58,8 @@ def steps(t: float, dt: float) -> int:
 def atom_style(blocks) -> tuple[str, str]:
     """(atom_style line, Atoms section flavour) for the union of what blocks need."""
     need = {s for b in blocks for s in b.atom_style}
+    if "dihedral" in need:
+        return "atom_style hybrid sphere molecular", "hybrid"
     if "angle" in need:
         return "atom_style hybrid sphere angle", "hybrid"
     if "bond" in need:
