@@ -318,13 +318,13 @@ def _measure(sc: scene.Scene, work: Path, dt: float, series: dict) -> tuple[dict
         sc.kind, sc.params, sc.grain_mass, sc.rigid_rings, initial, fin,
         removed=int(gone[-1]) if len(gone) else 0, loop_com=(t * dt, z))
     if sc.kind == "helix":
-        hres, hmore = _measure_helix(sc, work, initial)
+        hres, hmore = _measure_helix(sc, work, res["H_i"])
         res.update(hres)
         more.update(hmore)
     return res, {**arrays, **more}
 
 
-def _measure_helix(sc: scene.Scene, work: Path, initial: dict) -> tuple[dict, dict]:
+def _measure_helix(sc: scene.Scene, work: Path, H_i: float) -> tuple[dict, dict]:
     """A helix's turns, and for an uncoiling (scenes.helix_releases) the standing column
     before it (settled.dump) and every turn's height and tension as each release began
     (release<j>.dump)."""
@@ -340,8 +340,7 @@ def _measure_helix(sc: scene.Scene, work: Path, initial: dict) -> tuple[dict, di
     g = settled["type"] == scene.GRAIN
     res["H_settled"] = measure.column_height(settled["xyz"][g], sc.params["d"],
                                              sc.params["R_mold"])
-    res["H_settled_over_H_i"] = res["H_settled"] / measure.column_height(
-        initial["xyz"][initial["type"] == scene.GRAIN], sc.params["d"], sc.params["R_mold"])
+    res["H_settled_over_H_i"] = res["H_settled"] / H_i
     EA = 2 * lp.bond_k * lp.r0
     zs, ts = [], []
     for j in range(len(rel)):

@@ -62,7 +62,7 @@ import numpy as np
 from . import effects as fx
 from .effects import Phase, contact, drag, grains, gravity, loads, loops, removal, settle, walls
 from .params import COMPRESSION_SCENES
-from .scene import Scene
+from .scene import Scene, helix_turns
 
 
 def output_steps(p: dict, dt: float) -> int:
@@ -84,7 +84,8 @@ def _grain_blocks(sc: Scene, dt: float, everything: bool) -> list:
     compressed = kind in COMPRESSION_SCENES
     post = ("relax", *walls.lift_phases(p), "settle") + (("compress",) if compressed
                                                           else ())  # loops move
-    post += tuple(f"release{j}" for j in range(len(helix_releases(sc))))
+    releases = helix_releases(sc)
+    post += tuple(f"release{j}" for j in range(len(releases)))
     poured = "packing" in sc.extras  # starts from a shared pour: no pour, no trim
     b = []
     if p["g"] > 0 or everything:
@@ -132,7 +133,6 @@ def _grain_blocks(sc: Scene, dt: float, everything: bool) -> list:
         b.append(loops.bead_motion(post))
     if kind in ("pedestal", "helix"):
         b.append(loops.tracking(output_steps(p, dt)))
-    releases = helix_releases(sc)
     if releases:
         b.append(loops.release_turns(releases, p["ke_rest"]))
     if p["fate_stop"] and kind in ("column", "rigid_rings"):
@@ -187,7 +187,7 @@ def helix_releases(sc: Scene) -> list[int]:
     of them (at most every turn)."""
     if sc.kind != "helix" or sc.params["uncoil_turns"] <= 0:
         return []
-    n = int(sc.loops.loop_index.max()) + 1
+    n = helix_turns(sc.loops)
     return [n - j for j in range(min(int(sc.params["uncoil_turns"]), n))]
 
 
