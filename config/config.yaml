@@ -89,12 +89,12 @@ scenes:                    # side studies; each is its own target: snakemake --c
       H_i: 0.33            # [m] the paper's Fig. 5a columns (28.7 d)
     numerics: {}
   helix:                   # the column wound in one helix of pitch S_i (the paper's Fig. 5c):
-                           # its critical pitch against the strings' S_c; 16 runs on the
+                           # its critical pitch against the strings' S_c; 24 runs on the
                            # main study's pours
     mu: [0.3, 0.55]        # [1]; each also in grid.mu (the strings it is read against)
     B: [1.66]              # [J] the helix's bending coefficient (EI = B h): a printed rod,
                            # 10x the strings' (at the strings' B it does not hold at 1 d)
-    S_i: [1.0, 1.5, 2.0, 2.5]   # pitches [d]
+    S_i: [1.0, 1.25, 1.5, 1.75, 2.0, 2.5]   # pitches [d]
     seeds: [1, 2]          # [1]
     refine: false          # the pitch grid alone
     scene: {}
@@ -106,7 +106,8 @@ scenes:                    # side studies; each is its own target: snakemake --c
     seeds: [1, 2]          # [1]
     scene:
       uncoil_turns: 100    # [1] every turn (a column has (H_i - h)/P of them)
-    numerics: {}
+    numerics:
+      dump_every: 0.02     # [s] a trajectory for the snapshots and the GIF (not identity)
   pile:                    # no loops: angle of repose vs mu (mu_r = mu_s): 16 runs
     mu: [0.1, 0.2, 0.3, 0.4, 0.55]   # [1]
     seeds: [1, 2]          # [1] the pilot
@@ -127,6 +128,8 @@ scenes:                    # side studies; each is its own target: snakemake --c
     B: [0.166]             # [J]; each also in grid.B
     S_i: [0.8, 1.2, 1.5]   # strings [d]: 0.49-0.91 S_c at mu = 0.3, 0.47-0.87 at 0.55
     rigid_S_i: [0.8, 1.2, 1.5]   # rigid rings too [d], on the same pours: do they bear more?
+    helix: null            # a helix column on the same pours: {mu, seeds, S_i, B, numerics}
+                           # (config/compression_helix.yaml: 16-21 core-min a helix run)
     seeds: [1, 2]          # [1]
     scene: {}
     numerics:              # the plate: plate_speed, strain_max, stress_max (params.py)

@@ -191,13 +191,14 @@ scenes:                    # the paper's other scenes in the same regime
     seeds: [1, 2, 3]       # [1]
     scene: {}
     numerics: {}
-  pedestal:                # Fig. 5b: S -> S_c for S_i > S_c
-    mu: [0.25, 0.55]       # [1] (in grid.mu)
+  pedestal:                # Fig. 5a-b: tall columns on a pedestal, S -> S_c for S_i > S_c:
+                           # 18 runs on 9 tall pours
+    mu: [0.25, 0.35, 0.55]   # [1] (in grid.mu)
     B: [0.0838456]         # [J] (in grid.B)
-    S_i: [4.0]             # [d]
+    S_i: [3.0, 4.5]        # [d]: 9 and 6 loops, 1.6-3.2 S_c (the paper: ~3.6 S_c)
     seeds: [1, 2, 3]       # [1]
     scene:
-      H_i: 0.16            # [m] the paper's column (config.yaml's pedestal is tall)
+      H_i: 0.33            # [m] the paper's Fig. 5a columns (28.9 d), as config.yaml's
     numerics: {}
   pile:                    # angle of repose vs mu
     mu: [0.05, 0.15, 0.25, 0.35, 0.45, 0.55]   # [1]

@@ -19,3 +19,6 @@ numerics:
 
 refine: null               # one spacing: nothing to refine
 snapshots: null
+scenes:
+  pedestal:
+    mu: [0.25, 0.55]       # [1] must lie in grid.mu (not run here)

@@ -16,6 +16,6 @@ scenes:
     mu: [0.55]             # [1] a line where the main study reads S_c as a value by both
                            # criteria
     S_i: [4.5]             # [d] 6 loops: 2.5 S_c by escape
-    seeds: [1, 2]          # [1] two of the study's three pours (~800 CPU-s a column)
+    seeds: [1, 2, 3]       # [1] the study's three pours (~700 CPU-s a column)
     protocol:
       lift_speed: 0.02     # [m/s] the paper's experiments' lift

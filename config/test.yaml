@@ -90,6 +90,12 @@ scenes:                    # tiny side studies (each its own target)
     B: [0.166]             # [J] (in grid.B)
     S_i: [1.0]             # [d]
     rigid_S_i: [1.0]       # [d]
+    helix:                 # a stiff helix of pitch 1 d, at the standard torsion
+      mu: [0.5]            # [1]
+      seeds: [1]           # [1]
+      S_i: [1.0]           # [d]
+      B: [1.66]            # [J]
+      numerics: {torsion_stiffness_scale: 0.01, strain_max: 0.05}
     seeds: [1]             # [1]
     scene: {}
     numerics: {bond_stiffness_scale: 1.0, plate_speed: 0.02, strain_max: 0.05}

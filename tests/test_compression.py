@@ -129,6 +129,26 @@ def test_measured_curve_peak_bound_and_failure_modes():
     assert res["grains_escaped"] == 3
 
 
+def test_a_compressed_helix_reads_its_turns_tensions_with_no_closing_bond():
+    """A helix's turns are open: bonds join consecutive atom ids only. At rest length it
+    carries no tension; read as closed loops, each turn's last-to-first gap (a pitch away)
+    would read as a stretched bond."""
+    p = params.validate({"mu": 0.5, "S_i": 1.0, "B": 0.166, **TRUE_EA}, "compression_helix")
+    lp = scene.build_helix(p)
+    n = scene.helix_turns(lp)
+    beads = {"xyz": lp.positions, "type": np.full(len(lp.positions), BEAD),
+             "mol": lp.loop_index + 1, "id": np.arange(len(lp.positions)) + 1}
+    strain = np.linspace(-0.01, 0.15, 81)
+    EA = 2 * lp.bond_k * lp.r0
+    res, arr = measure.compression(P, _series(strain, np.clip(strain, 0, None) * 1e6), beads,
+                                   beads, lp.r0, EA, rigid=False, n_turns=n)
+    assert abs(res["max_loop_tension_final"]) < 1e-6 * EA
+    assert arr["loop_tension_final"][1].shape == (n,)
+    closed, _ = measure.compression(P, _series(strain, strain * 1e6), beads, beads, lp.r0, EA,
+                                    rigid=False)
+    assert closed["max_loop_tension_final"] > 1e-3 * EA  # what n_turns guards against
+
+
 def test_one_slip_near_the_end_does_not_make_a_peak():
     strain = np.linspace(0, 0.15, 151)
     stress = strain * 1e6

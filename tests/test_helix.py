@@ -201,3 +201,38 @@ def test_the_helix_table_reads_both_studies():
     assert "strings: 0.166 J" in text
     assert "| 0.3 | 1.66 | 2 | 1.60 [1.50, 1.70] | < 2.00 |" in text
     assert "| [1, 1.5], [1.5, nan] |" in text
+
+
+def test_the_compression_envelope_keeps_what_a_column_bore_before_a_slip():
+    strain = np.linspace(0, 0.05, 51)
+    stress = strain * 1e6
+    stress[30:] *= 0.1  # a slip at strain 0.03
+    env = findings_helix.envelope(strain, stress, at=(0.01, 0.04, 0.08))
+    assert env[0] == pytest.approx(1e4) and env[1] == pytest.approx(0.029 * 1e6)
+    assert np.isnan(env[2])  # the plate stopped at 0.05
+    # a plate stopped at strain_max ends within a row of it: that is the curve's end
+    assert findings_helix.envelope(strain[:-1] * 0.0799 / 0.049, stress[:-1], at=(0.08,))[0] > 0
+
+
+def test_the_helix_compression_table_pairs_the_helix_with_its_strings():
+    e = np.linspace(-0.01, 0.08, 10)
+    runs = {"form": [0, 2], "rigid": [0, 0], "mu": [0.3, 0.3], "S_i": [0.8, 0.8],
+            "seed": [1, 1], "B": [0.166, 1.66], "status": ["ok", "ok"], "stood": [1, 1],
+            "H_f_over_H_i": [0.95, 0.94], "peak_stress": [8e4, 2e3],
+            "peak_is_bound": [1, 0], "failure_mode": [0, 2], "max_bond_tension": [40.0, 3.0],
+            "cpu_seconds": [300.0, 1500.0]}
+    ds = xr.Dataset({k: ("run", v) for k, v in runs.items()} | {
+        "stress": (("run", "sample"), [np.clip(e, 0, None) * 1e6, np.clip(e, 0, 0.02) * 1e5]),
+        "strain": (("run", "sample"), [e, e])})
+    ds["form"].attrs["flag_meanings"] = "strings rigid_rings helix"
+    ds["failure_mode"].attrs["flag_meanings"] = ("bound_reached loops_slide grains_squeeze_out "
+                                                 "yield")
+    crit = xr.Dataset({"S_c_transition_over_d": (("mu", "B"), [[1.6]])},
+                      coords={"mu": [0.3], "B": [0.166]})
+    text = findings_helix.compression_table(ds, crit)
+    lines = text.splitlines()
+    strings, helix = lines[2], lines[3]
+    assert "strings, B 0.166 J" in strings and "0.8 (0.50)" in strings and "≥ 80" in strings
+    assert "helix, B 1.66 J" in helix and "grains squeeze out" in helix
+    assert "| 2 | 2 | 2 | 2 |" in helix  # its stress stops rising at strain 0.02: 2 kPa
+    assert "A helix bears more in 0 of 1 pairs, strings in 1" in text

@@ -71,6 +71,10 @@ def test_t_interval_is_the_textbook_one():
     m, lo, hi = fp.t_interval([1.0, 2.0, 3.0], 0.9)
     assert m == 2.0 and math.isclose(hi - m, 2.919986 * 1.0 / math.sqrt(3), rel_tol=1e-5)
     assert np.isnan(fp.t_interval([1.0])[1]) and np.isnan(fp.t_interval([])[0])
+    # a spacing cannot be negative: two spread seeds' interval is cut at the floor
+    m, lo, hi = fp.t_interval([0.4, 1.6], 0.9, floor=0.0)
+    assert lo == 0.0 and math.isclose(hi, 1.0 + 6.313752 * 0.6, rel_tol=1e-5)
+    assert fp.t_interval([0.4, 1.6], 0.9)[1] < 0  # a difference keeps its sign
 
 
 def test_ratio_spans_both_intervals_and_turns_a_bound():

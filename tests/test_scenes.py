@@ -133,9 +133,15 @@ def test_rigid_rings_are_rigid_bodies_without_bonds():
 
 
 def test_pedestal_removes_fallen_grains_and_all_on_keeps_them():
-    _, script, names = built("pedestal")
+    data, script, names = built("pedestal")
     assert "region pedestal" in script and "fix removal grains evaporate" in script
-    assert "zplane" not in script and "loop_tracking" in names
+    assert "loop_tracking" in names and "floor" not in names
+    # fallen loops land at the pedestal's foot, the box's floor: it stays bounded
+    p = params.validate({**SMALL, "mu": 0.5, "S_i": 1.5}, "pedestal")
+    foot = f"zplane {-p['H_i']:.9g} NULL"
+    assert "fix floor_beads beads wall/gran granular" in script and foot in script
+    zlo = float(next(ln for ln in data.splitlines() if ln.endswith("zlo zhi")).split()[0])
+    assert -p["H_i"] - 2 * p["h"] < zlo < -p["H_i"]
     _, script_all, names_all = built("pedestal", everything=True)
     assert "evaporate" not in script_all and "zplane" in script_all
     assert "floor" in names_all and "fallen_grain_removal" not in names_all
@@ -249,6 +255,8 @@ def test_scene_runs_and_records_its_effects(tmp_path, kind, extra):
         assert float(ds["n_removed"]) > 0
         assert float(ds["n_remaining"]) + float(ds["n_removed"]) <= float(ds["n_grains"])
         assert "loop_com_z" in ds and ds["loop_com_z"].shape[1] == int(ds["n_loops"])
+        # a loop that falls off lands at the pedestal's foot, not below it
+        assert float(ds["loop_com_z"].min()) >= -p["H_i"] - p["h"]
 
 
 def test_cli_names_the_sweep_keys_a_scene_needs(tmp_path, capsys):

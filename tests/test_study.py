@@ -119,7 +119,12 @@ def test_configs_that_differ_in_one_override_share_no_run():
     (lambda c: c["scenes"]["rigid_rings"].pop("S_i"), "rigid_rings: S_i is missing"),
     (lambda c: c["grid"].update(S_i=[1.0, 1.0001]), "runs collide"),
     (lambda c: c["loop_bending"]["vary"].update(h=[0.02]), "invalid loop_bending run"),
-    (lambda c: c["scenes"]["compression"].update(mu=[0.2]), "scenes.compression.mu values"),
+    (lambda c: c["scenes"]["compression"].update(mu=[0.2], helix=None),
+     "scenes.compression.mu values"),
+    # the helix pairs with the strings: its mu and seeds are theirs
+    (lambda c: c["scenes"]["compression"].update(helix={"S_i": [1.0], "B": [1.66],
+                                                        "seeds": [7]}),
+     "scenes.compression.helix.seeds = [7]"),
     # the preset's softened strings under a plate: refused, naming the knob, before any run
     (lambda c: c["scenes"]["compression"]["numerics"].pop("bond_stiffness_scale"),
      "invalid compression run"),
@@ -168,10 +173,20 @@ def test_targets_and_figures_follow_the_studies_table():
     assert study.figure_inputs("rigid_vs_strings", {"main": []}) == {}
     figs = study.study_figures(cfg, runs)
     assert "column_snapshots" in figs and "lift_animation" in figs
+    assert "helix_uncoil_snapshots" in figs  # config.yaml's uncoiling dumps a trajectory
+    rules = (ROOT / "workflow/rules/figures.smk").read_text()
     for name, s in study_kinds.STUDIES.items():
         for f in s.figures:
-            assert f in study_kinds.FIGURE_INPUTS or f in ("column_snapshots",
-                                                           "lift_animation"), name
+            assert f in study_kinds.FIGURE_INPUTS or f in study_kinds.TRAJECTORY_FIGURES or (
+                f in study_kinds.RECORD_FIGURES and f'"{f}"' in rules), name
+    assert study_kinds.TRAJECTORY_FIGURES == {"lift_animation": "animation",
+                                              "helix_uncoil_snapshots": "helix_uncoil",
+                                              "helix_uncoil_animation": "helix_uncoil"}
+    # a figure drawn from a trajectory needs one: none dumped, none asked for
+    cfg["scenes"]["helix_uncoil"]["numerics"]["dump_every"] = 0.0
+    figs = study.study_figures(cfg, runs)
+    assert "helix_uncoil" in figs and "helix_uncoil_snapshots" not in figs
+    assert "figures/helix_uncoil_animation.gif" not in study.targets(cfg, runs, "helix_uncoil")
 
 
 def test_a_large_grid_plans_quickly_and_uniquely():
@@ -516,6 +531,7 @@ def test_compression_loads_strings_and_rigid_rings_on_the_same_pours():
     strings = [r for r in runs if r["scene"] == "compression"]
     rigid = [r for r in runs if r["scene"] == "compression_rigid"]
     block = merged()["scenes"]["compression"]
+    assert not [r for r in runs if r["scene"] == "compression_helix"]  # helix: null
     assert len(strings) == len(block["mu"]) * len(block["B"]) * len(block["S_i"]) * len(
         block["seeds"])
     assert len(rigid) == len(block["mu"]) * len(block["rigid_S_i"]) * len(block["seeds"])
@@ -525,6 +541,19 @@ def test_compression_loads_strings_and_rigid_rings_on_the_same_pours():
     # the strings run at their true stretching stiffness, the rings need none
     assert {_resolved(r)["bond_stiffness_scale"] for r in strings} == {1.0}
     assert all(r["B"] is None and r["path"].startswith("compression/runs/") for r in rigid)
+    # a helix, its pitch at each helix S_i, on the same pours, with its own numerics
+    cfg = merged("compression_helix.yaml")
+    block, hx = cfg["scenes"]["compression"], cfg["scenes"]["compression"]["helix"]
+    runs = study.plan(cfg)["compression"]
+    pour = {(r["mu"], r["seed"]): r["pour"] for r in runs if r["scene"] == "compression"}
+    helix = [r for r in runs if r["scene"] == "compression_helix"]
+    assert len(helix) == len(hx.get("mu", block["mu"])) * len(hx["B"]) * len(hx["S_i"]) * len(
+        hx.get("seeds", block["seeds"]))
+    assert all(r["pour"] == pour[(r["mu"], r["seed"])] for r in helix)
+    assert {r["B"] for r in helix} == set(hx["B"]) and {r["S_i"] for r in helix} == set(hx["S_i"])
+    for key, v in hx.get("numerics", {}).items():
+        assert {_resolved(r)[key] for r in helix} == {v}
+    assert {_resolved(r)["bond_stiffness_scale"] for r in helix} == {1.0}
 
 
 def test_both_versions_of_the_authors_input_are_recorded_with_their_beta_he():

@@ -225,24 +225,34 @@ def test_side_studies_run_from_config(study):
     assert np.isfinite(float(lb["slope"].sel(variable="H_i")))  # the varied variable
     assert np.isnan(float(lb["slope"].sel(variable="R_mold")))  # not varied: no slope
     comp = xr.open_dataset(res / "compression.nc")
-    assert sorted(comp["rigid"].values.tolist()) == [0, 1]  # strings and rigid rings
+    # strings, rigid rings and a helix, on one pour
+    assert sorted(comp["form"].values.tolist()) == [0, 1, 2]
+    assert sorted(comp["rigid"].values.tolist()) == [0, 0, 1]
     assert (comp["status"].values == "ok").all()
     assert comp["stress"].attrs["units"] == "Pa" and comp["stress"].ndim == 2
-    assert (comp["peak_stress"].values > 0).all() and (comp["stood"].values == 1).all()
+    strings = comp["form"].values == 0
+    assert (comp["peak_stress"].values[strings] > 0).all()
+    assert (comp["stood"].values[comp["form"].values < 2] == 1).all()
     assert np.isinf(comp["B"].values[comp["rigid"].values == 1]).all()
+    helix = comp.isel(run=int(np.flatnonzero(comp["form"].values == 2)[0]))
+    assert float(helix["B"]) == 1.66 and np.isfinite(float(helix["max_loop_tension_final"]))
     table = (res / "compression_table.md").read_text()
-    runs, pairs, foot = table.strip().split("\n\n")
-    assert "rigid rings" in runs and runs.count("\n") == 1 + comp.sizes["run"]
-    assert pairs.count("\n") == 2  # the header, its rule and the one pair
+    runs, pairs, foot, hpairs, hfoot = table.strip().split("\n\n")
+    assert "rigid rings" in runs and "helix (B = 1.66 J)" in runs
+    assert runs.count("\n") == 1 + comp.sizes["run"]
+    assert pairs.count("\n") == hpairs.count("\n") == 2  # header, rule and the one pair
     assert foot.startswith("Rigid rings bear more in") and "of 1 pairs" in foot
+    assert hfoot.startswith("A helix bears more in") and "of 1 pairs" in hfoot
     for fig in ("ring_compression", "repose_angle", "pedestal_spacings", "rigid_vs_strings",
                 "loop_bending", "compression_curves", "compression_peak", "pedestal_height",
-                "pedestal_final_spacing", "helix_vs_loops", "helix_uncoil"):
+                "pedestal_final_spacing", "helix_vs_loops", "helix_uncoil",
+                "helix_uncoil_snapshots"):
         assert (res / "figures" / f"{fig}.png").stat().st_size > 5000, fig
     from PIL import Image
 
-    with Image.open(res / "figures/lift_animation.gif") as gif:
-        assert gif.n_frames > 5
+    for gif in ("lift_animation", "helix_uncoil_animation"):
+        with Image.open(res / f"figures/{gif}.gif") as im:
+            assert im.n_frames > 5, gif
     # the rigid rings are refined (refine: true): rounds past the start grid, chain ended
     rh = xr.open_dataset(res / "rigid_rings/heights.nc")
     assert rh.attrs["refined"] == 1 and rh["chain_end"].item() != ""

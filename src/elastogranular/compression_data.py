@@ -1,6 +1,6 @@
 """The compression study's table (standing columns under a plate: peak stress, failure
-mode, S_i/S_c) and rigid rings against strings on the same pours; its dataset is its
-kind's (kinds/compression.py)."""
+mode, S_i/S_c), and rigid rings and a helix against strings on the same pours; its dataset
+is its kind's (kinds/compression.py)."""
 
 from __future__ import annotations
 
@@ -17,18 +17,22 @@ def compression_table(ds: xr.Dataset, critical: xr.Dataset) -> str:
     bound), the strain there, the failure mode, grains escaped, the largest bond tension
     and the CPU time."""
     from .figures.compression_peak import spacing_over_s_c
+    from .kinds.compression import forms
 
     x = spacing_over_s_c(ds, critical)
+    form = forms(ds)
+    rank = np.array([FORM_ORDER.index(f) for f in form])
     modes = str(ds["failure_mode"].attrs["flag_meanings"]).split()
     head = ("| μ | S_i/d | S_i/S_c | loops | seed | H_f/H_i before | peak stress [kPa] | "
             "strain at peak | failure | grains escaped | max bond tension [N] | CPU [s] |\n"
             "|---|---|---|---|---|---|---|---|---|---|---|---|\n")
     rows = []
-    order = np.lexsort((ds["seed"].values, ds["rigid"].values, ds["S_i"].values,
-                        ds["mu"].values))
+    order = np.lexsort((ds["seed"].values, rank, ds["S_i"].values, ds["mu"].values))
     for k in order:
         r = ds.isel(run=int(k))
-        loops = "rigid rings" if int(r["rigid"]) else f"strings (B = {float(r['B']):g} J)"
+        loops = {"rigid_rings": "rigid rings",
+                 "helix": f"helix (B = {float(r['B']):g} J)"}.get(
+                     form[k], f"strings (B = {float(r['B']):g} J)")
         if str(r["status"].values) != "ok":
             rows.append(f"| {float(r['mu']):g} | {float(r['S_i']):g} | {x[k]:.2f} | {loops} | "
                         f"{int(r['seed'])} | {str(r['status'].values)} | | | | | | |")
@@ -45,24 +49,35 @@ def compression_table(ds: xr.Dataset, critical: xr.Dataset) -> str:
             f"{modes[int(r['failure_mode'])].replace('_', ' ')} | "
             f"{int(r['grains_escaped'])} | {'–' if not np.isfinite(tension) else f'{tension:.1f}'}"
             f" | {float(r['cpu_seconds']):.0f} |")
-    return head + "\n".join(rows) + "\n" + _pairs_table(rigid_vs_strings(ds))
+    return (head + "\n".join(rows) + "\n" + _pairs_table(rigid_vs_strings(ds))
+            + _pairs_table(paired_with_strings(ds, "helix"), "helix"))
 
 
 PAIR_EVEN = 0.1  # |log10 ratio| below which a pair counts as even (a factor 1.26)
+FORM_ORDER = ("strings", "rigid_rings", "helix")
 
 
 def rigid_vs_strings(ds: xr.Dataset) -> list[dict]:
-    """Rigid rings against strings on the same pour (mu, S_i, seed): the largest stress
-    each column bore up to the strain both reached (a peak that is only a bound compares
-    like with like only there), their ratio and the verdict (rigid / even / strings)."""
+    """Rigid rings against strings on the same pour (paired_with_strings)."""
+    return paired_with_strings(ds, "rigid_rings")
+
+
+def paired_with_strings(ds: xr.Dataset, form: str) -> list[dict]:
+    """Columns of ``form`` (rigid_rings, helix) against strings on the same pour (mu, S_i,
+    seed): the largest stress each column bore up to the strain both reached (a peak that
+    is only a bound compares like with like only there), their ratio and the verdict
+    (``form`` / even / strings). The ratio keeps the key ``rigid`` for the other form."""
+    from .kinds.compression import forms
+
     strain, stress = ds["strain"].values, ds["stress"].values
-    rigid = ds["rigid"].values.astype(bool)
+    f = forms(ds)
+    rigid, strings = f == form, f == "strings"
     ok = ds["status"].values == "ok"
     key = list(zip(ds["mu"].values.round(6), ds["S_i"].values.round(6), ds["seed"].values,
                    strict=True))
     out = []
     for i in np.flatnonzero(rigid & ok):
-        js = [j for j in np.flatnonzero(~rigid & ok) if key[j] == key[i]]
+        js = [j for j in np.flatnonzero(strings & ok) if key[j] == key[i]]
         if not js:
             continue
         j = js[0]
@@ -88,20 +103,24 @@ def sign_test(wins: int, losses: int) -> float:
     return min(1.0, 2 * tail)
 
 
-def _pairs_table(pairs: list[dict]) -> str:
+def _pairs_table(pairs: list[dict], form: str = "rigid_rings") -> str:
     if not pairs:
         return ""
-    head = ("\n| μ | S_i/d | seed | strain compared | rigid rings [kPa] | strings [kPa] | "
-            "rigid / strings | bears more |\n|---|---|---|---|---|---|---|---|\n")
+    name, short, verb = {"rigid_rings": ("rigid rings", "rings", "bear"),
+                         "helix": ("a helix", "helix", "bears")}[form]
+    head = (f"\n| μ | S_i/d | seed | strain compared | {name} [kPa] | strings [kPa] | "
+            f"{short} / strings | bears more |\n|---|---|---|---|---|---|---|---|\n")
     rows = []
     for q in sorted(pairs, key=lambda q: (q["mu"], q["S_i"], q["seed"])):
         fell = {(1, 1): "", (1, 0): " (strings had collapsed)",
-                (0, 1): " (rings had collapsed)", (0, 0): " (both had collapsed)"}[q["stood"]]
+                (0, 1): f" ({short} had collapsed)", (0, 0): " (both had collapsed)"}[q["stood"]]
+        verdict = short if q["verdict"] == "rigid" else q["verdict"]
         rows.append(f"| {q['mu']:g} | {q['S_i']:g} | {q['seed']} | {q['strain']:.3f} | "
                     f"{q['rigid'] / 1e3:.1f} | {q['strings'] / 1e3:.1f} | {q['ratio']:.2g} | "
-                    f"{q['verdict']}{fell} |")
+                    f"{verdict}{fell} |")
     n = {v: sum(q["verdict"] == v for q in pairs) for v in ("rigid", "even", "strings")}
-    foot = (f"\nRigid rings bear more in {n['rigid']} of {len(pairs)} pairs, strings in "
-            f"{n['strings']}, {n['even']} even (within a factor {10**PAIR_EVEN:.2f}); "
-            f"two-sided sign test p = {sign_test(n['rigid'], n['strings']):.2g}.\n")
+    foot = (f"\n{name[0].upper() + name[1:]} {verb} more in {n['rigid']} of {len(pairs)} pairs, "
+            f"strings in {n['strings']}, {n['even']} even (within a factor "
+            f"{10**PAIR_EVEN:.2f}); two-sided sign test p = "
+            f"{sign_test(n['rigid'], n['strings']):.2g}.\n")
     return head + "\n".join(rows) + "\n" + foot

@@ -26,6 +26,7 @@ SCENE_KEYS = {
     "compression": ("mu", "B", "S_i", "seed"),
     "compression_rigid": ("mu", "S_i", "seed"),
     "helix": ("mu", "B", "S_i", "seed"),  # S_i: the helix's pitch
+    "compression_helix": ("mu", "B", "S_i", "seed"),
 }
 
 RUN_BLOCKS = ("preset", "scene", "protocol", "numerics")

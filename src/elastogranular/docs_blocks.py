@@ -161,6 +161,9 @@ def blocks(root: str | Path) -> dict[tuple[str, str], Callable[[], str]]:
         ("adaptable_forms.md", "tall-columns-table"): lambda: _tall(root, "results"),
         ("adaptable_forms.md", "tall-columns-runs"): lambda: _tall_runs(root, "results"),
         ("adaptable_forms.md", "tall-columns-lift-check"): lambda: _tall_check(root),
+        ("adaptable_forms.md", "tall-columns-table-paper"): lambda: _tall(root, "results/paper"),
+        ("adaptable_forms.md", "tall-columns-runs-paper"): lambda: _tall_runs(
+            root, "results/paper"),
         ("adaptable_forms.md", "helix-table"): lambda: findings_helix.helix_table(
             _nc(root, "results/critical_spacing.nc"),
             _nc(root, "results/helix/critical_spacing.nc")),
@@ -168,6 +171,12 @@ def blocks(root: str | Path) -> dict[tuple[str, str], Callable[[], str]]:
             _bench(root, "helix_torsion")),
         ("adaptable_forms.md", "helix-uncoil-table"): lambda: findings_helix.uncoil_table(
             _nc(root, "results/helix_uncoil.nc")),
+        ("adaptable_forms.md", "helix-compression-torsion-table"): lambda: (
+            findings_helix.compression_torsion_table(_bench(root, "helix_compression"))),
+        ("adaptable_forms.md", "helix-compression-table"): lambda: (
+            findings_helix.compression_table(
+                _nc(root, "results/compression_helix/compression.nc"),
+                _nc(root, "results/critical_spacing.nc"))),
     }
 
 

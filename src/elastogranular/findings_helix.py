@@ -102,3 +102,78 @@ def _scales(bench: dict) -> list[float]:
 
 def _torsion(t: float) -> str:
     return "no torsion" if t == 0 else f"torsion {t:g} GJ"
+
+
+def compression_torsion_table(bench: dict) -> str:
+    """benchmarks/helix_compression.py: the strings and the stiff helix at each torsion
+    scale under the plate, on the small column, side by side."""
+    out = ["| seed | column | torsion [GJ] | H_f / H_i before the plate | peak stress [kPa] | "
+           "failure | step [µs] | CPU-s |", "|" + "---|" * 8]
+    for r in sorted(bench["rows"], key=lambda r: (r["seed"], r["scene"] != "compression",
+                                                   r["torsion_stiffness_scale"] or 0)):
+        what = ("strings" if r["scene"] == "compression" else "helix") + f", B {r['B']:g} J"
+        t = "–" if r["torsion_stiffness_scale"] is None else f"{r['torsion_stiffness_scale']:g}"
+        if r["status"] != "ok":
+            out.append(f"| {r['seed']} | {what} | {t} | {r['status']} | | | | |")
+            continue
+        peak = f"{'≥ ' if r['peak_is_bound'] else ''}{r['peak_stress'] / 1e3:.3g}"
+        out.append(f"| {r['seed']} | {what} | {t} | {r['H_f_over_H_i']:.3f} | {peak} | "
+                   f"{r['failure_mode']} | {1e6 * r['dt']:.2f} | {r['cpu_s']:.0f} |")
+    return ("\n".join(out) + f"\n\nμ = {bench['mu']:g}, spacing = pitch = {bench['pitch']:g} "
+            "d, on the small column (R_mold 2.5 cm, H_i 6 cm); the plate at 0.01 m/s to "
+            "strain 0.08. ≥: the column still bore its largest stress at the end.\n")
+
+
+STRAINS = (0.005, 0.01, 0.02, 0.04, 0.08)  # where the compression table samples a curve
+
+
+def envelope(strain: np.ndarray, stress: np.ndarray, at=STRAINS) -> np.ndarray:
+    """The largest stress a column bore up to each strain in ``at`` (NaN past its end, with
+    1 % of slack: a plate stopped at strain_max ends within a row of it): a stress-strain
+    curve sampled robustly (a slip does not hide what it bore before)."""
+    ok = np.isfinite(strain) & np.isfinite(stress)
+    e, s = strain[ok], stress[ok]
+    out = np.full(len(at), np.nan)
+    for k, x in enumerate(at):
+        if len(e) and e.max() >= 0.99 * x:
+            out[k] = s[e <= x].max() if (e <= x).any() else np.nan
+    return out
+
+
+def compression_table(ds: xr.Dataset, critical: xr.Dataset) -> str:
+    """A helix and strings under the plate on the same pours (compression.nc of
+    config/compression_helix.yaml): per run its stress-strain curve sampled at STRAINS
+    (envelope), its peak, failure mode and largest bond tension; then each helix against
+    its strings at the strain both reached (compression_data.paired_with_strings)."""
+    from .compression_data import _pairs_table, paired_with_strings
+    from .figures.compression_peak import spacing_over_s_c
+    from .kinds.compression import forms
+
+    form = forms(ds)
+    x = spacing_over_s_c(ds, critical)
+    modes = str(ds["failure_mode"].attrs["flag_meanings"]).split()
+    out = ["| μ | S_i / d (/ S_c) | seed | column | H_f / H_i before | " + " | ".join(
+        f"stress to strain {e:g} [kPa]" for e in STRAINS) + " | peak [kPa] | failure | "
+        "max bond tension [N] | CPU-s |", "|" + "---|" * (9 + len(STRAINS))]
+    order = np.lexsort((form != "strings", ds["seed"].values, ds["S_i"].values,
+                        ds["mu"].values))
+    for k in order:
+        r = ds.isel(run=int(k))
+        what = f"{form[k].replace('_', ' ')}, B {float(r['B']):g} J"
+        if str(r["status"].values) != "ok":
+            out.append(f"| {float(r['mu']):g} | {float(r['S_i']):g} | {int(r['seed'])} | "
+                       f"{what} | {str(r['status'].values)} |" + " |" * (4 + len(STRAINS)))
+            continue
+        env = envelope(r["strain"].values, r["stress"].values)
+        peak = f"{'≥ ' if int(r['peak_is_bound']) else ''}{float(r['peak_stress']) / 1e3:.3g}"
+        stood = "" if int(r["stood"]) else " (fallen)"
+        out.append(
+            f"| {float(r['mu']):g} | {float(r['S_i']):g} ({x[k]:.2f}) | {int(r['seed'])} | "
+            f"{what} | {float(r['H_f_over_H_i']):.3f}{stood} | "
+            + " | ".join("–" if not np.isfinite(v) else f"{v / 1e3:.3g}" for v in env)
+            + f" | {peak} | {modes[int(r['failure_mode'])].replace('_', ' ')} | "
+            f"{float(r['max_bond_tension']):.3g} | {float(r['cpu_seconds']):.0f} |")
+    return ("\n".join(out) + "\n\nS_c: the main study's by its transition, at the strings' "
+            "B. Stress to a strain: the largest the column bore up to it (– : the plate "
+            "stopped before). ≥: the column still bore its largest stress at the end.\n"
+            + _pairs_table(paired_with_strings(ds, "helix"), "helix"))

@@ -18,8 +18,10 @@ from scipy import stats
 READINGS = {"S_c_escape": "by escape", "S_c_mle": "by height at γ"}
 
 
-def t_interval(x, level: float = 0.9) -> tuple[float, float, float]:
-    """(mean, lo, hi) of the seeds' values; lo = hi = NaN with fewer than 2 seeds."""
+def t_interval(x, level: float = 0.9, floor: float | None = None
+               ) -> tuple[float, float, float]:
+    """(mean, lo, hi) of the seeds' values; lo = hi = NaN with fewer than 2 seeds. With
+    ``floor`` (a quantity that cannot be below it: a spacing, a height) lo is cut there."""
     x = np.asarray(x, float)
     x = x[np.isfinite(x)]
     if len(x) == 0:
@@ -28,7 +30,7 @@ def t_interval(x, level: float = 0.9) -> tuple[float, float, float]:
     if len(x) < 2:
         return (m, np.nan, np.nan)
     h = float(stats.t.ppf(0.5 + level / 2, len(x) - 1) * x.std(ddof=1) / np.sqrt(len(x)))
-    return (m, m - h, m + h)
+    return (m, m - h if floor is None else max(m - h, floor), m + h)
 
 
 def s_c(crit: xr.Dataset, mu: float, B: float, reading: str) -> dict:
@@ -92,8 +94,8 @@ def lines(ped: xr.Dataset, crit: xr.Dataset, level: float = 0.9) -> list[dict]:
                "n_loops": int(np.nanmax(x["n_loops"].values)),
                "N_S": int(np.nanmax(x["N_S"].values)),
                "spacings_final": [int(v) for v in x["n_spacings_final"].values],
-               "mean": t_interval(x["S_f_mean_over_d"].values, level),
-               "median": t_interval(x["S_f_median_over_d"].values, level),
+               "mean": t_interval(x["S_f_mean_over_d"].values, level, floor=0.0),
+               "median": t_interval(x["S_f_median_over_d"].values, level, floor=0.0),
                "alpha_measured": float(c["alpha_measured"]) if "alpha_measured" in c
                else np.nan, "alpha_arctan_mu": float(np.degrees(np.arctan(mu)))}
         for rd in READINGS:
@@ -103,7 +105,7 @@ def lines(ped: xr.Dataset, crit: xr.Dataset, level: float = 0.9) -> list[dict]:
             row[f"median_over_{rd}"] = ratio(row["median"], sc)
             row[f"S_i_over_{rd}"] = ratio((S, S, S), sc)
             row[f"H_f_over_{rd}_N_S"] = ratio(
-                t_interval(H_f / x["N_S"].values, level), sc)
+                t_interval(H_f / x["N_S"].values, level, floor=0.0), sc)
         out.append(row)
     return out
 
@@ -203,8 +205,8 @@ def paired_table(check: xr.Dataset, base: xr.Dataset, crit: xr.Dataset, level: f
         sc = s_c(crit, line[0], line[1], "S_c_escape")
         ca, cb = check["cpu_seconds"].values[ka], base["cpu_seconds"].values[kb]
         out.append(f"| {line[0]:g} | {line[2]:g} | {len(ps)} | "
-                   f"{_num(ratio(t_interval(sa, level), sc))} | "
-                   f"{_num(ratio(t_interval(sb, level), sc))} | "
+                   f"{_num(ratio(t_interval(sa, level, floor=0.0), sc))} | "
+                   f"{_num(ratio(t_interval(sb, level, floor=0.0), sc))} | "
                    f"{_num(_signed(t_interval(sa - sb, level)), '+.2f')} | "
                    f"{_num(_signed(t_interval(Ha[ka] - Hb[kb], level)), '+.1f')} | "
                    f"{np.sum(ca) / np.sum(cb):.1f}× |")

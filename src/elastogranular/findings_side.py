@@ -161,9 +161,11 @@ def study_cost_line(heights: xr.Dataset) -> str:
 def compression_summary(ds: xr.Dataset) -> str:
     """What the compression dataset says beyond its table: how many peaks are bounds, the
     strings' largest bond tension and strain, the inertial numbers, the cost."""
-    rigid = ds["rigid"].values.astype(bool)
+    from .kinds.compression import forms
+
+    form = forms(ds)
     bound = int(np.nansum(ds["peak_is_bound"].values))
-    s = ~rigid
+    s = form == "strings"
     lines = [f"- {bound} of the {ds.sizes['run']} runs end still bearing their largest stress "
              "(their peak is a lower bound).",
              "- The strings' largest bond tension is "
@@ -173,7 +175,13 @@ def compression_summary(ds: xr.Dataset) -> str:
              f"- Inertial number: {_range(ds['inertial_number_weight'].values)} at the "
              f"standing columns' own weight stress, {_range(ds['inertial_number_peak'].values)} "
              "at the peaks."]
-    for name, sel in (("string", s), ("rigid-ring", rigid)):
+    if (form == "helix").any():
+        h = form == "helix"
+        lines.append("- The helix's largest bond tension is "
+                     f"{np.nanmax(ds['max_bond_tension'].values[h]):.3g} N, "
+                     f"{100 * np.nanmax(ds['max_bond_strain_load'].values[h]):.1f} % strain.")
+    for name, sel in (("string", s), ("rigid-ring", form == "rigid_rings"),
+                      ("helix", form == "helix")):
         if sel.any():
             cpu = ds["cpu_seconds"].values[sel]
             lines.append(f"- Cost: {np.nanmean(cpu):.0f} CPU-s a {name} run on average "
@@ -186,11 +194,14 @@ def rate_check_table(check: xr.Dataset, main: xr.Dataset) -> str:
     """The same columns at two plate speeds (the same pours): the peak stress (a bound where
     the run ended still bearing it) and the grains escaped, each check run beside its
     main-study twin."""
+    from .kinds.compression import forms
+
+    main_form, check_form = forms(main), forms(check)
     out = ["| μ | S_i/d | seed | plate speed (m/s) | H_f/H_i | peak stress (kPa) | "
            "at strain | grains escaped |", "|" + "---|" * 8]
     for k in range(check.sizes["run"]):
         c = check.isel(run=k)
-        twin = [j for j in range(main.sizes["run"]) if int(main["rigid"][j]) == int(c["rigid"])
+        twin = [j for j in range(main.sizes["run"]) if main_form[j] == check_form[k]
                 and np.isclose(float(main["mu"][j]), float(c["mu"]))
                 and np.isclose(float(main["S_i"][j]), float(c["S_i"]))
                 and int(main["seed"][j]) == int(c["seed"])]

@@ -22,6 +22,8 @@ def _readable(scene: str, mu: float, B: float, S_i: float, seed: int) -> str:
         return f"B{B:.3e}"
     if scene in ("rigid_rings", "compression_rigid"):
         return f"mu{mu:.3f}_S{S_i:.3f}_s{int(seed)}"
+    if scene == "compression_helix":  # beside the strings' runs of the same values
+        return "helix_" + params.run_id(mu, B, S_i, seed)
     return params.run_id(mu, B, S_i, seed)
 
 

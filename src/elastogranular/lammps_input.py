@@ -24,6 +24,11 @@ def data_file(sc: Scene, blocks) -> str:
     ng, nb = len(g), len(lp.positions)
     L = max(4 * p["R_mold"], 2 * p["H_i"])
     zlo = -0.5 * h if scenes.boundary(sc).endswith("fm") else -L  # fixed floor at z = 0
+    if sc.kind == "pedestal":
+        # The box is shrink-wrapped ("m") with this box as its minimum, and the neighbour
+        # bins fill all of it: down to the pedestal's foot (where fallen loops land; fallen
+        # grains are removed well above it) and no wider than the column needs.
+        L, zlo = 4 * p["R_mold"], -p["H_i"] - h
     zhi = g[:, 2].max() + d if ng else L
     bonds = flavour == "hybrid" and len(lp.bonds) > 0
     angles = bonds and len(lp.angles) > 0 and ("angle" in style or "molecular" in style)

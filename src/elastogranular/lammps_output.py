@@ -140,9 +140,11 @@ def read_dump(path: str | Path) -> dict[str, np.ndarray]:
 
 
 def particles(columns: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-    """Positions (n, 3), radii, types and loop ids (0 for grains) from dump columns."""
+    """Positions (n, 3), radii, types, loop ids (0 for grains) and atom ids (-1 if the dump
+    has none) from dump columns."""
     n = len(columns["x"])
     return {"xyz": np.column_stack([columns["x"], columns["y"], columns["z"]]),
+            "id": np.asarray(columns.get("id", np.full(n, -1))).astype(int),
             "radius": np.asarray(columns["radius"], float),
             "type": np.asarray(columns["type"]).astype(int),
             "mol": np.asarray(columns.get("mol", np.zeros(n))).astype(int)}

@@ -328,7 +328,7 @@ def loop_tensions(bead_xyz: np.ndarray, loop: np.ndarray, r0: float, EA: float) 
 
 
 def compression(p: dict, series: dict, settled: dict, final: dict, r0: float, EA: float,
-                rigid: bool) -> tuple[dict, dict]:
+                rigid: bool, n_turns: int = 0) -> tuple[dict, dict]:
     """A compressed column: stress-strain curve, peak, failure mode, loop tensions.
 
     ``series``: plate.txt (time, z_plate, F_plate, F_floor, bond_strain, n_footprint, H_c);
@@ -337,7 +337,9 @@ def compression(p: dict, series: dict, settled: dict, final: dict, r0: float, EA
     simulated. Stress = F_plate / (pi R_mold^2), strain = (H_c - z_plate) / H_c with H_c
     the column's height (its top grain) when the plate set off (negative before the plate
     reaches the grains: it may meet a loop lying on them first). The peak is a lower bound
-    ("bound reached") when the column still bore it at the end (peak_state)."""
+    ("bound reached") when the column still bore it at the end (peak_state). A helix
+    (``n_turns`` > 0: its turns are the molecules, its beads need their atom ids) is an
+    open rod: its tensions are its turns' (helix_turns), with no bond closing a turn."""
     d, R = p["d"], p["R_mold"]
     t = np.asarray(series["time"], float)
     if len(t) < 2:
@@ -374,8 +376,12 @@ def compression(p: dict, series: dict, settled: dict, final: dict, r0: float, EA
         bs = np.asarray(series["bond_strain"], float)
         res["max_bond_strain_load"] = float(bs.max())
         res["max_bond_tension"] = float(EA * bs.max())
-        ten = loop_tensions(final["xyz"][bead_f], final["mol"][bead_f], r0, EA)
-        res["max_loop_tension_final"] = float(ten.max())
+        if n_turns:
+            _, ten = helix_turns(final["id"][bead_f], final["mol"][bead_f],
+                                 final["xyz"][bead_f], r0, EA, n_turns)
+        else:
+            ten = loop_tensions(final["xyz"][bead_f], final["mol"][bead_f], r0, EA)
+        res["max_loop_tension_final"] = float(np.nanmax(ten))
         arrays["loop_tension_final"] = ("loop", ten)
     return {**res, "failure_mode": FAILURE_MODES.index(mode)}, arrays
 

@@ -183,9 +183,12 @@ NUMERICS: dict[str, Param] = {
 
 ALL: dict[str, Param] = {**PHYSICS, **PROTOCOL, **NUMERICS}
 SCENES = ("column", "rigid_rings", "pedestal", "pile", "ring_compression", "pour", "compression",
-          "compression_rigid", "helix")
-# The compression scenes: the column (strings) or the rigid-ring column, loaded by a plate.
-COMPRESSION_SCENES = ("compression", "compression_rigid")
+          "compression_rigid", "helix", "compression_helix")
+# The compression scenes: the column (strings), the rigid-ring column or the helix column,
+# loaded by a plate.
+COMPRESSION_SCENES = ("compression", "compression_rigid", "compression_helix")
+# The scenes wound in one helix (scene.build_helix) rather than loops.
+HELIX_SCENES = ("helix", "compression_helix")
 # Largest bond strain a compression may reach (the run stops there: "bound reached"); half
 # the loops' health bound, so the strings' stretching stays in its linear range.
 COMPRESSION_BOND_STRAIN = 0.1
@@ -369,11 +372,11 @@ def _check_cross(v: dict[str, Any], scene: str = "column") -> None:
             f"S_i = {v['S_i']:g} d = {v['S_i'] * d:.4g} m is below the loop thickness h = {h:g} m;"
             f" allowed: S_i >= h/d = {h / d:.4g}"
         )
-    if scene == "helix" and v["S_i"] * d >= v["H_i"] - h:
+    if scene in HELIX_SCENES and v["S_i"] * d >= v["H_i"] - h:
         raise ParameterError(
             f"S_i = {v['S_i']:g} d: the helix's pitch leaves less than one turn below H_i = "
             f"{v['H_i']:g} m; allowed: S_i < (H_i - h)/d = {(v['H_i'] - h) / d:.4g}")
-    if scene == "helix" and v["S_i"] * d < 2 * h:
+    if scene in HELIX_SCENES and v["S_i"] * d < 2 * h:
         raise ParameterError(
             f"S_i = {v['S_i']:g} d: a helix pitch below 2 h lets its turns overlap; allowed: "
             f"S_i >= 2 h/d = {2 * h / d:.4g}")
@@ -384,7 +387,7 @@ def _check_cross(v: dict[str, Any], scene: str = "column") -> None:
         )
     if v["H_i"] < 2 * d:
         raise ParameterError(f"H_i = {v['H_i']:g} m is too short: allowed H_i >= 2 d = {2 * d:g} m")
-    if scene == "compression":
+    if scene in ("compression", "compression_helix"):
         _check_hoop_strain(v)
 
 

@@ -289,7 +289,9 @@ def compression_table(comp: xr.Dataset, crit: xr.Dataset) -> str:
     columns are below S_c, as the study meant them to be."""
     rows = ["| μ | S_i/d | strings' runs (stood) | " + " | ".join(
         f"S_i / S_c {v}" for v in READ.values()) + " |", "|" + "---|" * (3 + len(READ))]
-    strings = comp.where(comp["rigid"] == 0, drop=True) if "rigid" in comp else comp
+    from .kinds.compression import forms
+
+    strings = comp.isel(run=np.flatnonzero(forms(comp) == "strings")) if "rigid" in comp else comp
     pairs = sorted({(float(m), float(b), float(x)) for m, b, x in zip(
         strings["mu"].values, strings["B"].values, strings["S_i"].values, strict=True)})
     for mu, B, S in pairs:

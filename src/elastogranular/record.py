@@ -145,6 +145,7 @@ REQUIRED = {
     "pour": ("H_i", "n_grains", "final_ke_per_grain"),
     "compression": ("H_i", "H_f", "H_f_over_H_i", "peak_stress"),
     "compression_rigid": ("H_i", "H_f", "H_f_over_H_i", "peak_stress"),
+    "compression_helix": ("H_i", "H_f", "H_f_over_H_i", "peak_stress"),
 }
 SERIES = {
     "H_top": ("m", "column top on the footprint"),

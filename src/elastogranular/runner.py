@@ -373,12 +373,16 @@ def _measure_compression(sc: scene.Scene, work: Path, initial: dict, fin: dict, 
                                     initial, settled)
     lp = sc.loops
     try:
+        helix = sc.kind in params.HELIX_SCENES
         cres, cmore = measure.compression(sc.params, out_.read_series(work / "plate.txt"),
                                           settled, fin, lp.r0, 2 * lp.bond_k * lp.r0,
-                                          sc.rigid_rings)
+                                          sc.rigid_rings,
+                                          scene.helix_turns(lp) if helix else 0)
     except ValueError as exc:
         raise RunFailed(str(exc)) from None
     res["lost_atoms"] = int(len(initial["type"]) - len(fin["type"]))
+    if helix:
+        res.update(_measure_helix(sc, work, res["H_i"])[0])
     return {**res, **cres}, {**arrays, **more, **cmore}
 
 

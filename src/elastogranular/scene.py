@@ -5,10 +5,10 @@ Scenes (SCENES): ``column`` (the paper's column with flexible loops), ``rigid_ri
 of its own diameter), ``pile`` (no loops: the grains collapse into a heap) and
 ``ring_compression`` (one loop, no grains) and ``pour`` (the grains alone, poured inside
 the loops' inner radius and trimmed: the packing a column starts from when
-``shared_pour`` is on), ``compression`` and ``compression_rigid`` (the column, with
-strings or rigid rings, loaded by a plate once it stands), ``helix`` (the column wound in
-one continuous rod of pitch S_i, build_helix). Which effects each simulates
-is decided in scenes.py.
+``shared_pour`` is on), ``compression``, ``compression_rigid`` and ``compression_helix``
+(the column, with strings, rigid rings or a helix, loaded by a plate once it stands),
+``helix`` (the column wound in one continuous rod of pitch S_i, build_helix). Which
+effects each simulates is decided in scenes.py.
 
 Geometry (SI): the mold is a cylinder of inner radius R_mold on the floor z = 0. Loops
 are rings of beads of diameter h whose centre line has radius R_mold - h/2 (they lie
@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .params import POURED_SCENES, SCENES
+from .params import HELIX_SCENES, POURED_SCENES, SCENES
 
 GRAIN, BEAD = 1, 2  # LAMMPS atom types of grains and loop beads
 
@@ -280,14 +280,14 @@ def build(kind: str, p: dict, packing: Packing | None = None) -> Scene:
         if kind not in POURED_SCENES:
             raise ValueError(f"scene {kind!r} cannot start from a shared pour")
         grains = np.asarray(packing.positions, float)
-        loops = build_helix(p) if kind == "helix" else build_loops(p, rigid=rigid)
+        loops = build_helix(p) if kind in HELIX_SCENES else build_loops(p, rigid=rigid)
         extras = {"packing": packing}
     else:
         rng = np.random.default_rng(p["seed"])
         n = int(math.ceil(grains_needed(p) * p["fill_overfill"]))
         grains = grain_lattice(p, n, rng, inner=p["R_mold"] - (0 if kind == "pile" else p["h"]))
-        loops = (no_loops() if kind in ("pile", "pour") else build_helix(p) if kind == "helix"
-                 else build_loops(p, rigid=rigid))
+        loops = (no_loops() if kind in ("pile", "pour") else build_helix(p)
+                 if kind in HELIX_SCENES else build_loops(p, rigid=rigid))
     return Scene(kind=kind, params=dict(p), grains=grains, loops=loops,
                  grain_mass=p["rho_g"] * math.pi / 6 * p["d"] ** 3, E_contact=E, K_t=K_t,
                  K_r=K_r, rigid_rings=rigid, extras=extras)

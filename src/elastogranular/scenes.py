@@ -37,7 +37,8 @@ pedestal run with that (mu, seed, geometry, grain numerics) then starts from it
 released with it. Without loops the pour wall at R_mold - h is all that holds the grains,
 as the held loops' inner surface is in the inline pour.
 
-Compression (``compression``, ``compression_rigid``): the column's phases, then
+Compression (``compression``, ``compression_rigid``, ``compression_helix``): the column's
+phases (the helix's: no uncoiling), then
 ``compress``: once the free column rests, a rigid plate PLATE_GAP d above its top comes down
 at plate_speed until strain_max, stress_max or the bond-strain bound (walls.plate); the
 floor keeps its contact forces so that force balance can be checked. settled.dump holds
@@ -101,6 +102,8 @@ def _grain_blocks(sc: Scene, dt: float, everything: bool) -> list:
             b.append(walls.floor(sc, everything, z=-p["H_i"]))
         else:
             b.append(removal.fallen_grains(p["d"], output_steps(p, dt), p["seed"]))
+            if sc.has_loops:
+                b.append(walls.floor(sc, everything, z=-p["H_i"], group="beads"))
     else:
         b.append(walls.floor(sc, everything, contacts=compressed))
     if not poured:

@@ -32,6 +32,7 @@ from .study_kinds import (
     OPT_IN_REFINED,
     REFINED_SIDE,
     STUDIES,
+    TRAJECTORY_FIGURES,
     figure_files,
     study_blocks,
 )
@@ -339,13 +340,15 @@ def passes(cfg: dict, studies) -> dict[str, list[str]]:
 
 def _check_grid_lines(cfg: dict, runs: dict) -> None:
     """Some kinds' figures (the pedestal's, the compression study's) normalise by the main
-    study's S_c at the same mu and B (the strings' B: rigid rings have none)."""
+    study's S_c at the same mu and B (the strings' B: rigid rings have none; a helix is
+    placed by the strings' S_c at its mu, its rod's B may be any)."""
     for name in runs:
         if not STUDIES[name].on_grid_lines:
             continue
         for k, g in (("mu", "mu"), ("B", "B")):
             have = {float(x) for x in cfg["grid"][g]}
-            miss = sorted({r[k] for r in runs[name] if r[k] is not None} - have)
+            miss = sorted({r[k] for r in runs[name] if r[k] is not None
+                           and not (k == "B" and r["scene"] == "compression_helix")} - have)
             if miss:
                 raise params.ParameterError(f"scenes.{name}.{k} values {miss} are not in "
                                             f"grid.{g} (allowed: {cfg['grid'][g]})")
@@ -374,15 +377,21 @@ def snapshot_runs(cfg: dict, main: list[dict]) -> list[dict]:
     return sel
 
 
+def _drawable(cfg: dict, fig: str) -> bool:
+    """The snapshots figure needs a snapshots: block; a figure drawn from a trajectory
+    needs its kind's block to dump one (numerics dump_every > 0)."""
+    if fig == "column_snapshots":
+        return bool(cfg.get("snapshots"))
+    if fig in TRAJECTORY_FIGURES:
+        block = study_blocks(cfg).get(TRAJECTORY_FIGURES[fig]) or {}
+        every = side_blocks(cfg, block)["numerics"].get("dump_every", 0)
+        return float(every or 0) > 0
+    return True
+
+
 def study_figures(cfg: dict, studies: dict) -> list[str]:
-    """Figures the config asks for (the snapshots figure only with a snapshots: block)."""
-    out = []
-    for name in studies:
-        for f in STUDIES[name].figures:
-            if f == "column_snapshots" and not cfg.get("snapshots"):
-                continue
-            out.append(f)
-    return out
+    """Figures the config asks for (the ones _drawable)."""
+    return [f for name in studies for f in STUDIES[name].figures if _drawable(cfg, f)]
 
 
 def figure_inputs(name: str, studies: dict) -> dict[str, str]:
@@ -395,5 +404,5 @@ def figure_inputs(name: str, studies: dict) -> dict[str, str]:
 def targets(cfg: dict, studies: dict, name: str) -> list[str]:
     """What a study's target builds: its outputs and its figures (below results/)."""
     s = STUDIES[name]
-    figs = [f for f in s.figures if f != "column_snapshots" or cfg.get("snapshots")]
+    figs = [f for f in s.figures if _drawable(cfg, f)]
     return list(s.outputs) + [x for f in figs for x in figure_files(f)]

@@ -40,10 +40,13 @@ def measured_alpha(cfg: dict, study: str) -> bool:
     return study in REPOSE_FROM and (on is True or (isinstance(on, list) and study in on))
 
 # Figure -> input files (keyword of the figure module's render -> file below results/).
-# column_snapshots and lift_animation take run records instead (Figure.records).
+# column_snapshots and the trajectory figures take run records instead (Figure.records).
 FIGURE_INPUTS: dict[str, dict[str, str]] = {
     f: fig.inputs for k in KINDS.values() for f, fig in k.figures.items() if not fig.records}
 RECORD_FIGURES = tuple(f for k in KINDS.values() for f, fig in k.figures.items() if fig.records)
+# Figures drawn from a trajectory -> the kind whose first run's trajectory they draw.
+TRAJECTORY_FIGURES: dict[str, str] = {f: k.name for k in KINDS.values()
+                                      for f, fig in k.figures.items() if fig.trajectory}
 CAPTIONS: dict[str, str] = {f: fig.caption for k in KINDS.values()
                             for f, fig in k.figures.items()}
 

@@ -67,8 +67,9 @@ if "column_snapshots" in FIGURES:
         "Main study",
         f"--renderer {config['snapshots']['renderer']}",
     )
-if "lift_animation" in FIGURES:
-    RECORD_FIGURES["lift_animation"] = (records("animation")[:1], "Side studies", "")
+for _fig, _kind in eg_kinds.TRAJECTORY_FIGURES.items():
+    if _fig in FIGURES:  # its kind's first run's trajectory
+        RECORD_FIGURES[_fig] = (records(_kind)[:1], "Side studies", "")
 
 for _fig, (_records, _category, _extra) in RECORD_FIGURES.items():
     _files = result_files(eg_kinds.figure_files(_fig))

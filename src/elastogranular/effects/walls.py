@@ -17,12 +17,17 @@ from . import HEALTH_EVERY, Block, Phase, Span
 from .contact import wall_model
 
 
-def floor(sc, everything: bool = False, z: float = 0.0, contacts: bool = False) -> Block:
+def floor(sc, everything: bool = False, z: float = 0.0, contacts: bool = False,
+          group: str = "all") -> Block:
     """The ground; with ``contacts`` its per-atom contact forces are kept (f_floor[4] is the
-    z force on each particle), so the force it carries can be read."""
+    z force on each particle), so the force it carries can be read. With ``group`` only
+    that group meets it (``beads``: the loops that fall off a pedestal land at its foot
+    rather than falling on, which would stretch the shrink-wrapped box and its neighbour
+    bins without bound)."""
     m = wall_model(sc, everything=everything)
-    return Block("floor", setup=(f"fix floor all wall/gran granular {m} zplane {z:.9g} NULL"
-                                 + (" contacts" if contacts else ""),))
+    name = "floor" if group == "all" else f"floor_{group}"
+    return Block(name, setup=(f"fix {name} {group} wall/gran granular {m} zplane {z:.9g} NULL"
+                              + (" contacts" if contacts else ""),))
 
 
 def pedestal(sc, everything: bool = False) -> Block:

@@ -21,6 +21,8 @@ class Figure:
     inputs: dict[str, str]  # keyword of the figure module's render -> file below results/
     caption: str  # its report caption (reStructuredText; Jinja sees snakemake.config)
     records: bool = False  # drawn from run records, not from netCDF (inputs stay {})
+    trajectory: bool = False  # drawn from its kind's first run's trajectory: planned only
+    #                           when that kind's block dumps one (numerics dump_every > 0)
     formats: tuple[str, ...] = ("png", "pdf")
 
 
@@ -107,6 +109,13 @@ def mu_list(desc: str = "sliding friction coefficients [1]") -> dict:
 
 def spacings(desc: str = "initial loop spacings [d]") -> dict:
     return numbers(desc, 0, 100, exclusive=True)
+
+
+def refine_flag(what: str) -> dict:
+    """An opt-in refined kind's refine: switch (Kind.refined = "opt_in")."""
+    return {"type": "boolean", "default": False,
+            "description": f"refine each {what} by the config's refine block, as the main "
+            "study's spacings (false - the S_i grid alone)"}
 
 
 def seeds(desc: str = "packing seeds") -> dict:

@@ -19,6 +19,6 @@ SCHEMA = block_schema(
 KIND = Kind(
     name="animation", scene="column", collect="", prefix="animation/", block="top", order=80,
     outputs=(), schema=SCHEMA,
-    figures={"lift_animation": Figure({}, CAPTION_LIFT_ANIMATION, records=True,
+    figures={"lift_animation": Figure({}, CAPTION_LIFT_ANIMATION, records=True, trajectory=True,
                                        formats=("gif",))},
 )

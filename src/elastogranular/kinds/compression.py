@@ -1,5 +1,6 @@
 """Standing columns loaded by a plate (the paper's Fig. 1b): stress-strain, peak stress,
-failure mode; rigid rings on the same pours."""
+failure mode; rigid rings and a helix (the paper's Fig. 5c, "stable in compression") on the
+same pours."""
 
 from __future__ import annotations
 
@@ -52,16 +53,32 @@ def _curves(recs: list, ok: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return stress, strain
 
 
+# What holds a compressed column's grains in (the dataset's ``form``), by record scene.
+FORMS = {"compression": "strings", "compression_rigid": "rigid_rings",
+         "compression_helix": "helix"}
+
+
+def forms(ds: xr.Dataset) -> np.ndarray:
+    """Each run's form as a name (strings, rigid_rings, helix); a dataset collected before
+    the helix had only ``rigid``."""
+    if "form" in ds:
+        names = str(ds["form"].attrs["flag_meanings"]).split()
+        return np.array([names[int(f)] for f in ds["form"].values])
+    return np.where(ds["rigid"].values.astype(bool), "rigid_rings", "strings")
+
+
 def compression(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
     """Per run: the standing column, its peak (or bound), failure mode, loop tensions, and
-    its stress-strain curve (run x sample, NaN past its end). Rigid rings have B = inf."""
+    its stress-strain curve (run x sample, NaN past its end). Rigid rings have B = inf; a
+    helix has its rod's B and its pitch as S_i."""
     from ..measure import FAILURE_MODES
 
     recs = [record.read(p) for p in paths]
     rows = record_rows(recs)
     n = len(rows)
     gamma = float(((cfg or {}).get("fit") or {}).get("gamma", 0.9))
-    rigid = np.array([ds.attrs.get("scene") == "compression_rigid" for ds in recs])
+    form = np.array([list(FORMS).index(ds.attrs.get("scene", "compression")) for ds in recs])
+    rigid = form == list(FORMS).index("compression_rigid")
     ok = np.array([ds.attrs.get("status") == "ok" for ds in recs])
     data = {}
     for k in COMPRESSION_VARS:
@@ -80,6 +97,9 @@ def compression(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
          "S_i": ("run", [r["S_i"] for r in rows], {"units": "1", "long_name": cf.S_I_LONG_NAME}),
          "seed": ("run", [r["seed"] for r in rows], {"units": "1", "long_name": "seed"}),
          "rigid": ("run", rigid.astype(int), {"units": "1", "long_name": "1: rigid rings"}),
+         "form": ("run", form, {"units": "1", "long_name": "what holds the grains in",
+                                "flag_values": np.arange(len(FORMS)),
+                                "flag_meanings": " ".join(FORMS.values())}),
          "plate_speed": ("run", [float(record.params_of(ds)["plate_speed"]) for ds in recs],
                          {"units": "m s-1", "long_name": "plate speed"}),
          "status": ("run", [str(ds.attrs["status"]) for ds in recs], {"long_name": "status"}),
@@ -99,9 +119,11 @@ def compression(paths: list[str | Path], cfg: dict | None = None) -> xr.Dataset:
 
 def summary(ds) -> list[str]:
     out = []
+    form = forms(ds)
     for k in range(ds.sizes["run"]):
         x = ds.isel(run=k)
-        kind = "rigid rings" if int(x.rigid) else f"B {float(x.B):g} J"
+        kind = {"rigid_rings": "rigid rings", "helix": f"helix, B {float(x.B):g} J"}.get(
+            form[k], f"B {float(x.B):g} J")
         mode = (str(x.failure_mode.attrs["flag_meanings"]).split()[int(x.failure_mode)]
                 if int(x.failure_mode) >= 0 else "-")
         out.append(f"{str(x.run.values)} ({kind}): peak {float(x.peak_stress):.4g} Pa"
@@ -111,17 +133,31 @@ def summary(ds) -> list[str]:
 
 
 def plan(cfg: dict, name: str, block: dict) -> list[dict]:
-    """The strings' runs, and rigid rings at rigid_S_i on the same (mu, seed): the same
-    pours, so that rings and strings pair."""
-    from .. import config, study
+    """The strings' runs, rigid rings at rigid_S_i, and a helix (helix: its pitches S_i, its
+    rod's B, its own numerics over the block's, and optionally fewer mu and seeds) on the
+    same (mu, seed): the same pours, so that each pairs with the strings."""
+    from .. import config, params, study
 
     runs = study.side_runs(cfg, name, block)
+    b = study.side_blocks(cfg, block)
+    folder = f"{KIND.prefix}runs/{b['preset']}"
     if block.get("rigid_S_i"):
-        b = study.side_blocks(cfg, block)
-        rigid = study.sweep_rows({**block, "S_i": block["rigid_S_i"]},
-                                 config.SCENE_KEYS["compression_rigid"])
-        runs += [study.planned_run(cfg, name, "compression_rigid", r, b,
-                                   f"{KIND.prefix}runs/{b['preset']}") for r in rigid]
+        rows = study.sweep_rows({**block, "S_i": block["rigid_S_i"]},
+                                config.SCENE_KEYS["compression_rigid"])
+        runs += [study.planned_run(cfg, name, "compression_rigid", r, b, folder) for r in rows]
+    helix = block.get("helix")
+    if helix:
+        hb = {**b, "numerics": {**b["numerics"], **helix.get("numerics", {})}}
+        only = {k: helix[k] for k in ("mu", "seeds") if k in helix}
+        for k, v in only.items():
+            if not set(v) <= set(block[k]):
+                raise params.ParameterError(
+                    f"scenes.{name}.helix.{k} = {v}: the helix pairs with the strings; "
+                    f"allowed: values of scenes.{name}.{k} {block[k]}")
+        rows = study.sweep_rows({**block, "S_i": helix["S_i"], "B": helix["B"], **only},
+                                config.SCENE_KEYS["compression_helix"])
+        runs += [study.planned_run(cfg, name, "compression_helix", r, hb, folder)
+                 for r in rows]
     return runs
 
 
@@ -152,6 +188,20 @@ SCHEMA = block_schema(
      "S_i": spacings("initial loop spacings [d] (strings)"),
      "rigid_S_i": numbers("spacings [d] at which rigid rings are loaded too (same mu, seeds "
                           "and pours as the strings)", exclusive=True, nonempty=False),
+     "helix": {"type": ["object", "null"], "additionalProperties": False,
+               "required": ["S_i", "B"],
+               "description": "a helix column (one open rod, as the helix study's) loaded "
+               "too, on the same mu, seeds and pours; null for none",
+               "properties": {
+                   "mu": mu_list("its mu (default: the block's; each one of them)"),
+                   "seeds": seeds(),
+                   "S_i": numbers("its pitches [d]", exclusive=True),
+                   "B": numbers("its rod's bending coefficients [J]", exclusive=True),
+                   # no default: the workflow's validator fills defaults, and helix may be null
+                   "numerics": {"type": "object",
+                                "description": "numerics for the helix's runs only, over "
+                                "the block's (keys of numerics:, e.g. "
+                                "torsion_stiffness_scale)"}}},
      "seeds": seeds(),
      **overrides(numerics_note="; the strings need their true stretching stiffness "
                  "(bond_stiffness_scale, checked against stress_max before any run)")},

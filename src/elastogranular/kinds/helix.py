@@ -12,6 +12,7 @@ from . import (
     mu_list,
     numbers,
     overrides,
+    refine_flag,
     seeds,
     spacings,
 )
@@ -35,9 +36,7 @@ SCHEMA = block_schema(
      "B": numbers("the helix's bending coefficients [J] (EI = B h; a printed helix is "
                   "stiffer than a string)", exclusive=True),
      "S_i": spacings("the helix's pitches [d] (the start grid when refine is on)"),
-     "refine": {"type": "boolean", "default": False,
-                "description": "refine each (mu, B, seed)'s pitch by the config's refine "
-                "block, as the main study's spacings (false - the S_i grid alone)"},
+     "refine": refine_flag("(mu, B, seed)'s pitch"),
      "seeds": seeds(), "more_seeds": MORE_SEEDS_REF, **overrides()})
 
 KIND = Kind(

@@ -139,6 +139,19 @@ layer). mu = {{ snakemake.config["scenes"]["helix_uncoil"]["mu"] }}, pitch
 {{ snakemake.config["scenes"]["helix_uncoil"]["seeds"] }}.
 """
 
+CAPTION_HELIX_UNCOIL_SNAPSHOTS = """\
+One helix column (the first run of the helix_uncoil grid) as it is uncoiled: side views
+just before a few of its releases and at the end, with the column top / d (grains sand,
+the helix red; frames every
+{{ snakemake.config["scenes"]["helix_uncoil"]["numerics"]["dump_every"] }} s).
+"""
+
+CAPTION_HELIX_UNCOIL_ANIMATION = """\
+The same helix column uncoiled turn by turn, from just before its first release to the
+end (a frame every
+{{ snakemake.config["scenes"]["helix_uncoil"]["numerics"]["dump_every"] }} s).
+"""
+
 SCHEMA = block_schema(
     "a helix column uncoiled turn by turn (the paper's Fig. 5c): height lost per turn "
     "released", ["mu", "B", "S_i", "seeds"],
@@ -149,7 +162,12 @@ SCHEMA = block_schema(
 KIND = Kind(
     name="helix_uncoil", scene="helix", collect="helix_uncoil", prefix="helix_uncoil/",
     order=61, outputs=("helix_uncoil.nc",),
-    figures={"helix_uncoil": Figure({"data": "helix_uncoil.nc"}, CAPTION_HELIX_UNCOIL)},
+    figures={"helix_uncoil": Figure({"data": "helix_uncoil.nc"}, CAPTION_HELIX_UNCOIL),
+             "helix_uncoil_snapshots": Figure({}, CAPTION_HELIX_UNCOIL_SNAPSHOTS,
+                                              records=True, trajectory=True),
+             "helix_uncoil_animation": Figure({}, CAPTION_HELIX_UNCOIL_ANIMATION,
+                                              records=True, trajectory=True,
+                                              formats=("gif",))},
     schema=SCHEMA, dataset=helix_uncoil, summary=summary, plan=plan,
     titles={"helix_uncoil.nc": "elastogranular helix column uncoiled turn by turn"},
 )

@@ -2,7 +2,17 @@
 the strings' pours at the strings' spacings, so that rings and strings pair; refined like
 the main study with its block's refine: true."""
 
-from . import MORE_SEEDS_REF, Figure, Kind, block_schema, mu_list, overrides, seeds, spacings
+from . import (
+    MORE_SEEDS_REF,
+    Figure,
+    Kind,
+    block_schema,
+    mu_list,
+    overrides,
+    refine_flag,
+    seeds,
+    spacings,
+)
 
 CAPTION_RIGID_VS_STRINGS = """\
 Critical spacing S_c/d (transition estimate, with its seed-bootstrap interval; bounds as
@@ -16,9 +26,7 @@ S_i = {{ snakemake.config["scenes"]["rigid_rings"]["S_i"] }} d, seeds
 SCHEMA = block_schema(
     "the column with rigid rings: S_c sweep comparable to strings", ["mu", "S_i", "seeds"],
     {"mu": mu_list(), "S_i": spacings("initial ring spacings [d]"),
-     "refine": {"type": "boolean", "default": False,
-                "description": "refine each (mu, seed)'s spacings from S_i by the config's "
-                "refine block, as the main study's (false - the S_i grid alone)"},
+     "refine": refine_flag("(mu, seed)'s spacings from S_i"),
      "seeds": seeds(), "more_seeds": MORE_SEEDS_REF, **overrides()})
 
 KIND = Kind(
