@@ -3,7 +3,7 @@
 Every column (mu, B, S_i, seed) is lifted by each protocol from the same shared pour, so a
 difference between protocols is the lift's, not the packing's. Protocols (PROTOCOLS):
 continuous lifts at 0.2, 0.1, 0.05, 0.02 and 0.01 m/s, instant removal, and staged lifts
-(the mold rises lift_stage d at 0.2 m/s, then holds still while the grains move). Runs go
+(the mold rises lift_stage d at 0.2 or 0.5 m/s, then holds still while the grains move). Runs go
 through ``elastogranular run`` into ``--runs`` (resumable: a column with a record is not
 rerun; records are written whole or not at all). Prints, for each column, H_f/H_i and the
 fraction of grains kept on the footprint under each protocol, whether its outcome by
@@ -43,6 +43,11 @@ PROTOCOLS: dict[str, dict] = {
     # failures a step sets off have passed their peak (1e-6 - 5e-6 J) but before full rest
     **{f"qs1ke{k:g}": {"lift_speed": 0.2, "lift_stage": 1.0, "t_hold_min": 0.05,
                        "ke_hold": k} for k in (3e-7, 1e-6)},
+    # fast steps: each step of lift_stage d at 0.5 m/s is over before the grains it leaves
+    # unsupported start to move (0.023 s a d against sqrt(d/g) = 0.034 s), and its hold
+    # waits for them: the rim never runs ahead of a flow, and the lift pays little for moving
+    **{f"qs{s:g}v0.5": {"lift_speed": 0.5, "lift_stage": s, "t_hold_min": t, "ke_hold": 1e-6}
+       for s, t in ((1.0, 0.05), (0.5, 0.03))},
     # the authors' public input's protocol (protocols.py): a frictional mold removed at
     # once after 0.25 s in it, viscous drag on grains and loops
     "authors": protocols.PROTOCOLS["authors"],
@@ -84,8 +89,10 @@ def run_all(args, sets: list[str], earlier: dict) -> None:
     runs = Path(args.runs)
     runs.mkdir(parents=True, exist_ok=True)
     pours = [pour_cmd(runs, mu, s, sets) for mu in args.mu for s in args.seeds]
-    cols = [column_cmd(runs, pr, mu, B, S, s, sets, args.timeout) for pr in args.protocols
-            for mu in args.mu for B in args.B for S in args.S_i for s in args.seeds
+    # protocols interleaved column by column: their CPU ratio then pairs runs made under the
+    # same load on this shared machine
+    cols = [column_cmd(runs, pr, mu, B, S, s, sets, args.timeout) for mu in args.mu
+            for B in args.B for S in args.S_i for s in args.seeds for pr in args.protocols
             if (mu, B, S, s, pr) not in earlier]
     with ThreadPoolExecutor(args.jobs) as pool:
         for stage in (pours, cols):
