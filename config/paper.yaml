@@ -37,8 +37,11 @@ grid:                      # the authors' regime: 70 kg/m3 grains, 1/beta_he = 5
                            # (+-0.0996 d at 5)
 
 refine:                    # per (mu, B, seed) and in the sweep: bisect each seed's bracket
-  design: bisect           # every seed, more_seeds included, as its committed runs were made
-                           # (config.yaml's staircase would start those seeds elsewhere)
+  design: staircase        # the design replay's cheaper design (docs/s_c_reading.md), with
+  pilot_seeds: 39          # every committed seed a pilot (39: the most seeds a line holds,
+                           # the beta_he sweep's mu 0.45, B x 0.1): they bisect as their
+                           # committed runs did, and a seed added to a line (more_seeds) steps
+                           # from the line's S_c (refine.step, config.yaml's 0.125 d)
   tolerance: 0.15          # [d]: two rounds from the 0.5 d start grid
   max_rounds: 3            # [1]
 

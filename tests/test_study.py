@@ -11,6 +11,7 @@ from elastogranular import (
     config,
     identity,
     params,
+    refine,
     scene,
     shards,
     sources,
@@ -302,6 +303,26 @@ def test_paper_config_is_the_authors_input_and_a_beta_he_sweep_across_both_branc
     dt_light = timestep.choose(scene.build_column(p))["dt"]
     dt_glass = timestep.choose(scene.build_column(ps))["dt"]
     assert dt_light == pytest.approx(dt_glass, rel=0.05)
+
+
+def test_paper_config_steps_only_the_seeds_its_committed_runs_did_not_bisect():
+    """The paper config takes the staircase, with every seed its committed runs bisected a
+    pilot: each refined study plans the runs bisection planned (so its committed files are
+    still this config's), and a line's seeds past pilot_seeds would step instead."""
+    cfg = merged("paper.yaml")
+    bis = merged("paper.yaml", edit=lambda c: c["refine"].update(design="bisect"))
+    assert cfg["refine"]["design"] == "staircase"
+    plan, plan_bis = study.plan(cfg), study.plan(bis)
+    names = [n for n in study.refined_studies(cfg, plan) if study.staircase(cfg, n)]
+    assert names == ["main", "rigid_rings", "beta_he_sweep"]
+    for name in names:
+        seeds = {(r["mu"], r["B"], r["seed"]) for r in plan[name]}
+        assert seeds <= refine.pilot_keys(study.staircase(cfg, name)), name
+        assert [r["path"] for r in plan[name]] == [r["path"] for r in plan_bis[name]], name
+    # with the default's 3 pilot seeds the lines with more seeds would start only those 3
+    few = study.plan(merged("paper.yaml", edit=lambda c: c["refine"].update(pilot_seeds=3)))
+    for name in ("main", "beta_he_sweep"):
+        assert len(few[name]) < len(plan[name]), name
 
 
 def _stand_below(runs, S=1.2):
