@@ -54,6 +54,8 @@ PROTOCOLS: dict[str, dict] = {
 }
 # qs1 is the named protocol staged (protocols.py) at the default lift_speed
 assert PROTOCOLS["qs1"] == {"lift_speed": 0.2, **protocols.PROTOCOLS["staged"]}
+# qs1v0.5 is the named protocol quasi_static where ke_rest is the default 1e-6 J
+assert PROTOCOLS["qs1v0.5"] == {**protocols.PROTOCOLS["quasi_static"], "ke_hold": 1e-6}
 # each with the fate-decided stop (numerics fate_stop): what it saves, and that no outcome
 # changes
 PROTOCOLS.update({f"{k}+fate": {**v, "fate_stop": True} for k, v in list(PROTOCOLS.items())})

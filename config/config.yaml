@@ -29,7 +29,7 @@ scene: {}                  # physical overrides of the paper defaults [SI], e.g.
 
 protocol: {}               # how the mold leaves the column (protocols.py): name: lift (the
                            # default: a continuous lift at lift_speed 0.2 m/s) | staged |
-                           # instant | authors, and overrides of its keys, e.g.
+                           # quasi_static | instant | authors, and overrides of its keys, e.g.
                            # lift_speed: 0.1 (m/s)
 
 numerics: {}               # overrides of the preset, e.g. ke_rest: 1.0e-7 (J);

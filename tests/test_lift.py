@@ -7,7 +7,16 @@ import math
 import numpy as np
 import pytest
 
-from elastogranular import identity, lammps_input, params, record, runner, scene, timestep
+from elastogranular import (
+    identity,
+    lammps_input,
+    params,
+    protocols,
+    record,
+    runner,
+    scene,
+    timestep,
+)
 from elastogranular.effects import HEALTH_EVERY, walls
 
 SMALL = {"R_mold": 0.025, "H_i": 0.06}
@@ -45,6 +54,19 @@ def test_a_staged_lift_steps_then_holds_until_the_grains_are_still():
     # a looser hold bound, when given, replaces ke_rest
     looser = script_of(lift_stage=1.0, ke_hold=1e-5, t_hold_min=0.05)[1]
     assert "variable still equal (time-v_th>=0.05)*(v_kepg<1e-05)" in looser
+
+
+def test_the_quasi_static_protocol_steps_faster_than_grains_fall_and_holds_to_rest():
+    qs = protocols.values({"name": "quasi_static"})
+    p, script = script_of(**qs)
+    steps_ = walls.lift_phase_list(p, HEALTH_EVERY)[0::2]
+    # each step is over before the grains it leaves unsupported start to move (sqrt(d/g))
+    assert all(ph.t_max < math.sqrt(p["d"] / 9.81) for ph in steps_)
+    assert len(steps_) == walls.lift_stages(p) > 1
+    # its holds last 0.05 s at least, then end at the study's own rest criterion
+    assert f"variable still equal (time-v_th>=0.05)*(v_kepg<{p['ke_rest']:.6g})" in script
+    lighter = script_of(**qs, ke_rest=2.8e-8)[1]
+    assert "(v_kepg<2.8e-08)" in lighter
 
 
 def test_a_continuous_lift_is_one_phase_at_lift_speed():

@@ -148,7 +148,8 @@ def blocks(root: str | Path) -> dict[tuple[str, str], Callable[[], str]]:
             sum(r.get("est_core_hours", 0.0) for r in json.loads(
                 (root / "results/benchmarks/paper_cost.json").read_text())),
             _bench(root, "lift_protocols"),
-            protocols=("qs1", "qs1ke3e-07", "qs1ke1e-06", "authors"),
+            protocols=("qs1", "qs1ke3e-07", "qs1ke1e-06", "qs1v0.5", "qs0.5v0.5",
+                       "qs1v0.5+fate", "authors"),
             others=[(title, _bench(root, n)) for n, title in LIFT_LINES.items()
                     if n != "lift_protocols" and _has_bench(root, n)]),
         ("numerics_and_cost.md", "study-budget-table"): lambda: study_budget(
@@ -208,19 +209,28 @@ LIFT_LINES = {"lift_protocols": "μ = 0.3, the default regime",
                                       "softest loops)",
               "lift_protocols_mu0.55_holds": "μ = 0.55, the default regime, the staged lift "
                                              "with looser holds (its 0.2 m/s lift rerun "
-                                             "beside them; 20 mm/s and qs1 carried)"}
+                                             "beside them; 20 mm/s and qs1 carried)",
+              "lift_protocols_mu0.55_fast": "μ = 0.55, the default regime, the staged lift "
+                                            "with fast steps (its 0.2 m/s lift rerun beside "
+                                            "them; 20 mm/s and qs1ke1e-06 carried)",
+              "lift_protocols_mu0.3_fast": "μ = 0.3, the default regime, the staged lift with "
+                                           "fast steps (its 0.2 m/s lift rerun beside them; "
+                                           "20 mm/s carried)"}
 
 
-def _lift_ratios(root: Path, protocols=("lift0.2", "qs1", "authors")) -> dict:
+def _lift_ratios(root: Path, protocols=("lift0.2", "qs1", "qs1v0.5", "authors")) -> dict:
     """{mu: (the mu it was measured on, {protocol: CPU / 0.2 m/s lift's})} for the default
-    study's lines, from each line's lift-protocol benchmark, else the mu = 0.3 line's."""
-    def of(name):
-        by = {s["protocol"]: s.get("cpu_ratio_to_lift0.2") for s in _bench(root, name)["summary"]}
-        return {p: by[p] for p in protocols if by.get(p) is not None}
+    study's lines, from each line's lift-protocol benchmarks (the fast steps' from their
+    own, where run), else the mu = 0.3 line's."""
+    def of(*names):
+        by = {s["protocol"]: s.get("cpu_ratio_to_lift0.2") for n in names
+              if _has_bench(root, n) for s in _bench(root, n)["summary"]
+              if s.get("cpu_ratio_to_lift0.2") is not None}
+        return {p: by[p] for p in protocols if p in by}
 
-    base = ("0.3", of("lift_protocols"))
-    own = {"0.55": "lift_protocols_mu0.55"}
-    return {"0.3": base, **{mu: (mu, of(n)) if _has_bench(root, n) else base
+    base = ("0.3", of("lift_protocols", "lift_protocols_mu0.3_fast"))
+    own = {"0.55": ("lift_protocols_mu0.55", "lift_protocols_mu0.55_fast")}
+    return {"0.3": base, **{mu: (mu, of(*n)) if _has_bench(root, n[0]) else base
                             for mu, n in own.items()}}
 
 

@@ -11,6 +11,12 @@
   t_hold_max: quasi-static by construction, it pays only for the settling each step
   needs. Without the least hold, a step's hold ends before the grains have moved and the
   lift acts as a continuous one (benchmarks/lift_protocols.py, docs/numerics_and_cost.md).
+- ``quasi_static``: the staged lift with fast steps. Each step of 1 d runs at 0.5 m/s
+  (0.023 s, shorter than the sqrt(d/g) = 0.034 s the grains it leaves unsupported take to
+  start to move), so the rim never runs ahead of a flow; each hold lasts at least 0.05 s,
+  then until the mean grain kinetic energy is below ke_rest (ke_hold 0), which a study
+  scales with its grains' mass. The lift pays for the settling, little for the moving
+  (benchmarks/lift_protocols.py: qs1v0.5 is this protocol at the default ke_rest).
 - ``instant``: the mold is removed at once (lift_speed = 0), as the authors' public
   simulation input removes its mold.
 - ``authors``: the authors' public input as it ran (sources.AUTHORS_PROTOCOL): loops and
@@ -29,6 +35,7 @@ from . import params, sources
 PROTOCOLS: dict[str, dict] = {
     "lift": {},
     "staged": {"lift_stage": 1.0, "t_hold_min": 0.05, "ke_hold": 1e-7},
+    "quasi_static": {"lift_speed": 0.5, "lift_stage": 1.0, "t_hold_min": 0.05, "ke_hold": 0.0},
     "instant": {"lift_speed": 0.0},
     "authors": dict(sources.AUTHORS_PROTOCOL),
 }

@@ -251,6 +251,7 @@ properties:
         - authors
         - instant
         - lift
+        - quasi_static
         - staged
         description: the named protocol (default lift)
       lift_speed:
